@@ -1,0 +1,492 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_DELTA_COMPLEX_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_DELTA_COMPLEX_H
+
+#include <CGAL/Intrinsic_triangulations/Index_types.h>
+#include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/Index_range.h>
+
+#include <CGAL/Iterator_range.h>
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+/// \file Delta_complex.h
+/// The connectivity of an intrinsic triangulation.
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+
+/// \ingroup PkgIntrinsicTriangulationsRef
+///
+/// An array-based halfedge data structure for a triangulated surface seen as a
+/// Delta-complex: triangles glued along edges, where loops (both ends of an
+/// edge at one vertex), multiple edges between two vertices, self-glued
+/// triangles and vertices of degree one or two are all legal, and the surface
+/// may have boundary.
+///
+/// Halfedges `2e` and `2e+1` form edge `e`, so `opposite(h) == h ^ 1`. Each
+/// halfedge stores its `next` halfedge, its `target` vertex and its `face`;
+/// a border halfedge has a null face and its `next` runs along its border
+/// loop, as in CGAL's HalfedgeGraph. `halfedge(v)` is a halfedge whose target
+/// is `v`, a border one when `v` is on the boundary.
+///
+/// Removal tombstones elements: indices of the other elements stay valid; the
+/// `number_of_*` functions count live elements and the `*_capacity` functions
+/// the index range.
+class Delta_complex {
+public:
+  /// Per-face vertex triple, counterclockwise.
+  using Face_vertices = std::array<size_type, 3>;
+
+  /// \name Creation
+  /// @{
+
+  /// An empty complex.
+  Delta_complex() = default;
+
+  /// Builds a complex from faces given by their vertices `faces[f] = {v0,v1,v2}`
+  /// and their edges `face_edges[f] = {e0,e1,e2}`, edge `e_k` joining `v_k`
+  /// and `v_(k+1 mod 3)`. Each edge index in `[0, number_of_edges)` must be used
+  /// by one face side (a boundary edge) or two with opposite orientations (an
+  /// interior edge), and every vertex in `[0, number_of_vertices)` by a face.
+  /// Face `f` of the complex is `faces[f]`, with `halfedge(f)` the side `v0 -> v1`.
+  /// \throws Invalid_connectivity naming the problem otherwise (bad index,
+  ///         non-manifold edge or vertex, inconsistent orientation, isolated vertex).
+  Delta_complex(size_type number_of_vertices, const std::vector<Face_vertices>& faces,
+                const std::vector<std::array<size_type, 3>>& face_edges, size_type number_of_edges) {
+    build(number_of_vertices, faces, face_edges, number_of_edges);
+  }
+
+  /// @}
+
+  /// \name Navigation
+  /// @{
+
+  /// The other halfedge of `h`'s edge.
+  static Halfedge_index opposite(Halfedge_index h) { return Halfedge_index(h.idx() ^ 1u); }
+  /// The edge of `h`, oriented as `h`.
+  static Edge_index edge(Halfedge_index h) { return Edge_index(h); }
+  /// The halfedge `2e` of edge `e`.
+  static Halfedge_index halfedge(Edge_index e) { return Halfedge_index(2 * e.idx()); }
+  /// The next halfedge in `h`'s face (or border loop).
+  Halfedge_index next(Halfedge_index h) const { return Halfedge_index(next_[h]); }
+  /// The previous halfedge in `h`'s face (or border loop).
+  Halfedge_index prev(Halfedge_index h) const {
+    if (face_[h] != null_index) return next(next(h));
+    Halfedge_index y = opposite(h);
+    do { y = opposite(next(y)); } while (face_[y] != null_index);
+    return y;
+  }
+  /// The vertex `h` points to.
+  Vertex_index target(Halfedge_index h) const { return Vertex_index(target_[h]); }
+  /// The vertex `h` starts from.
+  Vertex_index source(Halfedge_index h) const { return Vertex_index(target_[h.idx() ^ 1u]); }
+  /// The face of `h`, null for a border halfedge.
+  Face_index face(Halfedge_index h) const { return Face_index(face_[h]); }
+  /// A halfedge whose target is `v`, a border halfedge if `v` is on the boundary.
+  Halfedge_index halfedge(Vertex_index v) const { return Halfedge_index(v_halfedge_[v]); }
+  /// A halfedge of face `f`.
+  Halfedge_index halfedge(Face_index f) const { return Halfedge_index(f_halfedge_[f]); }
+  /// Whether `h` is a border halfedge.
+  bool is_border(Halfedge_index h) const { return face_[h] == null_index; }
+  /// Whether `e` is on the boundary.
+  bool is_border(Edge_index e) const {
+    return face_[2 * e.idx()] == null_index || face_[2 * e.idx() + 1] == null_index;
+  }
+  /// Whether `v` is on the boundary.
+  bool is_border(Vertex_index v) const { return face_[v_halfedge_[v]] == null_index; }
+  /// The next incoming halfedge around `target(h)`, clockwise seen from the
+  /// outside (from a border halfedge it goes into the interior).
+  Halfedge_index next_around_target(Halfedge_index h) const { return opposite(next(h)); }
+  /// The number of edge ends at `v` (a loop counts twice).
+  size_type degree(Vertex_index v) const {
+    size_type d = 0;
+    const Halfedge_index h0 = halfedge(v);
+    Halfedge_index h = h0;
+    do { ++d; h = next_around_target(h); } while (h != h0);
+    return d;
+  }
+
+  /// @}
+
+  /// \name Sizes and ranges
+  /// @{
+
+  /// The number of live vertices.
+  size_type number_of_vertices() const { return vertex_capacity() - removed_vertices_; }
+  /// The number of live edges.
+  size_type number_of_edges() const { return edge_capacity() - removed_edges_; }
+  /// The number of live halfedges.
+  size_type number_of_halfedges() const { return 2 * number_of_edges(); }
+  /// The number of live faces.
+  size_type number_of_faces() const { return face_capacity() - removed_faces_; }
+  /// One past the largest vertex index.
+  size_type vertex_capacity() const { return static_cast<size_type>(v_halfedge_.size()); }
+  /// One past the largest edge index.
+  size_type edge_capacity() const { return static_cast<size_type>(next_.size() / 2); }
+  /// One past the largest halfedge index.
+  size_type halfedge_capacity() const { return static_cast<size_type>(next_.size()); }
+  /// One past the largest face index.
+  size_type face_capacity() const { return static_cast<size_type>(f_halfedge_.size()); }
+  /// Whether vertex `v` was removed.
+  bool is_removed(Vertex_index v) const { return v_halfedge_[v] == null_index; }
+  /// Whether edge `e` was removed.
+  bool is_removed(Edge_index e) const { return next_[2 * e.idx()] == null_index; }
+  /// Whether halfedge `h` was removed.
+  bool is_removed(Halfedge_index h) const { return next_[h] == null_index; }
+  /// Whether face `f` was removed.
+  bool is_removed(Face_index f) const { return f_halfedge_[f] == null_index; }
+  /// Whether any element was removed since creation.
+  bool has_garbage() const { return removed_vertices_ + removed_edges_ + removed_faces_ > 0; }
+
+private:
+  struct Live_vertex { const Delta_complex* c; bool operator()(size_type i) const { return c->v_halfedge_[i] != null_index; } };
+  struct Live_halfedge { const Delta_complex* c; bool operator()(size_type i) const { return c->next_[i] != null_index; } };
+  struct Live_edge { const Delta_complex* c; bool operator()(size_type i) const { return c->next_[2 * i] != null_index; } };
+  struct Live_face { const Delta_complex* c; bool operator()(size_type i) const { return c->f_halfedge_[i] != null_index; } };
+
+public:
+  /// Iterator over live vertices.
+  using Vertex_iterator = internal::Live_index_iterator<Vertex_index, Live_vertex>;
+  /// Iterator over live halfedges.
+  using Halfedge_iterator = internal::Live_index_iterator<Halfedge_index, Live_halfedge>;
+  /// Iterator over live edges.
+  using Edge_iterator = internal::Live_index_iterator<Edge_index, Live_edge>;
+  /// Iterator over live faces.
+  using Face_iterator = internal::Live_index_iterator<Face_index, Live_face>;
+
+  /// The live vertices.
+  Iterator_range<Vertex_iterator> vertices() const {
+    return {Vertex_iterator(0, vertex_capacity(), Live_vertex{this}),
+            Vertex_iterator(vertex_capacity(), vertex_capacity(), Live_vertex{this})};
+  }
+  /// The live halfedges.
+  Iterator_range<Halfedge_iterator> halfedges() const {
+    return {Halfedge_iterator(0, halfedge_capacity(), Live_halfedge{this}),
+            Halfedge_iterator(halfedge_capacity(), halfedge_capacity(), Live_halfedge{this})};
+  }
+  /// The live edges.
+  Iterator_range<Edge_iterator> edges() const {
+    return {Edge_iterator(0, edge_capacity(), Live_edge{this}),
+            Edge_iterator(edge_capacity(), edge_capacity(), Live_edge{this})};
+  }
+  /// The live faces.
+  Iterator_range<Face_iterator> faces() const {
+    return {Face_iterator(0, face_capacity(), Live_face{this}),
+            Face_iterator(face_capacity(), face_capacity(), Live_face{this})};
+  }
+
+  /// @}
+
+  /// \name Local operations (connectivity only)
+  /// Callers check geometric legality; see `Intrinsic_triangulation`.
+  /// @{
+
+  /// Whether the connectivity allows flipping `e`: interior, and its two
+  /// halfedges in distinct faces (otherwise an endpoint has degree one).
+  bool is_flippable(Edge_index e) const {
+    const Halfedge_index h = halfedge(e), t = opposite(h);
+    return !is_border(h) && !is_border(t) && face_[h] != face_[t];
+  }
+
+  /// Flips `e` inside the quadrilateral of its two faces. Halfedge `2e` ends
+  /// up in the former face of `2e`, pointing from the apex of the other face
+  /// to the apex of its own face (counterclockwise turn of the diagonal).
+  /// \pre `is_flippable(e)`.
+  void flip(Edge_index e) {
+    const Halfedge_index h = halfedge(e), t = opposite(h);
+    const Halfedge_index h1 = next(h), h2 = next(h1), t1 = next(t), t2 = next(t1);
+    const size_type f1 = face_[h], f2 = face_[t];
+    const size_type a = target_[t], b = target_[h], c = target_[h1], d = target_[t1];
+    // New faces: (h: d->c, h2: c->a, t1: a->d) and (t: c->d, t2: d->b, h1: b->c).
+    next_[h] = h2; next_[h2] = t1; next_[t1] = h;
+    next_[t] = t2; next_[t2] = h1; next_[h1] = t;
+    target_[h] = c; target_[t] = d;
+    face_[t1] = f1; face_[h1] = f2;
+    f_halfedge_[f1] = h; f_halfedge_[f2] = t;
+    if (v_halfedge_[a] == t) v_halfedge_[a] = h2;
+    if (v_halfedge_[b] == h) v_halfedge_[b] = t2;
+  }
+
+  /// Inserts a new vertex inside face `f`, joined to the three corners of `f`
+  /// by three new edges. `f` keeps its side `halfedge(f)`; two new faces
+  /// (the last two face indices) hold the sides `next(halfedge(f))` and
+  /// `prev(halfedge(f))`. Returns the new vertex.
+  Vertex_index insert_in_face(Face_index f) {
+    const Halfedge_index h0 = halfedge(f), h1 = next(h0), h2 = next(h1);
+    const size_type a = target_[h2], b = target_[h0], c = target_[h1];
+    const size_type n = new_vertex();
+    const size_type f1 = new_face(), f2 = new_face();
+    // Edge to corner x: halfedge (n -> x) and its twin (x -> n).
+    const size_type ea = new_edge(), eb = new_edge(), ec = new_edge();
+    const size_type a_in = 2 * ea, a_out = 2 * ea + 1, b_in = 2 * eb, b_out = 2 * eb + 1,
+                    c_in = 2 * ec, c_out = 2 * ec + 1;
+    target_[a_in] = a; target_[a_out] = n;
+    target_[b_in] = b; target_[b_out] = n;
+    target_[c_in] = c; target_[c_out] = n;
+    set_triangle(f, h0, b_out, a_in);
+    set_triangle(f1, h1, c_out, b_in);
+    set_triangle(f2, h2, a_out, c_in);
+    v_halfedge_[n] = a_out;
+    return Vertex_index(n);
+  }
+
+  /// Splits the edge of `side` by a new vertex, splitting its one or two
+  /// faces. Let `h` be `side` if it is interior, `opposite(side)` otherwise:
+  /// afterwards `h` runs from its old source to the new vertex, and halfedge
+  /// `2e'` of the returned new edge `e'` runs from the new vertex to `h`'s old
+  /// target. Returns the new vertex and `e'`.
+  /// \pre the edge's two halfedges are not in the same face.
+  std::pair<Vertex_index, Edge_index> split_edge(Halfedge_index side) {
+    Halfedge_index h = side, t = opposite(side);
+    if (is_border(h)) std::swap(h, t);
+    const Halfedge_index h1 = next(h), h2 = next(h1);
+    const size_type b = target_[h], c = target_[h1];
+    const bool border = is_border(t);
+    const Halfedge_index t_prev = border ? prev(t) : Halfedge_index();
+    const size_type n = new_vertex();
+    const size_type enb = new_edge(), enc = new_edge();
+    const size_type nb = 2 * enb, bn = 2 * enb + 1, nc = 2 * enc, cn = 2 * enc + 1;
+    // h: a->n, t: n->a, nb: n->b, bn: b->n, nc: n->c, cn: c->n.
+    target_[h] = n;
+    target_[t] = target_[h2];
+    target_[nb] = b; target_[bn] = n;
+    target_[nc] = c; target_[cn] = n;
+    const size_type f1 = face_[h];
+    const size_type f1b = new_face();
+    set_triangle(f1, h, nc, h2);
+    set_triangle(f1b, nb, h1, cn);
+    if (v_halfedge_[b] == h) v_halfedge_[b] = nb;
+    if (border) {
+      next_[t_prev] = bn; next_[bn] = t; face_[bn] = null_index;
+      v_halfedge_[n] = bn;
+    } else {
+      const Halfedge_index t1 = next(t), t2 = next(t1);
+      const size_type d = target_[t1];
+      const size_type end = new_edge();
+      const size_type nd = 2 * end, dn = 2 * end + 1;
+      target_[nd] = d; target_[dn] = n;
+      const size_type f2 = face_[t];
+      const size_type f2b = new_face();
+      set_triangle(f2, t, t1, dn);
+      set_triangle(f2b, bn, nd, t2);
+      v_halfedge_[n] = h;
+    }
+    return {Vertex_index(n), Edge_index(Halfedge_index(nb))};
+  }
+
+  /// Whether `v` is an interior vertex of degree three whose three faces are
+  /// distinct, so that `remove_degree_3_vertex(v)` applies.
+  bool is_removable_degree_3(Vertex_index v) const {
+    if (is_border(v) || degree(v) != 3) return false;
+    const Halfedge_index in0 = halfedge(v), in1 = next_around_target(in0), in2 = next_around_target(in1);
+    return face_[in0] != face_[in1] && face_[in1] != face_[in2] && face_[in0] != face_[in2] &&
+           target_[next_[in0]] != v.idx() && target_[next_[in1]] != v.idx() && target_[next_[in2]] != v.idx();
+  }
+
+  /// Removes an interior vertex of degree three, merging its three faces into
+  /// one, which is returned.
+  /// \pre `is_removable_degree_3(v)`.
+  Face_index remove_degree_3_vertex(Vertex_index v) {
+    std::array<Halfedge_index, 3> in, out, side;
+    in[0] = halfedge(v);
+    in[1] = next_around_target(in[0]);
+    in[2] = next_around_target(in[1]);
+    for (int k = 0; k < 3; ++k) { out[k] = next(in[k]); side[k] = next(out[k]); }
+    // side[k] runs y_k -> x_k and side[(k+1)%3] ends at y_k = target(out[k]).
+    const size_type keep = face_[in[0]];
+    const size_type gone1 = face_[in[1]], gone2 = face_[in[2]];
+    for (int k = 0; k < 3; ++k) {
+      const size_type y = target_[out[k]];
+      if (v_halfedge_[y] == out[k].idx()) v_halfedge_[y] = side[(k + 1) % 3];
+    }
+    set_triangle(keep, side[0], side[2], side[1]);
+    for (int k = 0; k < 3; ++k) remove_edge(edge(in[k]));
+    remove_face(gone1);
+    remove_face(gone2);
+    v_halfedge_[v] = null_index;
+    ++removed_vertices_;
+    return Face_index(keep);
+  }
+
+  /// Whether `v` is a boundary vertex of degree two (an ear), so that
+  /// `remove_ear_vertex(v)` applies.
+  bool is_removable_ear(Vertex_index v) const {
+    if (!is_border(v) || degree(v) != 2) return false;
+    const Halfedge_index b_in = halfedge(v), b_out = next(b_in);
+    return is_border(b_out) && opposite(b_out) == next(next(opposite(b_in))) && number_of_faces() > 1;
+  }
+
+  /// Removes a boundary vertex of degree two (an ear: one face, two boundary
+  /// edges). Its face disappears and the side opposite `v` becomes a boundary edge.
+  /// \pre `is_removable_ear(v)`.
+  void remove_ear_vertex(Vertex_index v) {
+    const Halfedge_index b_in = halfedge(v);      // border, x -> v
+    const Halfedge_index b_out = next(b_in);      // border, v -> y
+    const Halfedge_index side = next(opposite(b_in));  // interior x -> y, opposite v
+    const Halfedge_index before = prev(b_in);
+    const Halfedge_index after = next(b_out);
+    const size_type f = face_[side];
+    const size_type x = target_[before], y = target_[side];
+    face_[side] = null_index;
+    if (before == b_out) {
+      next_[side] = side;  // the whole border loop was the ear's two edges
+    } else {
+      next_[before] = side;
+      next_[side] = after;
+    }
+    v_halfedge_[y] = side;
+    if (before != b_out) v_halfedge_[x] = before;
+    remove_edge(edge(b_in));
+    remove_edge(edge(b_out));
+    remove_face(f);
+    v_halfedge_[v] = null_index;
+    ++removed_vertices_;
+  }
+
+  /// @}
+
+  /// \name Validation
+  /// @{
+
+  /// Checks every connectivity invariant; returns an empty string when valid,
+  /// otherwise a description of the first violation.
+  std::string check_validity() const {
+    for (const Halfedge_index h : halfedges()) {
+      const Halfedge_index n = next(h);
+      if (n.idx() >= halfedge_capacity() || is_removed(n)) return "halfedge " + std::to_string(h) + ": bad next";
+      if (source(n) != target(h)) return "halfedge " + std::to_string(h) + ": next does not start at its target";
+      if (face_[n] != face_[h]) return "halfedge " + std::to_string(h) + ": next in another face";
+      if (!is_border(h)) {
+        if (next(next(next(h))) != h) return "face of halfedge " + std::to_string(h) + " is not a triangle";
+        if (is_removed(face(h))) return "halfedge " + std::to_string(h) + " in a removed face";
+      }
+      if (target(h).idx() >= vertex_capacity() || is_removed(target(h)))
+        return "halfedge " + std::to_string(h) + ": bad target";
+    }
+    for (const Face_index f : faces()) {
+      const Halfedge_index h = halfedge(f);
+      if (is_removed(h) || face(h) != f) return "face " + std::to_string(f) + ": bad halfedge";
+    }
+    std::vector<size_type> incoming(vertex_capacity(), 0);
+    for (const Halfedge_index h : halfedges()) ++incoming[target_[h]];
+    for (const Vertex_index v : vertices()) {
+      const Halfedge_index h = halfedge(v);
+      if (is_removed(h) || target(h) != v) return "vertex " + std::to_string(v) + ": bad halfedge";
+      bool has_border = false;
+      for (const Halfedge_index g : halfedges())
+        if (target(g) == v && is_border(g)) { has_border = true; break; }
+      if (has_border != is_border(h)) return "vertex " + std::to_string(v) + ": halfedge is not its border halfedge";
+      if (degree(v) != incoming[v]) return "vertex " + std::to_string(v) + " is not manifold";
+    }
+    return {};
+  }
+
+  /// @}
+
+private:
+  void set_triangle(size_type f, size_type a, size_type b, size_type c) {
+    next_[a] = b; next_[b] = c; next_[c] = a;
+    face_[a] = face_[b] = face_[c] = f;
+    f_halfedge_[f] = a;
+  }
+  size_type new_vertex() { v_halfedge_.push_back(null_index); return vertex_capacity() - 1; }
+  size_type new_face() { f_halfedge_.push_back(null_index); return face_capacity() - 1; }
+  size_type new_edge() {
+    next_.push_back(null_index); next_.push_back(null_index);
+    target_.push_back(null_index); target_.push_back(null_index);
+    face_.push_back(null_index); face_.push_back(null_index);
+    return edge_capacity() - 1;
+  }
+  void remove_edge(Edge_index e) {
+    for (size_type h : {2 * e.idx(), 2 * e.idx() + 1}) { next_[h] = null_index; face_[h] = null_index; target_[h] = null_index; }
+    ++removed_edges_;
+  }
+  void remove_face(size_type f) { f_halfedge_[f] = null_index; ++removed_faces_; }
+
+  void build(size_type nv, const std::vector<Face_vertices>& faces,
+             const std::vector<std::array<size_type, 3>>& face_edges, size_type ne) {
+    if (faces.size() != face_edges.size())
+      throw Invalid_connectivity("face list and face-edge list differ in size");
+    if (faces.empty()) throw Invalid_connectivity("the triangulation has no face");
+    v_halfedge_.assign(nv, null_index);
+    f_halfedge_.assign(faces.size(), null_index);
+    next_.assign(2 * std::size_t(ne), null_index);
+    target_.assign(2 * std::size_t(ne), null_index);
+    face_.assign(2 * std::size_t(ne), null_index);
+    std::vector<unsigned char> used(ne, 0);
+    std::vector<size_type> src(2 * std::size_t(ne), null_index);
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      std::array<size_type, 3> hs{};
+      for (int k = 0; k < 3; ++k) {
+        const size_type u = faces[f][k], w = faces[f][(k + 1) % 3], e = face_edges[f][k];
+        if (u >= nv || w >= nv)
+          throw Invalid_connectivity("face " + std::to_string(f) + " has a vertex index out of range");
+        if (e >= ne) throw Invalid_connectivity("face " + std::to_string(f) + " has an edge index out of range");
+        if (used[e] >= 2)
+          throw Invalid_connectivity("non-manifold edge " + std::to_string(e) + " (more than two faces)");
+        const size_type h = 2 * e + used[e];
+        if (used[e] == 1) {
+          // The first side ran src[2e] -> target_[2e]; this one must run back.
+          if (target_[2 * e] != u || src[2 * e] != w)
+            throw Invalid_connectivity("edge " + std::to_string(e) +
+                                       " is glued with inconsistent orientations (faces are not coherently oriented)");
+        }
+        ++used[e];
+        src[h] = u;
+        target_[h] = w;
+        face_[h] = static_cast<size_type>(f);
+        hs[k] = h;
+      }
+      next_[hs[0]] = hs[1]; next_[hs[1]] = hs[2]; next_[hs[2]] = hs[0];
+      f_halfedge_[f] = hs[0];
+    }
+    for (size_type e = 0; e < ne; ++e) {
+      if (used[e] == 0) throw Invalid_connectivity("edge " + std::to_string(e) + " is used by no face");
+      if (used[e] == 1) {
+        // The border twin runs opposite to the interior side.
+        const size_type h = 2 * e, b = 2 * e + 1;
+        target_[b] = src[h];
+        face_[b] = null_index;
+      }
+    }
+    // Border loops: next of a border halfedge is the border halfedge leaving its target.
+    for (size_type e = 0; e < ne; ++e) {
+      if (used[e] != 1) continue;
+      const size_type b = 2 * e + 1;
+      size_type x = b ^ 1u;  // interior, leaves target(b)
+      for (size_type guard = 0;; ++guard) {
+        if (guard > next_.size()) throw Invalid_connectivity("corrupt border around vertex " + std::to_string(target_[b]));
+        const size_type p = next_[next_[x]];   // interior, ends at target(b)
+        const size_type y = p ^ 1u;            // leaves target(b)
+        if (face_[y] == null_index) { next_[b] = y; break; }
+        x = y;
+      }
+    }
+    for (size_type h = 0; h < next_.size(); ++h) {
+      const size_type v = target_[h];
+      if (v_halfedge_[v] == null_index || (face_[h] == null_index && face_[v_halfedge_[v]] != null_index))
+        v_halfedge_[v] = h;
+    }
+    std::vector<size_type> incoming(nv, 0);
+    for (size_type h = 0; h < next_.size(); ++h) ++incoming[target_[h]];
+    for (size_type v = 0; v < nv; ++v) {
+      if (v_halfedge_[v] == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
+      if (degree(Vertex_index(v)) != incoming[v])
+        throw Invalid_connectivity("non-manifold vertex " + std::to_string(v) + " (several fans of faces)");
+    }
+  }
+  std::vector<size_type> next_, target_, face_;
+  std::vector<size_type> v_halfedge_, f_halfedge_;
+  size_type removed_vertices_ = 0, removed_edges_ = 0, removed_faces_ = 0;
+};
+
+} // namespace Intrinsic_triangulations
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_TRIANGULATIONS_DELTA_COMPLEX_H

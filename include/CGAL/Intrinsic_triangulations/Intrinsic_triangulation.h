@@ -1,0 +1,684 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_TRIANGULATION_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_TRIANGULATION_H
+
+#include <CGAL/Intrinsic_triangulations/Delta_complex.h>
+#include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation_traits.h>
+#include <CGAL/Intrinsic_triangulations/No_correspondence.h>
+#include <CGAL/Intrinsic_triangulations/concepts.h>
+#include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/build_from_face_graph.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+/// \file Intrinsic_triangulation.h
+/// The intrinsic triangulation: connectivity, edge lengths, geometry queries
+/// and local operations.
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+
+/// \ingroup PkgIntrinsicTriangulationsRef
+/// What the constructors require of the input lengths.
+enum class Geometry_check {
+  /// Every length positive and finite, every face strictly satisfying the
+  /// triangle inequality (decided by the traits' exact predicate); otherwise
+  /// `Invalid_geometry` is thrown.
+  strict,
+  /// Lengths positive and finite; faces may violate the triangle inequality.
+  /// The caller is expected to call `Intrinsic_triangulation::mollify()`
+  /// before anything else.
+  allow_degenerate_faces
+};
+
+/// \ingroup PkgIntrinsicTriangulationsRef
+/// The outcome of `Intrinsic_triangulation::flip()`.
+enum class Flip_status {
+  flipped,            ///< the edge was flipped
+  boundary,           ///< refused: a boundary edge
+  constrained,        ///< refused: a constrained edge
+  degree_one,         ///< refused: both sides in one face (an endpoint of degree one)
+  not_strictly_convex ///< refused: the diamond is not strictly convex
+};
+
+/// \ingroup PkgIntrinsicTriangulationsRef
+/// A readable description of a `Flip_status`.
+inline const char* to_string(Flip_status s) {
+  switch (s) {
+  case Flip_status::flipped: return "flipped";
+  case Flip_status::boundary: return "boundary edge";
+  case Flip_status::constrained: return "constrained edge";
+  case Flip_status::degree_one: return "an endpoint has degree one";
+  case Flip_status::not_strictly_convex: return "the diamond is not strictly convex";
+  }
+  return "unknown";
+}
+
+/// \ingroup PkgIntrinsicTriangulationsRef
+///
+/// An intrinsic triangulation: a Delta-complex (`Delta_complex`) with a
+/// positive length per edge satisfying the triangle inequality in every face.
+/// It is built from an input surface (any FaceGraph with a vertex point map,
+/// or faces with lengths) and changed by intrinsic flips, vertex insertions,
+/// edge splits and vertex removals, which keep the surface's intrinsic
+/// geometry (exactly with `Exact_intrinsic_traits`).
+///
+/// Vertices `0 .. n-1` are the input's vertices in the order of the input's
+/// vertex index map; faces are the input's faces in their index order until
+/// the first operation.
+///
+/// \tparam Traits a model of `IntrinsicTriangulationTraits`: the length type
+///         and the predicates (default `Filtered_intrinsic_traits`).
+/// \tparam Correspondence a model of `CorrespondencePolicy` told of every
+///         local operation (default `No_correspondence`).
+template <class Traits = Filtered_intrinsic_traits, class Correspondence = No_correspondence>
+  requires IntrinsicTriangulationTraits<Traits>
+class Intrinsic_triangulation {
+public:
+  /// \name Types
+  /// @{
+  using Traits_type = Traits;                   ///< The number traits.
+  using Correspondence_type = Correspondence;   ///< The correspondence policy.
+  using FT = typename Traits::FT;               ///< The length type.
+  using Vertex_index = Intrinsic_triangulations::Vertex_index;      ///< Vertex index.
+  using Halfedge_index = Intrinsic_triangulations::Halfedge_index;  ///< Halfedge index.
+  using Edge_index = Intrinsic_triangulations::Edge_index;          ///< Edge index.
+  using Face_index = Intrinsic_triangulations::Face_index;          ///< Face index.
+  using Point_2 = typename Simple_cartesian<FT>::Point_2;           ///< A point of a layout.
+  /// @}
+
+  /// \name Creation
+  /// @{
+
+  /// Builds the intrinsic triangulation of a triangulated FaceGraph `g`: the
+  /// connectivity of `g` and the lengths of its edges between the points of
+  /// the vertex point map (2D or 3D points of any CGAL kernel). `g` is only
+  /// read. Named parameters: `vertex_point_map` (default: the internal
+  /// `CGAL::vertex_point` map), `vertex_index_map`, `face_index_map`,
+  /// `halfedge_index_map`.
+  /// \throws Invalid_connectivity for non-triangle faces, non-manifold
+  ///         connectivity or isolated vertices.
+  /// \throws Invalid_geometry for NaN or infinite coordinates, zero-length
+  ///         edges or (with `Geometry_check::strict`) faces violating the
+  ///         strict triangle inequality.
+  template <class FaceGraph, class NamedParameters = parameters::Default_named_parameters>
+  explicit Intrinsic_triangulation(const FaceGraph& g,
+                                   const NamedParameters& np = parameters::default_values(),
+                                   Geometry_check check = Geometry_check::strict) {
+    auto arrays = internal::read_face_graph<FT>(g, np, [](const FT& x) { return Traits::sqrt(x); });
+    init(arrays.number_of_vertices, arrays.faces, arrays.face_edges, std::move(arrays.lengths), check);
+  }
+
+  /// Builds a Delta-complex from faces `faces[f] = {v0,v1,v2}` (counterclockwise),
+  /// their edges `face_edges[f] = {e0,e1,e2}` (`e_k` joins `v_k` and
+  /// `v_(k+1)`) and one length per edge. See `Delta_complex` for the gluing rules.
+  Intrinsic_triangulation(size_type number_of_vertices, const std::vector<std::array<size_type, 3>>& faces,
+                          const std::vector<std::array<size_type, 3>>& face_edges, std::vector<FT> edge_lengths,
+                          Geometry_check check = Geometry_check::strict) {
+    init(number_of_vertices, faces, face_edges, std::move(edge_lengths), check);
+  }
+
+  /// Builds a simplicial triangulation from faces given by vertex indices and
+  /// the lengths of their sides: `side_lengths[f][k]` is the length from
+  /// `faces[f][k]` to `faces[f][(k+1)%3]`. Faces sharing a vertex pair are
+  /// glued there; the two sides of an interior edge must have equal lengths.
+  template <class Index, class Length>
+  Intrinsic_triangulation(const std::vector<std::array<Index, 3>>& faces,
+                          const std::vector<std::array<Length, 3>>& side_lengths,
+                          Geometry_check check = Geometry_check::strict) {
+    if (faces.size() != side_lengths.size())
+      throw Invalid_argument("face list and side-length list differ in size");
+    std::map<std::pair<std::size_t, std::size_t>, size_type> edge_of;
+    std::vector<std::array<size_type, 3>> fv(faces.size()), fe(faces.size());
+    std::vector<FT> lengths;
+    std::size_t nv = 0;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      for (int k = 0; k < 3; ++k) {
+        const auto sa = static_cast<long long>(faces[f][k]);
+        if (sa < 0 || static_cast<unsigned long long>(sa) >= null_index)
+          throw Invalid_connectivity("face " + std::to_string(f) + " has a negative or too large vertex index");
+        nv = (std::max)(nv, std::size_t(sa) + 1);
+      }
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t a = std::size_t(faces[f][k]), b = std::size_t(faces[f][(k + 1) % 3]);
+        if (a == b) throw Invalid_connectivity("face " + std::to_string(f) + " repeats a vertex");
+        const auto key = std::minmax(a, b);
+        const FT l = to_FT(side_lengths[f][k]);
+        auto [it, inserted] = edge_of.emplace(key, static_cast<size_type>(lengths.size()));
+        if (inserted) {
+          lengths.push_back(l);
+        } else if (!(lengths[it->second] == l)) {
+          throw Invalid_geometry("the two sides of edge (" + std::to_string(a) + ", " + std::to_string(b) +
+                                 ") have different lengths");
+        }
+        fv[f][k] = static_cast<size_type>(a);
+        fe[f][k] = it->second;
+      }
+    }
+    init(static_cast<size_type>(nv), fv, fe, std::move(lengths), check);
+  }
+
+  /// @}
+
+  /// \name Connectivity
+  /// @{
+
+  /// The connectivity.
+  const Delta_complex& complex() const { return dc_; }
+  /// Number of live vertices.
+  size_type number_of_vertices() const { return dc_.number_of_vertices(); }
+  /// Number of live edges.
+  size_type number_of_edges() const { return dc_.number_of_edges(); }
+  /// Number of live faces.
+  size_type number_of_faces() const { return dc_.number_of_faces(); }
+  /// Number of input vertices (the first vertex indices).
+  size_type number_of_input_vertices() const { return input_vertices_; }
+  /// Whether `v` is an input vertex (not inserted).
+  bool is_input_vertex(Vertex_index v) const { return v.idx() < input_vertices_; }
+  /// Live vertices.
+  auto vertices() const { return dc_.vertices(); }
+  /// Live edges.
+  auto edges() const { return dc_.edges(); }
+  /// Live halfedges.
+  auto halfedges() const { return dc_.halfedges(); }
+  /// Live faces.
+  auto faces() const { return dc_.faces(); }
+  /// See `Delta_complex::next()`.
+  Halfedge_index next(Halfedge_index h) const { return dc_.next(h); }
+  /// See `Delta_complex::prev()`.
+  Halfedge_index prev(Halfedge_index h) const { return dc_.prev(h); }
+  /// See `Delta_complex::opposite()`.
+  static Halfedge_index opposite(Halfedge_index h) { return Delta_complex::opposite(h); }
+  /// See `Delta_complex::target()`.
+  Vertex_index target(Halfedge_index h) const { return dc_.target(h); }
+  /// See `Delta_complex::source()`.
+  Vertex_index source(Halfedge_index h) const { return dc_.source(h); }
+  /// See `Delta_complex::face()`.
+  Face_index face(Halfedge_index h) const { return dc_.face(h); }
+  /// The edge of `h`.
+  static Edge_index edge(Halfedge_index h) { return Delta_complex::edge(h); }
+  /// Halfedge `2e` of `e`.
+  static Halfedge_index halfedge(Edge_index e) { return Delta_complex::halfedge(e); }
+  /// See `Delta_complex::halfedge(Vertex_index)`.
+  Halfedge_index halfedge(Vertex_index v) const { return dc_.halfedge(v); }
+  /// See `Delta_complex::halfedge(Face_index)`.
+  Halfedge_index halfedge(Face_index f) const { return dc_.halfedge(f); }
+  /// Whether `e` is a boundary edge.
+  bool is_boundary(Edge_index e) const { return dc_.is_border(e); }
+  /// Whether `v` is a boundary vertex.
+  bool is_boundary(Vertex_index v) const { return dc_.is_border(v); }
+  /// The degree of `v` (a loop counts twice).
+  size_type degree(Vertex_index v) const { return dc_.degree(v); }
+
+  /// @}
+
+  /// \name Lengths and constraints
+  /// @{
+
+  /// The length of `e`.
+  const FT& length(Edge_index e) const { return length_[e.idx()]; }
+  /// The length of the edge of `h`.
+  const FT& length(Halfedge_index h) const { return length_[h.idx() / 2]; }
+  /// All lengths, indexed by edge index (removed edges keep stale values).
+  const std::vector<FT>& lengths() const { return length_; }
+  /// Whether `e` is constrained (never flipped by `flip_to_Delaunay`).
+  bool is_constrained(Edge_index e) const { return constrained_[e.idx()] != 0; }
+  /// Marks `e` constrained or not.
+  void set_constrained(Edge_index e, bool c) { constrained_[e.idx()] = c ? 1 : 0; }
+
+  /// @}
+
+  /// \name Geometry from lengths
+  /// @{
+
+  /// The three side lengths of `f`, starting with `halfedge(f)`.
+  std::array<FT, 3> side_lengths(Face_index f) const {
+    const Halfedge_index h = halfedge(f);
+    return {length(h), length(next(h)), length(prev(h))};
+  }
+  /// The area of `f` (Kahan's stable formula).
+  FT face_area(Face_index f) const {
+    const auto l = side_lengths(f);
+    return Traits::area(l[0], l[1], l[2]);
+  }
+  /// The total area.
+  double total_area() const {
+    double a = 0;
+    for (const Face_index f : faces()) a += Traits::to_double(face_area(f));
+    return a;
+  }
+  /// The angle (radians) of the corner of `face(h)` at `target(h)`, between
+  /// `h` and `next(h)`. \pre `h` is not a border halfedge.
+  double corner_angle(Halfedge_index h) const {
+    const Halfedge_index n = next(h);
+    return internal::corner_angle(Traits::to_double(length(next(n))), Traits::to_double(length(h)),
+                                  Traits::to_double(length(n)));
+  }
+  /// The angle (radians) opposite `h` in `face(h)`. \pre `h` is not a border halfedge.
+  double opposite_angle(Halfedge_index h) const { return corner_angle(next(h)); }
+  /// The cotangent of the angle opposite `h` in its face (0 for a border halfedge).
+  FT cotan(Halfedge_index h) const {
+    if (dc_.is_border(h)) return FT(0);
+    const FT& a = length(h);
+    const FT& b = length(next(h));
+    const FT& c = length(prev(h));
+    return (b * b + c * c - a * a) / (FT(4) * Traits::area(a, b, c));
+  }
+  /// The cotan weight of `e`: half the sum of the cotangents of its opposite angles.
+  FT cotan_weight(Edge_index e) const {
+    const Halfedge_index h = halfedge(e);
+    return (cotan(h) + cotan(opposite(h))) / FT(2);
+  }
+  /// The sum of the corner angles at `v`.
+  double angle_sum(Vertex_index v) const {
+    double s = 0;
+    const Halfedge_index h0 = halfedge(v);
+    Halfedge_index h = h0;
+    do {
+      if (!dc_.is_border(h)) s += corner_angle(h);
+      h = dc_.next_around_target(h);
+    } while (h != h0);
+    return s;
+  }
+  /// The angle defect: `2 pi - angle_sum(v)` inside, `pi - angle_sum(v)` on the boundary.
+  double angle_defect(Vertex_index v) const {
+    return (is_boundary(v) ? std::numbers::pi : 2 * std::numbers::pi) - angle_sum(v);
+  }
+  /// The circumradius of `f`.
+  FT circumradius(Face_index f) const {
+    const auto l = side_lengths(f);
+    return l[0] * l[1] * l[2] / (FT(4) * Traits::area(l[0], l[1], l[2]));
+  }
+  /// A layout of `f` in the plane, counterclockwise: `source(halfedge(f))` at
+  /// the origin, `target(halfedge(f))` on the positive x axis.
+  std::array<Point_2, 3> layout_face(Face_index f) const {
+    const auto l = side_lengths(f);
+    const auto c = internal::apex_position(l[0], l[2], l[1], true);
+    return {Point_2(FT(0), FT(0)), Point_2(l[0], FT(0)), Point_2(c.first, c.second)};
+  }
+  /// A layout of the diamond of interior edge `e`: `source(halfedge(e))` at the
+  /// origin, `target(halfedge(e))` on the positive x axis, the apex of
+  /// `face(halfedge(e))` above and the apex of the other face below.
+  std::array<Point_2, 4> layout_diamond(Edge_index e) const {
+    const Halfedge_index h = halfedge(e), t = opposite(h);
+    const FT& l = length(h);
+    const auto c = internal::apex_position(l, length(prev(h)), length(next(h)), true);
+    const auto d = internal::apex_position(l, length(next(t)), length(prev(t)), false);
+    return {Point_2(FT(0), FT(0)), Point_2(l, FT(0)), Point_2(c.first, c.second), Point_2(d.first, d.second)};
+  }
+
+  /// @}
+
+  /// \name Predicates
+  /// @{
+
+  /// Whether `e` is locally Delaunay: the sum of its opposite angles is at
+  /// most pi (exactly, with exact-predicate traits). Boundary edges are.
+  bool is_Delaunay(Edge_index e) const {
+    const Halfedge_index h = halfedge(e), t = opposite(h);
+    if (dc_.is_border(h) || dc_.is_border(t)) return true;
+    return Traits::delaunay_sign(length(next(h)), length(prev(h)), length(h), length(next(t)), length(prev(t))) !=
+           NEGATIVE;
+  }
+  /// The number of edges that are not locally Delaunay, ignoring constrained edges.
+  size_type number_of_non_Delaunay_edges() const {
+    size_type n = 0;
+    for (const Edge_index e : edges())
+      if (!is_constrained(e) && !is_Delaunay(e)) ++n;
+    return n;
+  }
+  /// Whether every unconstrained edge is locally Delaunay.
+  bool is_Delaunay() const { return number_of_non_Delaunay_edges() == 0; }
+  /// Whether the diamond of interior edge `e` is strictly convex (both angles
+  /// at the ends of `e` below pi), so that a flip keeps positive areas.
+  bool is_strictly_convex(Edge_index e) const {
+    const Halfedge_index h = halfedge(e), t = opposite(h);
+    // Corner at source(h) = A: sides AB, AC(prev h), BC(next h); AD (next t), BD (prev t).
+    const FT &ab = length(h), &bc = length(next(h)), &ca = length(prev(h)), &ad = length(next(t)),
+             &db = length(prev(t));
+    return Traits::convex_corner_sign(ab, ca, bc, ad, db) == POSITIVE &&
+           Traits::convex_corner_sign(ab, bc, ca, db, ad) == POSITIVE;
+  }
+  /// Why `e` cannot be flipped, or `Flip_status::flipped` if it can.
+  Flip_status flip_status(Edge_index e) const {
+    if (is_boundary(e)) return Flip_status::boundary;
+    if (is_constrained(e)) return Flip_status::constrained;
+    if (!dc_.is_flippable(e)) return Flip_status::degree_one;
+    if (!is_strictly_convex(e)) return Flip_status::not_strictly_convex;
+    return Flip_status::flipped;
+  }
+  /// Whether `flip(e)` would flip.
+  bool can_flip(Edge_index e) const { return flip_status(e) == Flip_status::flipped; }
+
+  /// @}
+
+  /// \name Local operations
+  /// @{
+
+  /// Flips `e` if it can (see `flip_status()`), else leaves everything
+  /// unchanged. Returns what happened.
+  Flip_status flip(Edge_index e) {
+    const Flip_status s = flip_status(e);
+    if (s != Flip_status::flipped) return s;
+    flip_unchecked(e);
+    return s;
+  }
+
+  /// Flips `e` without checking. \pre `can_flip(e)`.
+  void flip_unchecked(Edge_index e) {
+    const Halfedge_index h = halfedge(e), t = opposite(h);
+    const FT l = Traits::flipped_length(length(h), length(next(h)), length(prev(h)), length(next(t)),
+                                        length(prev(t)));
+    corr_.before_flip(*this, e);
+    dc_.flip(e);
+    length_[e.idx()] = l;
+    corr_.after_flip(*this, e);
+  }
+
+  /// Inserts a vertex at the point of barycentric coordinates `(b0,b1,b2)`
+  /// (with respect to `source(halfedge(f))`, `target(halfedge(f))` and the
+  /// third corner; normalized here) strictly inside `f`. Returns it.
+  /// \throws Invalid_argument if a coordinate is not positive or the new faces
+  ///         would violate the triangle inequality.
+  Vertex_index insert_in_face(Face_index f, const std::array<FT, 3>& bary) {
+    const FT s = bary[0] + bary[1] + bary[2];
+    if (!(bary[0] > FT(0) && bary[1] > FT(0) && bary[2] > FT(0)))
+      throw Invalid_argument("insert_in_face needs positive barycentric coordinates");
+    const std::array<FT, 3> b{bary[0] / s, bary[1] / s, bary[2] / s};
+    const Halfedge_index h0 = halfedge(f), h1 = next(h0), h2 = next(h1);
+    const std::array<FT, 3> sq{length(h0) * length(h0), length(h1) * length(h1), length(h2) * length(h2)};
+    // Distances to the corners source(h0), target(h0), target(h1).
+    const std::array<FT, 3> d{distance_from_point(b, 0, sq), distance_from_point(b, 1, sq),
+                              distance_from_point(b, 2, sq)};
+    for (int k = 0; k < 3; ++k)
+      if (!Traits::strict_triangle_inequality(d[k], d[(k + 1) % 3], std::array<FT, 3>{length(h0), length(h1),
+                                                                                      length(h2)}[k]))
+        throw Invalid_argument("the inserted point is too close to a side of the face");
+    const Vertex_index v = dc_.insert_in_face(f);
+    grow_edge_data();
+    // New edges in creation order join v to source(h0), target(h0), target(h1).
+    const Halfedge_index out = dc_.halfedge(v);  // (source(h0) -> v), the twin of the first new edge
+    const size_type first = edge(out).idx();
+    length_[first] = d[0];
+    length_[first + 1] = d[1];
+    length_[first + 2] = d[2];
+    corr_.after_insert_in_face(*this, v, f);
+    return v;
+  }
+
+  /// Splits the edge of `h` at parameter `t` in (0,1) from `source(h)` to
+  /// `target(h)`. Returns the new vertex. A constrained edge stays
+  /// constrained in both halves.
+  Vertex_index split_edge(Halfedge_index h, const FT& t) {
+    if (!(t > FT(0) && t < FT(1))) throw Invalid_argument("split_edge needs a parameter strictly between 0 and 1");
+    const Halfedge_index g = opposite(h);
+    if (!dc_.is_border(h) && !dc_.is_border(g) && face(h) == face(g))
+      throw Invalid_argument("split_edge: both sides of the edge are in one face");
+    const FT l = length(h);
+    // Distances from the split point to the apices, in each face.
+    const auto apex_distance = [&](Halfedge_index side, const FT& s) -> FT {
+      // side runs P -> Q with the point at P + s (Q - P); apex R = target(next(side)).
+      const FT pq2 = length(side) * length(side), qr2 = length(next(side)) * length(next(side)),
+               rp2 = length(prev(side)) * length(prev(side));
+      return distance_from_point(std::array<FT, 3>{FT(1) - s, s, FT(0)}, 2, {pq2, qr2, rp2});
+    };
+    const bool h_interior = !dc_.is_border(h), g_interior = !dc_.is_border(g);
+    const FT dh = h_interior ? apex_distance(h, t) : FT(0);
+    const FT dg = g_interior ? apex_distance(g, FT(1) - t) : FT(0);
+    const bool c = is_constrained(edge(h));
+    // The kept halfedge is interior; orient the parameter along it.
+    const Halfedge_index kept = h_interior ? h : g;
+    const FT tk = h_interior ? t : FT(1) - t;
+    const auto [v, cont] = dc_.split_edge(h);
+    grow_edge_data();
+    length_[edge(kept).idx()] = tk * l;
+    length_[cont.idx()] = (FT(1) - tk) * l;
+    constrained_[cont.idx()] = c ? 1 : 0;
+    // The remaining new edges (one or two) join v to the apices, created after `cont`.
+    const FT d_kept = h_interior ? dh : dg, d_other = h_interior ? dg : dh;
+    length_[cont.idx() + 1] = d_kept;
+    if (h_interior && g_interior) length_[cont.idx() + 2] = d_other;
+    corr_.after_split_edge(*this, v, cont);
+    return v;
+  }
+
+  /// Removes vertex `v`: flips edges at `v` (legal flips only) until it has
+  /// degree three (interior) or two (boundary), then removes it with its
+  /// edges, merging its faces. Exact for a flat vertex (angle sum 2 pi, or pi
+  /// on the boundary, as for inserted vertices); at a cone the surface's
+  /// geometry changes (see the simplification package for flattening).
+  /// Returns false, with nothing removed but possibly some flips done, when
+  /// no legal flip reduces the degree or the merged face would be degenerate.
+  bool remove_vertex(Vertex_index v) {
+    const size_type target_degree = is_boundary(v) ? 2 : 3;
+    for (size_type guard = 0; degree(v) > target_degree; ++guard) {
+      if (guard > 4 * number_of_edges()) return false;
+      bool flipped = false;
+      const Halfedge_index h0 = halfedge(v);
+      Halfedge_index h = h0;
+      do {
+        const Edge_index e = edge(h);
+        if (!is_constrained(e) && can_flip(e) && source(h) != v) {
+          flip_unchecked(e);
+          flipped = true;
+          break;
+        }
+        h = dc_.next_around_target(h);
+      } while (h != h0);
+      if (!flipped) return false;
+    }
+    if (target_degree == 3) {
+      if (!dc_.is_removable_degree_3(v)) return false;
+      const Halfedge_index in0 = halfedge(v);
+      const Halfedge_index s0 = next(next(in0)), s1 = next(next(dc_.next_around_target(in0)));
+      const Halfedge_index s2 = next(next(dc_.next_around_target(dc_.next_around_target(in0))));
+      if (!Traits::strict_triangle_inequality(length(s0), length(s1), length(s2))) return false;
+      corr_.before_remove_vertex(*this, v);
+      dc_.remove_degree_3_vertex(v);
+    } else {
+      if (!dc_.is_removable_ear(v)) return false;
+      corr_.before_remove_vertex(*this, v);
+      dc_.remove_ear_vertex(v);
+    }
+    return true;
+  }
+
+  /// @}
+
+  /// \name Algorithms
+  /// @{
+
+  /// Lawson's algorithm: flips non-Delaunay edges (a queue seeded with every
+  /// edge) until every unconstrained edge is locally Delaunay. Constrained
+  /// edges (the internal flags, or the `edge_is_constrained_map` named
+  /// parameter, a readable map from `Edge_index` to `bool`) and boundary edges
+  /// are never flipped. Returns the number of flips.
+  /// \throws Non_termination when the flips exceed a safety bound (possible
+  ///         only with inexact predicates).
+  template <class NamedParameters = parameters::Default_named_parameters>
+  std::size_t flip_to_Delaunay(const NamedParameters& np = parameters::default_values()) {
+    using parameters::get_parameter;
+    using parameters::is_default_parameter;
+    const auto ecm = get_parameter(np, internal_np::edge_is_constrained);
+    const auto is_fixed = [&](Edge_index e) -> bool {
+      if constexpr (is_default_parameter<NamedParameters, internal_np::edge_is_constrained_t>::value)
+        return is_constrained(e);
+      else
+        return is_constrained(e) || bool(get(ecm, e));
+    };
+    std::vector<Edge_index> stack;
+    std::vector<unsigned char> queued(dc_.edge_capacity(), 0);
+    stack.reserve(dc_.edge_capacity());
+    for (const Edge_index e : edges()) { stack.push_back(e); queued[e.idx()] = 1; }
+    std::size_t flips = 0;
+    const std::size_t bound = 1000 * (std::size_t(number_of_edges()) + 10);
+    while (!stack.empty()) {
+      const Edge_index e = stack.back();
+      stack.pop_back();
+      queued[e.idx()] = 0;
+      if (is_fixed(e) || is_Delaunay(e)) continue;
+      if (!dc_.is_flippable(e) || !is_strictly_convex(e)) continue;  // only with inexact predicates
+      flip_unchecked(e);
+      make_flipped_edge_Delaunay(e);
+      if (++flips > bound) throw Non_termination("flip_to_Delaunay exceeded " + std::to_string(bound) + " flips");
+      const Halfedge_index h = halfedge(e), t = opposite(h);
+      for (const Halfedge_index g : {next(h), prev(h), next(t), prev(t)}) {
+        const Edge_index ge = edge(g);
+        if (!queued[ge.idx()]) { queued[ge.idx()] = 1; stack.push_back(ge); }
+      }
+    }
+    return flips;
+  }
+
+  /// After a flip made for the Delaunay property, with rounded lengths: if the
+  /// rounded new diagonal fails the (exact) Delaunay test although the exact
+  /// diagonal would pass it (nearly cocircular diamonds), moves it down by
+  /// at most a few units in the last place until it passes. Without this,
+  /// both diagonals of a nearly cocircular diamond can fail the test and
+  /// Lawson's algorithm would not reach a Delaunay triangulation of the stored
+  /// lengths. Exact constructions need no such step.
+  void make_flipped_edge_Delaunay(Edge_index e) {
+    if constexpr (!Traits::has_exact_constructions && std::is_same_v<FT, double>) {
+      FT& l = length_[e.idx()];
+      const Halfedge_index h = halfedge(e), t = opposite(h);
+      for (int k = 0; k < 16 && !is_Delaunay(e); ++k) {
+        const double shorter = std::nextafter(l, 0.0);
+        if (!Traits::strict_triangle_inequality(shorter, length(next(h)), length(prev(h))) ||
+            !Traits::strict_triangle_inequality(shorter, length(next(t)), length(prev(t))))
+          break;
+        l = shorter;
+      }
+    } else {
+      (void)e;
+    }
+  }
+
+  /// Intrinsic mollification (Sharp & Crane 2020): adds the smallest
+  /// `epsilon >= 0` to every length such that every corner has
+  /// `l_ij + l_jk - l_ki >= delta`, with `delta = relative_delta * mean length`.
+  /// Returns `epsilon` (0 when nothing had to change). An explicit step:
+  /// nothing mollifies silently.
+  FT mollify(double relative_delta = 1e-5) {
+    if (!(relative_delta > 0) || !std::isfinite(relative_delta))
+      throw Invalid_argument("mollify needs a positive finite relative delta");
+    FT mean(0);
+    for (const Edge_index e : edges()) mean = mean + length(e);
+    mean = mean / FT(double(number_of_edges()));
+    const FT delta = mean * Traits::from_double(relative_delta);
+    FT eps(0);
+    for (const Face_index f : faces()) {
+      const auto l = side_lengths(f);
+      for (int k = 0; k < 3; ++k) {
+        const FT need = delta - (l[k] + l[(k + 1) % 3] - l[(k + 2) % 3]);
+        if (need > eps) eps = need;
+      }
+    }
+    if (eps > FT(0))
+      for (const Edge_index e : edges()) length_[e.idx()] = length_[e.idx()] + eps;
+    return eps;
+  }
+
+  /// @}
+
+  /// \name Validity
+  /// @{
+
+  /// Checks connectivity, positive finite lengths and the strict triangle
+  /// inequality in every face. Returns an empty string if valid.
+  std::string check_validity() const {
+    std::string s = dc_.check_validity();
+    if (!s.empty()) return s;
+    for (const Edge_index e : edges())
+      if (!(length(e) > FT(0)) || !std::isfinite(Traits::to_double(length(e))))
+        return "edge " + std::to_string(e.idx()) + " has a non-positive or non-finite length";
+    for (const Face_index f : faces()) {
+      const auto l = side_lengths(f);
+      if (!Traits::strict_triangle_inequality(l[0], l[1], l[2]))
+        return "face " + std::to_string(f.idx()) + " violates the strict triangle inequality";
+    }
+    return {};
+  }
+  /// Whether `check_validity()` is empty.
+  bool is_valid() const { return check_validity().empty(); }
+
+  /// @}
+
+  /// The correspondence policy.
+  const Correspondence& correspondence() const { return corr_; }
+  /// The correspondence policy.
+  Correspondence& correspondence() { return corr_; }
+
+private:
+  template <class L>
+  static FT to_FT(const L& x) {
+    if constexpr (std::is_same_v<L, FT>) return x;
+    else return internal::coordinate_to<FT>(x);
+  }
+
+  // Distance from the point of normalized barycentric coordinates b to corner k of a face
+  // whose squared sides are sq = {|c0c1|^2, |c1c2|^2, |c2c0|^2}.
+  static FT distance_from_point(const std::array<FT, 3>& b, int k, const std::array<FT, 3>& sq) {
+    std::array<FT, 3> u = b;  // displacement from corner k, components sum to zero
+    u[k] = u[k] - FT(1);
+    const FT d2 = -(sq[0] * u[0] * u[1] + sq[1] * u[1] * u[2] + sq[2] * u[2] * u[0]);
+    return Traits::sqrt(d2 > FT(0) ? d2 : FT(0));
+  }
+
+  void grow_edge_data() {
+    length_.resize(dc_.edge_capacity(), FT(0));
+    constrained_.resize(dc_.edge_capacity(), 0);
+  }
+
+  void init(size_type nv, const std::vector<std::array<size_type, 3>>& face_vertices,
+            const std::vector<std::array<size_type, 3>>& face_edges, std::vector<FT> lengths, Geometry_check check) {
+    if (lengths.size() >= null_index / 2) throw Invalid_argument("too many edges");
+    dc_ = Delta_complex(nv, face_vertices, face_edges, static_cast<size_type>(lengths.size()));
+    length_ = std::move(lengths);
+    constrained_.assign(length_.size(), 0);
+    input_vertices_ = nv;
+    for (const Edge_index e : edges()) {
+      const double d = Traits::to_double(length(e));
+      if (!std::isfinite(d))
+        throw Invalid_geometry("edge (" + std::to_string(source(halfedge(e)).idx()) + ", " +
+                               std::to_string(target(halfedge(e)).idx()) + ") has a NaN or infinite length");
+      if (!(length(e) > FT(0)))
+        throw Invalid_geometry("zero-length edge between vertices " + std::to_string(source(halfedge(e)).idx()) +
+                               " and " + std::to_string(target(halfedge(e)).idx()));
+    }
+    if (check == Geometry_check::strict) {
+      for (const Face_index f : faces()) {
+        const auto l = side_lengths(f);
+        if (!Traits::strict_triangle_inequality(l[0], l[1], l[2])) {
+          const Halfedge_index h = halfedge(f);
+          throw Invalid_geometry("face " + std::to_string(f.idx()) + " (vertices " +
+                                 std::to_string(source(h).idx()) + ", " + std::to_string(target(h).idx()) + ", " +
+                                 std::to_string(target(next(h)).idx()) +
+                                 ") is degenerate: its lengths violate the strict triangle inequality");
+        }
+      }
+    }
+    corr_.on_build(*this);
+  }
+
+  Delta_complex dc_;
+  std::vector<FT> length_;
+  std::vector<unsigned char> constrained_;
+  size_type input_vertices_ = 0;
+  Correspondence corr_;
+};
+
+} // namespace Intrinsic_triangulations
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_TRIANGULATION_H

@@ -1,0 +1,181 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_TRIANGULATION_TRAITS_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_TRIANGULATION_TRAITS_H
+
+#include <CGAL/Intrinsic_triangulations/concepts.h>
+#include <CGAL/Intrinsic_triangulations/internal/filtered_root_sum.h>
+#include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
+
+#include <CGAL/CORE_Expr.h>
+#include <CGAL/Exact_rational.h>
+
+#include <cmath>
+#include <limits>
+
+/// \file Intrinsic_triangulation_traits.h
+/// The three number traits models: filtered (default), plain double, exact.
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+
+namespace internal {
+
+// The geometric constructions shared by the two double-length models.
+struct Double_length_constructions {
+  using FT = double;
+  static double to_double(double x) { return x; }
+  static double from_double(double x) { return x; }
+  static double sqrt(double x) { return std::sqrt(x); }
+  static double area(double a, double b, double c) { return triangle_area(a, b, c); }
+  static double flipped_length(double ab, double bc, double ca, double ad, double db) {
+    return flipped_diagonal(ab, bc, ca, ad, db);
+  }
+};
+
+} // namespace internal
+
+/// \ingroup PkgIntrinsicTriangulationsTraits
+///
+/// The default traits: edge lengths are `double`, and every predicate is
+/// *exact on the stored lengths*: the Delaunay test, the convexity of a
+/// diamond and the triangle inequality return the sign of the exact real
+/// expression of the stored `double` values. A forward error bound decides
+/// the common case in `double`; error-free squares (fused multiply-add) with a
+/// compensated sum settle nearly cocircular diamonds; exact rationals
+/// (`CGAL::Exact_rational`) decide true ties. The new diagonal of a flip is
+/// rounded to a `double`, so a flip is exact up to one rounding of the new
+/// length; the sequence of flips is the one exact arithmetic would choose for
+/// those stored lengths.
+///
+/// \cgalModels `IntrinsicTriangulationTraits`
+struct Filtered_intrinsic_traits : internal::Double_length_constructions {
+  /// The name used by the CLI (`--kernel filtered`).
+  static constexpr const char* name() { return "filtered"; }
+  /// Predicates are exact on the stored lengths.
+  static constexpr bool has_exact_predicates = true;
+  /// Constructions (flipped diagonals) round to `double`.
+  static constexpr bool has_exact_constructions = false;
+
+  /// Sign of the sum of the cotangents of the two angles opposite an edge of
+  /// length `e`, in faces with the other sides `(a, b)` and `(c, d)`.
+  static Sign delaunay_sign(double a, double b, double e, double c, double d) {
+    return internal::filtered_root_sum_sign(a, b, e, c, d, e);
+  }
+
+  /// Sign of the sine of the angle at corner `A` of the diamond `(A,B,C)+(A,D,B)`.
+  static Sign convex_corner_sign(double ab, double ac, double bc, double ad, double bd) {
+    return internal::filtered_root_sum_sign(ab, ac, bc, ab, ad, bd);
+  }
+
+  /// Whether `a < b + c`, `b < c + a` and `c < a + b` hold exactly.
+  static bool strict_triangle_inequality(double a, double b, double c) {
+    if (!(a > 0 && b > 0 && c > 0) || !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) return false;
+    const auto holds = [](double x, double y, double z) {
+      // x < y + z, decided exactly.
+      const double s = y + z;
+      const double slack = s * std::numeric_limits<double>::epsilon();
+      if (x < s - slack) return true;
+      if (x > s + slack) return false;
+      const Exact_rational qx(x), qy(y), qz(z), qs = qy + qz;
+      return qx < qs;
+    };
+    return holds(a, b, c) && holds(b, c, a) && holds(c, a, b);
+  }
+};
+
+/// \ingroup PkgIntrinsicTriangulationsTraits
+///
+/// Plain floating point: lengths are `double` and predicates are evaluated in
+/// `double`, with no guarantee. Near-degenerate configurations may be decided
+/// wrongly (an edge left non-Delaunay, or a flip cycle, which
+/// `flip_to_Delaunay` reports with `Non_termination`). It is the reference
+/// point for speed.
+///
+/// \cgalModels `IntrinsicTriangulationTraits`
+struct Double_intrinsic_traits : internal::Double_length_constructions {
+  /// The name used by the CLI (`--kernel double`).
+  static constexpr const char* name() { return "double"; }
+  /// Predicates are evaluated in floating point.
+  static constexpr bool has_exact_predicates = false;
+  /// Constructions round to `double`.
+  static constexpr bool has_exact_constructions = false;
+
+  /// Sign of the cotangent sum opposite an edge, evaluated in `double`.
+  static Sign delaunay_sign(double a, double b, double e, double c, double d) {
+    const double a2 = a * a, b2 = b * b, e2 = e * e;
+    const double c2 = c * c, d2 = d * d;
+    const double x = a2 + b2 - e2, y = c2 + d2 - e2;
+    const double d1 = 4 * a2 * b2 - x * x, dd2 = 4 * c2 * d2 - y * y;
+    const double v = x * std::sqrt((std::max)(dd2, 0.0)) + y * std::sqrt((std::max)(d1, 0.0));
+    return CGAL::sign(v);
+  }
+  /// Sign of the sine of the diamond angle at `A`, in `double`.
+  static Sign convex_corner_sign(double ab, double ac, double bc, double ad, double bd) {
+    const double ab2 = ab * ab, ac2 = ac * ac, bc2 = bc * bc, ad2 = ad * ad, bd2 = bd * bd;
+    const double p1 = ab2 + ac2 - bc2, p2 = ab2 + ad2 - bd2;
+    const double d1 = 4 * ab2 * ac2 - p1 * p1, d2 = 4 * ab2 * ad2 - p2 * p2;
+    return CGAL::sign(p1 * std::sqrt((std::max)(d2, 0.0)) + p2 * std::sqrt((std::max)(d1, 0.0)));
+  }
+  /// The strict triangle inequality in `double`.
+  static bool strict_triangle_inequality(double a, double b, double c) {
+    return a > 0 && b > 0 && c > 0 && std::isfinite(a + b + c) && a < b + c && b < c + a && c < a + b;
+  }
+};
+
+/// \ingroup PkgIntrinsicTriangulationsTraits
+///
+/// Fully exact: lengths are real algebraic numbers (`CORE::Expr` by default,
+/// the number type of `CGAL::Exact_predicates_exact_constructions_kernel_with_sqrt`).
+/// Flips compute the new diagonal exactly (nested square roots), and every
+/// predicate is exact, so the intrinsic geometry is preserved exactly by any
+/// sequence of flips. Costs grow with the depth of the expressions: meant for
+/// small inputs and for checking.
+///
+/// \tparam ExactFT a number type with exact `sqrt`, comparisons and arithmetic.
+///
+/// \cgalModels `IntrinsicTriangulationTraits`
+template <class ExactFT = CORE::Expr>
+struct Exact_intrinsic_traits {
+  /// The length type.
+  using FT = ExactFT;
+  /// The name used by the CLI (`--kernel exact`).
+  static constexpr const char* name() { return "exact"; }
+  /// Predicates are exact.
+  static constexpr bool has_exact_predicates = true;
+  /// Constructions are exact.
+  static constexpr bool has_exact_constructions = true;
+
+  /// Converts to `double` (nearest).
+  static double to_double(const FT& x) { return CGAL::to_double(x); }
+  /// Converts a `double` exactly.
+  static FT from_double(double x) { return FT(x); }
+  /// The exact square root.
+  static FT sqrt(const FT& x) { return CGAL::sqrt(x); }
+  /// The exact area.
+  static FT area(const FT& a, const FT& b, const FT& c) { return internal::triangle_area(a, b, c); }
+  /// The exact new diagonal.
+  static FT flipped_length(const FT& ab, const FT& bc, const FT& ca, const FT& ad, const FT& db) {
+    return internal::flipped_diagonal(ab, bc, ca, ad, db);
+  }
+  /// The exact sign of the cotangent sum.
+  static Sign delaunay_sign(const FT& a, const FT& b, const FT& e, const FT& c, const FT& d) {
+    const FT a2 = a * a, b2 = b * b, e2 = e * e, c2 = c * c, d2 = d * d;
+    return internal::delaunay_sign_from_squares<FT>(a2, b2, e2, c2, d2);
+  }
+  /// The exact sign of the sine of the diamond angle at `A`.
+  static Sign convex_corner_sign(const FT& ab, const FT& ac, const FT& bc, const FT& ad, const FT& bd) {
+    const FT ab2 = ab * ab, ac2 = ac * ac, bc2 = bc * bc, ad2 = ad * ad, bd2 = bd * bd;
+    return internal::convex_corner_sign_from_squares<FT>(ab2, ac2, bc2, ad2, bd2);
+  }
+  /// The exact strict triangle inequality.
+  static bool strict_triangle_inequality(const FT& a, const FT& b, const FT& c) {
+    return CGAL::is_positive(a) && CGAL::is_positive(b) && CGAL::is_positive(c) && a < b + c && b < c + a &&
+           c < a + b;
+  }
+};
+
+} // namespace Intrinsic_triangulations
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,37 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_NO_CORRESPONDENCE_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_NO_CORRESPONDENCE_H
+
+/// \file No_correspondence.h
+/// The correspondence policy that keeps nothing: lengths only.
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+
+/// \ingroup PkgIntrinsicTriangulationsRef
+///
+/// The correspondence policy that tracks nothing: the triangulation knows
+/// its intrinsic geometry (edge lengths) but not where its edges run on the
+/// input. Every hook is empty and inlines away.
+///
+/// \cgalModels `CorrespondencePolicy`
+struct No_correspondence {
+  /// Called once the triangulation is built.
+  template <class Tri> void on_build(const Tri&) {}
+  /// Called before edge `e` is flipped.
+  template <class Tri, class E> void before_flip(const Tri&, E) {}
+  /// Called after edge `e` was flipped.
+  template <class Tri, class E> void after_flip(const Tri&, E) {}
+  /// Called after vertex `v` was inserted in face `f`.
+  template <class Tri, class V, class F> void after_insert_in_face(const Tri&, V, F) {}
+  /// Called after vertex `v` split an edge; `e` is the new edge along the old one.
+  template <class Tri, class V, class E> void after_split_edge(const Tri&, V, E) {}
+  /// Called before vertex `v` is removed.
+  template <class Tri, class V> void before_remove_vertex(const Tri&, V) {}
+};
+
+} // namespace Intrinsic_triangulations
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,74 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_EXCEPTIONS_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_EXCEPTIONS_H
+
+#include <stdexcept>
+#include <string>
+
+/// \file exceptions.h
+/// Typed exceptions thrown by the package. All derive from `Intrinsic_error`,
+/// itself a `std::runtime_error`, so a caller may catch the whole family at once.
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+
+/// \ingroup PkgIntrinsicTriangulationsExceptions
+/// Base class of every exception thrown by this package.
+class Intrinsic_error : public std::runtime_error {
+public:
+  /// Builds the exception from a human-readable message.
+  explicit Intrinsic_error(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// \ingroup PkgIntrinsicTriangulationsExceptions
+/// The connectivity of the input is not a valid triangulated surface: a
+/// non-triangle face, a non-manifold edge or vertex, a bad vertex index, an
+/// inconsistent gluing.
+class Invalid_connectivity : public Intrinsic_error {
+public:
+  /// Builds the exception from a message naming the problem.
+  explicit Invalid_connectivity(const std::string& what) : Intrinsic_error(what) {}
+};
+
+/// \ingroup PkgIntrinsicTriangulationsExceptions
+/// The geometry of the input cannot be used: NaN or infinite coordinates or
+/// lengths, zero-length edges, faces violating the strict triangle inequality.
+class Invalid_geometry : public Intrinsic_error {
+public:
+  /// Builds the exception from a message naming the problem.
+  explicit Invalid_geometry(const std::string& what) : Intrinsic_error(what) {}
+};
+
+/// \ingroup PkgIntrinsicTriangulationsExceptions
+/// A file could not be opened, read or parsed.
+class Input_error : public Intrinsic_error {
+public:
+  /// Builds the exception from a message naming the file and the problem.
+  explicit Input_error(const std::string& what) : Intrinsic_error(what) {}
+};
+
+/// \ingroup PkgIntrinsicTriangulationsExceptions
+/// A parameter is out of its admissible range, or an operation is asked for
+/// where it is impossible (for instance flipping a boundary edge through the
+/// throwing interface).
+class Invalid_argument : public Intrinsic_error {
+public:
+  /// Builds the exception from a message naming the parameter.
+  explicit Invalid_argument(const std::string& what) : Intrinsic_error(what) {}
+};
+
+/// \ingroup PkgIntrinsicTriangulationsExceptions
+/// An iterative algorithm exceeded its safety bound. With inexact predicates
+/// (plain `double`) Lawson flipping can cycle; this is reported instead of
+/// hanging.
+class Non_termination : public Intrinsic_error {
+public:
+  /// Builds the exception from a message naming the algorithm and the bound.
+  explicit Non_termination(const std::string& what) : Intrinsic_error(what) {}
+};
+
+} // namespace Intrinsic_triangulations
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_TRIANGULATIONS_EXCEPTIONS_H

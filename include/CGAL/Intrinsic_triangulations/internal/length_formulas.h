@@ -1,0 +1,107 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_LENGTH_FORMULAS_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_LENGTH_FORMULAS_H
+
+// Formulas of triangle and diamond geometry from edge lengths, templated over
+// the number type so that the three traits models share one text.
+
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Uncertain.h>
+#include <CGAL/enum.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+namespace internal {
+
+// Sign of X*sqrt(D2) + Y*sqrt(D1), for D1, D2 > 0, from exact comparisons of
+// polynomials only. With Interval_nt the conversions to certain values throw
+// Uncertain_conversion_exception, which the filtered traits catch.
+template <class NT>
+Sign sign_of_root_sum(const NT& X, const NT& D1, const NT& Y, const NT& D2) {
+  const Sign sx = make_certain(CGAL::sign(X));
+  const Sign sy = make_certain(CGAL::sign(Y));
+  if (sx != NEGATIVE && sy != NEGATIVE) return (sx == ZERO && sy == ZERO) ? ZERO : POSITIVE;
+  if (sx != POSITIVE && sy != POSITIVE) return (sx == ZERO && sy == ZERO) ? ZERO : NEGATIVE;
+  // Opposite signs: compare the squares of the two terms.
+  const NT lhs = X * X * D2, rhs = Y * Y * D1;
+  const Comparison_result c = make_certain(CGAL::compare(lhs, rhs));
+  return sx == POSITIVE ? Sign(c) : Sign(-int(c));
+}
+
+// 16 * area^2 of a triangle with squared sides a2, b2 and c2 (c2 opposite the corner of the other two).
+template <class NT>
+NT sixteen_area_squared(const NT& a2, const NT& b2, const NT& c2) {
+  const NT x = a2 + b2 - c2;
+  return NT(4) * a2 * b2 - x * x;
+}
+
+// Sign of the cotangent sum of the two angles opposite an edge of squared length e2, in faces
+// with the other squared sides (a2, b2) and (c2, d2). Non-negative means locally Delaunay.
+template <class NT>
+Sign delaunay_sign_from_squares(const NT& a2, const NT& b2, const NT& e2, const NT& c2, const NT& d2) {
+  const NT x = a2 + b2 - e2, y = c2 + d2 - e2;
+  return sign_of_root_sum<NT>(x, sixteen_area_squared<NT>(a2, b2, e2), y, sixteen_area_squared<NT>(c2, d2, e2));
+}
+
+// Sign of sin(alpha1 + alpha2) at the corner A of a diamond, alpha1 in the face (A,B,C),
+// alpha2 in (A,D,B); positive iff the diamond's angle at A is below pi.
+template <class NT>
+Sign convex_corner_sign_from_squares(const NT& ab2, const NT& ac2, const NT& bc2, const NT& ad2, const NT& bd2) {
+  const NT p1 = ab2 + ac2 - bc2, p2 = ab2 + ad2 - bd2;
+  // sin(a1 + a2) = sin a1 cos a2 + cos a1 sin a2, each term scaled by positive 4 |AB|^2 |AC| |AD|.
+  return sign_of_root_sum<NT>(p1, sixteen_area_squared<NT>(ab2, ac2, bc2), p2,
+                              sixteen_area_squared<NT>(ab2, ad2, bd2));
+}
+
+// Area of a triangle with sides a, b, c by Kahan's arrangement of Heron's
+// formula, accurate for needles; 0 when the triangle inequality fails.
+template <class NT>
+NT triangle_area(NT a, NT b, NT c) {
+  if (a < b) std::swap(a, b);
+  if (a < c) std::swap(a, c);
+  if (b < c) std::swap(b, c);
+  const NT p = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+  if (!(p > NT(0))) return NT(0);
+  using CGAL::sqrt;
+  using std::sqrt;
+  return sqrt(p) / NT(4);
+}
+
+// Position of the apex of a triangle laid out with base from (0,0) to (base,0):
+// the apex is at distance `to_first` from the origin and `to_second` from (base,0),
+// above the base (y > 0) for `above`, below otherwise.
+template <class NT>
+std::pair<NT, NT> apex_position(const NT& base, const NT& to_first, const NT& to_second, bool above) {
+  const NT x = (to_first * to_first - to_second * to_second + base * base) / (NT(2) * base);
+  const NT y = NT(2) * triangle_area(base, to_first, to_second) / base;
+  return {x, above ? y : -y};
+}
+
+// Length of the other diagonal of the diamond (A,B,C) + (B,A,D) glued along AB.
+template <class NT>
+NT flipped_diagonal(const NT& ab, const NT& bc, const NT& ca, const NT& ad, const NT& db) {
+  const std::pair<NT, NT> c = apex_position(ab, ca, bc, true);
+  const std::pair<NT, NT> d = apex_position(ab, ad, db, false);
+  const NT dx = c.first - d.first, dy = c.second - d.second;
+  using CGAL::sqrt;
+  using std::sqrt;
+  return sqrt(dx * dx + dy * dy);
+}
+
+// The corner angle between sides b and c, opposite side a, in radians, from double lengths.
+inline double corner_angle(double a, double b, double c) {
+  const double area4 = 4.0 * triangle_area(a, b, c);
+  return std::atan2(area4, b * b + c * c - a * a);
+}
+
+} // namespace internal
+} // namespace Intrinsic_triangulations
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Builds and tests the project.
+#
+#   scripts/test.sh             build/       Release: build, ctest, Doxygen manual
+#   scripts/test.sh --sanitize  build-asan/  RelWithDebInfo (-O1 -g, assertions
+#                                            on) + ASan/UBSan: build, ctest
+#                                            -LE 'slow|^install$'
+#
+# Environment: JOBS (default: nproc); CMAKE_GENERATOR (default: Ninja, when
+# installed). Exits non-zero on any failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+sanitize=0
+for arg in "$@"; do
+  case "$arg" in
+    --sanitize) sanitize=1 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    *) echo "test.sh: unknown argument '$arg'" >&2; exit 2 ;;
+  esac
+done
+
+jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
+start=$SECONDS
+phase() { printf '\n=== %s (t=%ds)\n' "$1" $((SECONDS - start)); }
+
+phase "dependencies"
+./scripts/install-deps.sh
+
+if [[ -n "${CMAKE_GENERATOR:-}" ]]; then
+  generator="$CMAKE_GENERATOR"
+elif command -v ninja >/dev/null 2>&1; then
+  generator=Ninja
+else
+  generator="Unix Makefiles"
+fi
+
+if ((sanitize)); then
+  build="build-asan"
+  configure_args=(
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo
+    # -O1 -g without -DNDEBUG: assertions (assert, CGAL_assertion) stay on.
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+    -DINTRINSIC_SANITIZE=ON
+    -DINTRINSIC_BUILD_TESTS=ON
+    -DINTRINSIC_BUILD_EXAMPLES=ON
+    -DINTRINSIC_BUILD_BENCHMARKS=OFF
+  )
+  # Tests labelled slow are skipped under sanitizers, and so is the install
+  # test (it builds a separate, uninstrumented consumer).
+  ctest_filter=(-LE 'slow|^install$')
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_init_order=1:check_initialization_order=1}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+else
+  build="build"
+  configure_args=(
+    -DCMAKE_BUILD_TYPE=Release
+    -DINTRINSIC_SANITIZE=OFF
+    -DINTRINSIC_BUILD_TESTS=ON
+    -DINTRINSIC_BUILD_EXAMPLES=ON
+  )
+  ctest_filter=()
+fi
+
+# A build tree configured with another generator cannot be reused.
+if [[ -f "$build/CMakeCache.txt" ]] &&
+   ! grep -qxF "CMAKE_GENERATOR:INTERNAL=$generator" "$build/CMakeCache.txt"; then
+  rm -rf "$build"
+fi
+
+phase "configure $build"
+mkdir -p "$build"
+cmake -S . -B "$build" -G "$generator" "${configure_args[@]}" >"$build/configure.log" 2>&1 ||
+  { cat "$build/configure.log"; exit 1; }
+grep -E '^-- Intrinsic_triangulations' "$build/configure.log" || true
+
+phase "build $build (-j$jobs)"
+cmake --build "$build" -j "$jobs"
+
+phase "ctest $build"
+ctest --test-dir "$build" --output-on-failure -j "$jobs" "${ctest_filter[@]}" 2>&1 |
+  tee "$build/ctest-output.log"
+
+if ((!sanitize)); then
+  phase "documentation"
+  cmake --build "$build" --target doc
+fi
+
+phase "done: $build passed in $((SECONDS - start)) s"

@@ -1,0 +1,90 @@
+# Tests (GoogleTest).
+#
+# Convention: every directory test/<theme>/ (except support/, data/ and
+# consumer/) whose *.cpp files are globbed becomes ONE executable
+# test_<theme>, linked with GTest::gtest_main, the package, the warnings and,
+# when test/support/*.cpp exist, the static library intrinsic_test_support.
+# Every test is labelled <theme>, except a test whose full name (Suite.Test)
+# contains "Slow", which is labelled <theme>_slow instead. ctest matches labels
+# by regular expression, so `-L <theme>` selects both and `-LE slow` skips the
+# slow ones (as `scripts/test.sh --sanitize` does). One label only: lists do
+# not survive gtest_discover_tests' PROPERTIES.
+#
+# Compile definitions available to every test translation unit:
+#   INTRINSIC_SOURCE_DIR       the source tree
+#   INTRINSIC_BINARY_DIR       the build tree (scratch files go below it)
+#   INTRINSIC_TEST_DATA_DIR    test/data
+#   INTRINSIC_CGAL_MESHES_DIR  CGAL's data meshes (may not exist: skip then)
+#   INTRINSIC_CLI_PATH         path of the `intrinsic` executable (only when
+#                              the CLI target exists)
+# `#include "support/<header>.h"` reaches test/support/.
+
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(_intrinsic_test_definitions
+  INTRINSIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  INTRINSIC_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  INTRINSIC_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/test/data"
+  INTRINSIC_CGAL_MESHES_DIR="${INTRINSIC_CGAL_MESHES_DIR}")
+if(TARGET intrinsic)
+  list(APPEND _intrinsic_test_definitions INTRINSIC_CLI_PATH="$<TARGET_FILE:intrinsic>")
+endif()
+
+# --- shared support code -------------------------------------------------
+file(GLOB _intrinsic_support_sources CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
+if(_intrinsic_support_sources)
+  add_library(intrinsic_test_support STATIC ${_intrinsic_support_sources})
+  intrinsic_configure_target(intrinsic_test_support)
+  target_include_directories(intrinsic_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(intrinsic_test_support PUBLIC GTest::gtest)
+  target_compile_definitions(intrinsic_test_support PRIVATE ${_intrinsic_test_definitions})
+endif()
+
+# --- one executable per theme ----------------------------------------------
+file(GLOB _intrinsic_test_children LIST_DIRECTORIES true CONFIGURE_DEPENDS
+  RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/*")
+list(SORT _intrinsic_test_children)
+foreach(_theme IN LISTS _intrinsic_test_children)
+  if(NOT IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${_theme}"
+     OR _theme MATCHES "^(support|data|consumer)$" OR _theme MATCHES "^\\.")
+    continue()
+  endif()
+  file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_theme}/*.cpp")
+  if(NOT _sources)
+    continue()
+  endif()
+  set(_target test_${_theme})
+  intrinsic_add_executable(${_target} ${_sources})
+  target_include_directories(${_target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${_target} PRIVATE GTest::gtest GTest::gtest_main)
+  if(TARGET intrinsic_test_support)
+    target_link_libraries(${_target} PRIVATE intrinsic_test_support)
+  endif()
+  target_compile_definitions(${_target} PRIVATE ${_intrinsic_test_definitions})
+  if(TARGET intrinsic)
+    add_dependencies(${_target} intrinsic)
+  endif()
+  gtest_discover_tests(${_target}
+    TEST_FILTER "-*Slow*"
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES LABELS "${_theme}")
+  gtest_discover_tests(${_target}
+    TEST_FILTER "*Slow*"
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES LABELS "${_theme}_slow")
+endforeach()
+
+# --- install + find_package consumer -----------------------------------------
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DINTRINSIC_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+    -DCONFIG=$<CONFIG>
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 600)

@@ -1,0 +1,34 @@
+/*!
+\ingroup PkgIntrinsicTriangulationsConcepts
+\cgalConcept
+
+A correspondence policy of `CGAL::Intrinsic_triangulations::Intrinsic_triangulation`:
+an object owned by the triangulation that is told of every local operation, so
+that it can keep data relating the intrinsic triangulation to its input
+(integer coordinates, signposts, an operation log) current. The calls are
+resolved at compile time: a policy that does nothing costs nothing. The C++20
+concept `CGAL::Intrinsic_triangulations::CorrespondencePolicy` checks the
+syntax below. `Tri` is the triangulation type.
+
+\cgalHasModelsBegin
+\cgalHasModels{CGAL::Intrinsic_triangulations::No_correspondence}
+\cgalHasModelsEnd
+*/
+class CorrespondencePolicy {
+public:
+  /// Called once, when the triangulation has been built from its input.
+  void on_build(const Tri& t);
+  /// Called before edge `e` is flipped (its lengths and connectivity are the old ones).
+  void before_flip(const Tri& t, Edge_index e);
+  /// Called after edge `e` was flipped (new connectivity and length).
+  void after_flip(const Tri& t, Edge_index e);
+  /// Called after vertex `v` was inserted in face `f` (which now is one of the
+  /// three faces around `v`).
+  void after_insert_in_face(const Tri& t, Vertex_index v, Face_index f);
+  /// Called after vertex `v` split an edge; `e` is the new edge continuing the
+  /// split one, from `v` to the old edge's far end.
+  void after_split_edge(const Tri& t, Vertex_index v, Edge_index e);
+  /// Called before vertex `v` is removed (it has degree three, or two on the
+  /// boundary).
+  void before_remove_vertex(const Tri& t, Vertex_index v);
+};

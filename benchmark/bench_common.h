@@ -23,6 +23,7 @@
 #include <CGAL/subdivision_method_3.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -163,6 +164,22 @@ using Clock = std::chrono::steady_clock;
 inline double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
+
+/// CPU time of the calling thread (user + system), in ms. On a shared machine
+/// it is much less sensitive than wall-clock time to other jobs.
+inline double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+/// A wall-clock and a CPU-time stopwatch started together.
+struct Stopwatch {
+  Clock::time_point wall0 = Clock::now();
+  double cpu0 = thread_cpu_ms();
+  double wall_ms() const { return ms_since(wall0); }
+  double cpu_ms() const { return thread_cpu_ms() - cpu0; }
+};
 
 } // namespace intrinsic_bench
 

@@ -9,9 +9,9 @@
 //   BM_flip_to_Delaunay/<kernel>/<mesh>   kernel = filtered | double | exact
 //   BM_CGAL_IDT/<mesh>
 //
-// Timed: construction from the Surface_mesh and the flips (manual timing,
-// milliseconds). Not timed: reading the mesh (once per process, cached) and
-// destroying the triangulation. Counters: faces, flips.
+// Timed: construction from the Surface_mesh and the flips (milliseconds).
+// Not timed: reading the mesh (once per process, cached, before the timing
+// loop) and destroying the triangulation (PauseTiming). Counters: faces, flips.
 //
 // Meshes are read from $INTRINSIC_CGAL_MESHES_DIR, else the compile definition
 // INTRINSIC_CGAL_MESHES_DIR (set by benchmark/CMakeLists.txt); the subdivided
@@ -41,10 +41,11 @@ void BM_flip_to_Delaunay(benchmark::State& state, const std::string& name) {
   std::size_t flips = 0;
   for (auto _ : state) {
     std::unique_ptr<ITri::Intrinsic_triangulation<Traits>> keep;
-    const auto t0 = Clock::now();
     flips = build_and_flip<Traits>(*m, keep);
-    state.SetIterationTime(ms_since(t0) / 1000.0);
     benchmark::DoNotOptimize(keep.get());
+    state.PauseTiming();  // destruction is not timed
+    keep.reset();
+    state.ResumeTiming();
   }
   state.counters["faces"] = double(num_faces(*m));
   state.counters["flips"] = double(flips);
@@ -60,10 +61,11 @@ void BM_CGAL_IDT(benchmark::State& state, const std::string& name) {
   }
   for (auto _ : state) {
     std::unique_ptr<CGAL_IDT> keep;
-    const auto t0 = Clock::now();
     build_cgal_idt(*m, keep);
-    state.SetIterationTime(ms_since(t0) / 1000.0);
     benchmark::DoNotOptimize(keep.get());
+    state.PauseTiming();
+    keep.reset();
+    state.ResumeTiming();
   }
   state.counters["faces"] = double(num_faces(*m));
 }
@@ -73,15 +75,13 @@ void register_ours(const std::string& mesh_name) {
   benchmark::RegisterBenchmark(
       ("BM_flip_to_Delaunay/" + std::string(Traits::name()) + "/" + mesh_name).c_str(),
       [mesh_name](benchmark::State& s) { BM_flip_to_Delaunay<Traits>(s, mesh_name); })
-      ->Unit(benchmark::kMillisecond)
-      ->UseManualTime();
+      ->Unit(benchmark::kMillisecond);
 }
 
 void register_cgal(const std::string& mesh_name) {
   benchmark::RegisterBenchmark(("BM_CGAL_IDT/" + mesh_name).c_str(),
                                [mesh_name](benchmark::State& s) { BM_CGAL_IDT(s, mesh_name); })
-      ->Unit(benchmark::kMillisecond)
-      ->UseManualTime();
+      ->Unit(benchmark::kMillisecond);
 }
 
 } // namespace

@@ -7,21 +7,37 @@
 //   CGAL IDT  CGAL::Heat_method_3::Intrinsic_Delaunay_triangulation_3<Mesh>(mesh)
 //   exact     (with --exact, on meshes of at most --exact-max-faces faces)
 //             the same with Exact_intrinsic_traits<CORE::Expr>
-// each --repeat times, interleaved (one run of every method, then the next
-// round, starting with a different method each round), after --warmup untimed
-// rounds, and prints Markdown tables of the medians (ms).
+// each --repeat times (default 7), interleaved (one run of every method, then
+// the next round, starting with a different method each round), after
+// --warmup untimed rounds (default 1), and prints Markdown tables of the
+// medians in ms: CPU time of the benchmark thread (CLOCK_THREAD_CPUTIME_ID,
+// the robust number on a shared machine) and wall-clock time; then flips, an
+// exact Delaunay check of the filtered and double results, and min-max.
 //
 // Usage:
 //   bench_corpus_runner [--repeat N] [--warmup N] [--exact] [--exact-max-faces N]
-//                       [--filter-stats] [--breakdown] [--no-loop-bunny]
+//                       [--methods filtered,double,cgal,exact] [--filter-stats]
+//                       [--breakdown] [--no-loop-bunny] [--no-checks]
 //                       [--meshes-dir DIR] [--all DIR] [mesh ...]
-// Meshes: corpus names without extension (looked up in the meshes directory),
-// paths to mesh files, or bunny00_loop2 (bunny00 after two Loop subdivision
-// steps, generated once and cached). Default: refined_elephant bunny00 blade
-// armadillo bunny00_loop2. --all DIR: every .off/.obj/.ply/.stl file in DIR.
+//   --exact            adds the exact kernel, on meshes of at most
+//                      --exact-max-faces faces (default 20000)
+//   --methods          runs only these methods (e.g. for a profiler)
+//   --filter-stats     one untimed run with counting traits: predicate calls
+//                      and true ties (exact sign zero)
+//   --breakdown        construction and flips timed separately, and
+//                      CGAL::copy_face_graph alone (CGAL's first step)
+//   --no-checks        skips the untimed exact Delaunay checks
+// Meshes: corpus names without extension (looked up in --meshes-dir, default
+// $INTRINSIC_CGAL_MESHES_DIR or the build's INTRINSIC_CGAL_MESHES_DIR), paths
+// to mesh files, or bunny00_loop2 (bunny00 after two Loop subdivision steps,
+// about 1.2M faces, generated once and cached in $INTRINSIC_BENCH_CACHE_DIR,
+// default <tmp>/intrinsic-bench-cache). Default: refined_elephant bunny00
+// blade armadillo bunny00_loop2. --all DIR: every .off/.obj/.ply/.stl in DIR.
 //
-// Timed: construction from the mesh and the flips. Not timed: reading the
-// mesh, destroying the result, the checks.
+// Timed: construction from the Surface_mesh and the flips (for CGAL: its
+// constructor, which copies the mesh, flips and lays out every face). Not
+// timed: reading the mesh, destroying the result, the checks. Exit status 1
+// if some method threw on some mesh (reported under "Errors").
 
 #include "bench_common.h"
 
@@ -47,67 +63,42 @@ namespace {
 using namespace intrinsic_bench;
 
 // ---------------------------------------------------------------------------
-// Filter statistics: the default traits with counters, for an untimed run.
-// The levels reproduce the decision order of Filtered_intrinsic_traits
-// (semi-static filter, Interval_nt, Exact_rational) to count where each
-// predicate call is decided; the returned sign is always the base traits'.
+// Predicate statistics: the default traits with counters, for an untimed run.
+// Independent of how the filter is implemented: it counts the calls of each
+// predicate and the true ties (exact sign zero, evaluated here on rationals),
+// which no floating-point stage can decide. The returned sign is always the
+// base traits' one.
 // ---------------------------------------------------------------------------
 struct Filter_counts {
-  std::uint64_t delaunay_calls = 0, delaunay_static = 0, delaunay_interval = 0, delaunay_exact = 0;
-  std::uint64_t convex_calls = 0, convex_interval = 0, convex_exact = 0;
-  std::uint64_t triangle_calls = 0, triangle_exact = 0;
+  std::uint64_t delaunay_calls = 0, delaunay_ties = 0;
+  std::uint64_t convex_calls = 0, convex_ties = 0;
+  std::uint64_t triangle_calls = 0;
   std::uint64_t flipped_length_calls = 0;
 };
 inline Filter_counts counts;
 
-// Whether the interval stage decides `pred` on these inputs.
-template <class Predicate>
-bool interval_decides(const Predicate& pred, double a, double b, double c, double d, double e) {
-  CGAL::Protect_FPU_rounding<true> protect;
-  try {
-    using I = CGAL::Interval_nt<false>;
-    const I ia(a), ib(b), ic(c), id(d), ie(e);
-    (void)pred(ia * ia, ib * ib, ic * ic, id * id, ie * ie);
-    return true;
-  } catch (CGAL::Uncertain_conversion_exception&) {
-    return false;
-  }
-}
-
 struct Counting_filtered_traits : ITri::Filtered_intrinsic_traits {
   using Base = ITri::Filtered_intrinsic_traits;
+  using Q = CGAL::Exact_rational;
   static constexpr const char* name() { return "filtered-counting"; }
 
   static CGAL::Sign delaunay_sign(double a, double b, double e, double c, double d) {
     ++counts.delaunay_calls;
-    const double a2 = a * a, b2 = b * b, e2 = e * e, c2 = c * c, d2 = d * d;
-    const double x = a2 + b2 - e2, y = c2 + d2 - e2;
-    const double sx = (a2 + b2 + e2), sy = (c2 + d2 + e2);
-    bool decided = false;
-    if (sx < 1e280 && sy < 1e280 && (std::min)({a2, b2, e2, c2, d2}) > ITri::internal::smallest_safe_square) {
-      const double ex = sx * ITri::internal::sum_of_squares_error, ey = sy * ITri::internal::sum_of_squares_error;
-      decided = (x > ex && y > ey) || (x < -ex && y < -ey);
-    }
-    if (decided) ++counts.delaunay_static;
-    else if (interval_decides(ITri::internal::Delaunay_sign_predicate{}, a, b, e, c, d)) ++counts.delaunay_interval;
-    else ++counts.delaunay_exact;
+    const Q qa(a), qb(b), qe(e), qc(c), qd(d);
+    if (ITri::internal::delaunay_sign_from_squares<Q>(qa * qa, qb * qb, qe * qe, qc * qc, qd * qd) == CGAL::ZERO)
+      ++counts.delaunay_ties;
     return Base::delaunay_sign(a, b, e, c, d);
   }
   static CGAL::Sign convex_corner_sign(double ab, double ac, double bc, double ad, double bd) {
     ++counts.convex_calls;
-    if (interval_decides(ITri::internal::Convex_corner_predicate{}, ab, ac, bc, ad, bd)) ++counts.convex_interval;
-    else ++counts.convex_exact;
+    const Q qab(ab), qac(ac), qbc(bc), qad(ad), qbd(bd);
+    if (ITri::internal::convex_corner_sign_from_squares<Q>(qab * qab, qac * qac, qbc * qbc, qad * qad, qbd * qbd) ==
+        CGAL::ZERO)
+      ++counts.convex_ties;
     return Base::convex_corner_sign(ab, ac, bc, ad, bd);
   }
   static bool strict_triangle_inequality(double a, double b, double c) {
     ++counts.triangle_calls;
-    if (a > 0 && b > 0 && c > 0 && std::isfinite(a) && std::isfinite(b) && std::isfinite(c)) {
-      const auto near = [](double x, double y, double z) {
-        const double s = y + z, slack = s * std::numeric_limits<double>::epsilon();
-        return !(x < s - slack) && !(x > s + slack);
-      };
-      if (near(a, b, c) || near(b, c, a) || near(c, a, b)) ++counts.triangle_exact;
-    }
     return Base::strict_triangle_inequality(a, b, c);
   }
   static double flipped_length(double ab, double bc, double ca, double ad, double db) {
@@ -120,13 +111,14 @@ struct Counting_filtered_traits : ITri::Filtered_intrinsic_traits {
 // Methods
 // ---------------------------------------------------------------------------
 struct Outcome {
-  double ms = 0;
+  double cpu_ms = 0, wall_ms = 0;
   std::size_t flips = 0;
   std::string error;
 };
 
 struct Method {
   std::string name;
+  std::string key;  // for --methods
   std::function<Outcome(const Mesh&)> run;
 };
 
@@ -134,10 +126,11 @@ template <class Traits>
 Outcome run_ours(const Mesh& m) {
   Outcome o;
   std::unique_ptr<ITri::Intrinsic_triangulation<Traits>> keep;
-  const auto t0 = Clock::now();
+  const Stopwatch watch;
   try {
     o.flips = build_and_flip<Traits>(m, keep);
-    o.ms = ms_since(t0);
+    o.cpu_ms = watch.cpu_ms();
+    o.wall_ms = watch.wall_ms();
   } catch (const std::exception& e) {
     o.error = e.what();
   }
@@ -147,10 +140,11 @@ Outcome run_ours(const Mesh& m) {
 Outcome run_cgal(const Mesh& m) {
   Outcome o;
   std::unique_ptr<CGAL_IDT> keep;
-  const auto t0 = Clock::now();
+  const Stopwatch watch;
   try {
     build_cgal_idt(m, keep);
-    o.ms = ms_since(t0);
+    o.cpu_ms = watch.cpu_ms();
+    o.wall_ms = watch.wall_ms();
   } catch (const std::exception& e) {
     o.error = e.what();
   }
@@ -202,23 +196,27 @@ struct Options {
   bool filter_stats = false;
   bool breakdown = false;
   bool loop_bunny = true;
+  bool checks = true;
+  std::vector<std::string> methods;  // empty: all
   std::vector<std::string> meshes;
 };
 
 [[noreturn]] void usage(const char* argv0, int code) {
   std::cerr << "usage: " << argv0
             << " [--repeat N] [--warmup N] [--exact] [--exact-max-faces N] [--filter-stats] [--breakdown]\n"
-               "       [--no-loop-bunny] [--meshes-dir DIR] [--all DIR] [mesh ...]\n";
+               "       [--no-loop-bunny] [--no-checks] [--methods filtered,double,cgal,exact]\n"
+               "       [--meshes-dir DIR] [--all DIR] [mesh ...]\n";
   std::exit(code);
 }
 
 struct Row {
   std::string mesh;
   std::size_t faces = 0;
-  std::vector<std::vector<double>> times;  // per method
+  std::vector<std::vector<double>> times;       // per method, CPU time
+  std::vector<std::vector<double>> wall_times;  // per method, wall-clock time
   std::vector<std::size_t> flips;
   std::vector<std::string> errors;
-  std::optional<std::size_t> double_non_Delaunay;
+  std::optional<std::size_t> double_non_Delaunay, filtered_non_Delaunay;
   Filter_counts stats;
   // --breakdown: build only, flips only (filtered, double), CGAL's mesh copy only
   double build_ms = 0, flip_filtered_ms = 0, flip_double_ms = 0, build_double_ms = 0, cgal_copy_ms = 0;
@@ -232,12 +230,12 @@ template <class Traits>
 std::pair<double, double> build_then_flip_medians(const Mesh& m, int repeat) {
   std::vector<double> b, f;
   for (int r = 0; r < repeat; ++r) {
-    const auto t0 = Clock::now();
+    const Stopwatch w0;
     ITri::Intrinsic_triangulation<Traits> t(m);
-    b.push_back(ms_since(t0));
-    const auto t1 = Clock::now();
+    b.push_back(w0.cpu_ms());
+    const Stopwatch w1;
     benchmark_keep(t.flip_to_Delaunay());
-    f.push_back(ms_since(t1));
+    f.push_back(w1.cpu_ms());
   }
   return {median(b), median(f)};
 }
@@ -260,6 +258,11 @@ int main(int argc, char** argv) {
     else if (a == "--filter-stats") opt.filter_stats = true;
     else if (a == "--breakdown") opt.breakdown = true;
     else if (a == "--no-loop-bunny") opt.loop_bunny = false;
+    else if (a == "--no-checks") opt.checks = false;
+    else if (a == "--methods") {
+      std::stringstream ss(value());
+      for (std::string item; std::getline(ss, item, ',');) opt.methods.push_back(item);
+    }
     else if (a == "--meshes-dir") meshes_dir() = value();
     else if (a == "--all") all_dir = value();
     else if (a == "-h" || a == "--help") usage(argv[0], 0);
@@ -282,10 +285,11 @@ int main(int argc, char** argv) {
       if (opt.loop_bunny || m != loop_bunny_name) opt.meshes.push_back(m);
   }
 
-  std::vector<Method> methods{{"filtered", run_ours<ITri::Filtered_intrinsic_traits>},
-                              {"double", run_ours<ITri::Double_intrinsic_traits>},
-                              {"CGAL IDT", run_cgal}};
-  if (opt.exact) methods.push_back({"exact", run_ours<ITri::Exact_intrinsic_traits<>>});
+  if (std::find(opt.methods.begin(), opt.methods.end(), "exact") != opt.methods.end()) opt.exact = true;
+  std::vector<Method> methods{{"filtered", "filtered", run_ours<ITri::Filtered_intrinsic_traits>},
+                              {"double", "double", run_ours<ITri::Double_intrinsic_traits>},
+                              {"CGAL IDT", "cgal", run_cgal}};
+  if (opt.exact) methods.push_back({"exact", "exact", run_ours<ITri::Exact_intrinsic_traits<>>});
   const std::size_t exact_index = 3;
 
   const std::string load_before = load_average();
@@ -293,7 +297,8 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   for (const std::string& name : opt.meshes) {
     Row row;
-    row.mesh = std::filesystem::path(name).stem().string();
+    // Corpus names as given; files by their file name (pig.off and pig.ply differ).
+    row.mesh = std::filesystem::exists(name) ? std::filesystem::path(name).filename().string() : name;
     const Mesh* m = nullptr;
     try {
       m = &mesh(name);
@@ -303,9 +308,13 @@ int main(int argc, char** argv) {
     }
     row.faces = num_faces(*m);
     row.times.assign(methods.size(), {});
+    row.wall_times.assign(methods.size(), {});
     row.flips.assign(methods.size(), 0);
     row.errors.assign(methods.size(), "");
     const auto enabled = [&](std::size_t k) {
+      if (!opt.methods.empty() &&
+          std::find(opt.methods.begin(), opt.methods.end(), methods[k].key) == opt.methods.end())
+        return false;
       return !(opt.exact && k == exact_index && row.faces > opt.exact_max_faces);
     };
     std::cerr << "[runner] " << row.mesh << " (" << row.faces << " faces)" << std::flush;
@@ -317,17 +326,28 @@ int main(int argc, char** argv) {
         const Outcome o = methods[k].run(*m);
         if (!o.error.empty()) { row.errors[k] = o.error; continue; }
         row.flips[k] = o.flips;
-        if (r >= 0) row.times[k].push_back(o.ms);
+        if (r >= 0) {
+          row.times[k].push_back(o.cpu_ms);
+          row.wall_times[k].push_back(o.wall_ms);
+        }
       }
       std::cerr << '.' << std::flush;
     }
     std::cerr << "\n";
-    // Untimed: exact check of the double result.
-    try {
-      ITri::Intrinsic_triangulation<ITri::Double_intrinsic_traits> t(*m);
-      t.flip_to_Delaunay();
-      row.double_non_Delaunay = exact_non_Delaunay_edges(t);
-    } catch (const std::exception&) {
+    // Untimed: exact check of the results of the double and filtered kernels.
+    if (opt.checks) {
+      try {
+        ITri::Intrinsic_triangulation<ITri::Double_intrinsic_traits> t(*m);
+        t.flip_to_Delaunay();
+        row.double_non_Delaunay = exact_non_Delaunay_edges(t);
+      } catch (const std::exception&) {
+      }
+      try {
+        ITri::Intrinsic_triangulation<ITri::Filtered_intrinsic_traits> t(*m);
+        t.flip_to_Delaunay();
+        row.filtered_non_Delaunay = t.number_of_non_Delaunay_edges();
+      } catch (const std::exception&) {
+      }
     }
     if (opt.filter_stats) {
       counts = {};
@@ -348,9 +368,9 @@ int main(int argc, char** argv) {
         std::vector<double> c;
         for (int r = 0; r < opt.repeat; ++r) {
           Mesh copy;
-          const auto t0 = Clock::now();
+          const Stopwatch w;
           CGAL::copy_face_graph(*m, copy);
-          c.push_back(ms_since(t0));
+          c.push_back(w.cpu_ms());
         }
         row.cgal_copy_ms = median(c);
       } catch (const std::exception& e) {
@@ -362,43 +382,50 @@ int main(int argc, char** argv) {
   const std::time_t end = std::time(nullptr);
 
   // ----------------------------------------------------------------- output
-  const auto cell = [&](const Row& row, std::size_t k) -> std::string {
+  using Times = std::vector<std::vector<double>> Row::*;
+  const auto cell = [&](const Row& row, Times times, std::size_t k) -> std::string {
     if (k >= methods.size()) return "";
     if (!row.errors[k].empty()) return "error";
-    if (row.times[k].empty()) return "—";
-    return fmt(median(row.times[k]));
+    if ((row.*times)[k].empty()) return "—";
+    return fmt(median((row.*times)[k]));
   };
-  const auto ratio = [&](const Row& row, std::size_t num, std::size_t den) -> std::string {
-    if (!row.errors[num].empty() || !row.errors[den].empty() || row.times[num].empty() || row.times[den].empty())
-      return "—";
-    return fmt(median(row.times[num]) / median(row.times[den]), 2);
+  const auto ratio = [&](const Row& row, Times times, std::size_t num, std::size_t den) -> std::string {
+    const auto& t = row.*times;
+    if (!row.errors[num].empty() || !row.errors[den].empty() || t[num].empty() || t[den].empty()) return "—";
+    return fmt(median(t[num]) / median(t[den]), 2);
+  };
+  const auto table = [&](Times times) {
+    std::cout << "| mesh | faces | filtered | double | CGAL IDT |";
+    if (opt.exact) std::cout << " exact |";
+    std::cout << " CGAL/filtered | filtered/double |\n";
+    std::cout << "|---|---:|---:|---:|---:|";
+    if (opt.exact) std::cout << "---:|";
+    std::cout << "---:|---:|\n";
+    for (const Row& row : rows) {
+      std::cout << "| " << row.mesh << " | " << row.faces << " | " << cell(row, times, 0) << " | "
+                << cell(row, times, 1) << " | " << cell(row, times, 2) << " |";
+      if (opt.exact) std::cout << " " << cell(row, times, exact_index) << " |";
+      std::cout << " " << ratio(row, times, 2, 0) << " | " << ratio(row, times, 0, 1) << " |\n";
+    }
   };
 
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M", std::localtime(&start));
-  std::cout << "Medians of " << opt.repeat << " interleaved runs (after " << opt.warmup
-            << " warm-up round), ms; build + flip_to_Delaunay, mesh reading excluded. " << date << ", "
+  std::cout << "Build + flip_to_Delaunay (mesh reading excluded), medians of " << opt.repeat
+            << " interleaved runs after " << opt.warmup << " warm-up round(s), ms. " << date << ", "
             << std::thread::hardware_concurrency() << " hardware threads, load average " << load_before
             << " (start) / " << load_average() << " (end), " << (end - start) << " s.\n\n";
-  std::cout << "| mesh | faces | filtered | double | CGAL IDT |";
-  if (opt.exact) std::cout << " exact |";
-  std::cout << " CGAL/filtered | filtered/double |\n";
-  std::cout << "|---|---:|---:|---:|---:|";
-  if (opt.exact) std::cout << "---:|";
-  std::cout << "---:|---:|\n";
-  for (const Row& row : rows) {
-    std::cout << "| " << row.mesh << " | " << row.faces << " | " << cell(row, 0) << " | " << cell(row, 1) << " | "
-              << cell(row, 2) << " |";
-    if (opt.exact) std::cout << " " << cell(row, exact_index) << " |";
-    std::cout << " " << ratio(row, 2, 0) << " | " << ratio(row, 0, 1) << " |\n";
-  }
-
+  std::cout << "CPU time of the benchmark thread:\n\n";
+  table(&Row::times);
+  std::cout << "\nWall-clock time:\n\n";
+  table(&Row::wall_times);
   std::cout << "\n| mesh | flips filtered | flips double |";
   if (opt.exact) std::cout << " flips exact |";
-  std::cout << " double: non-Delaunay edges left (exact check) | min-max filtered | min-max double | min-max CGAL |\n";
+  std::cout << " non-Delaunay edges left, exact check: filtered | double | CPU min-max filtered | min-max double | "
+               "min-max CGAL |\n";
   std::cout << "|---|---:|---:|";
   if (opt.exact) std::cout << "---:|";
-  std::cout << "---:|---:|---:|---:|\n";
+  std::cout << "---:|---:|---:|---:|---:|\n";
   const auto range = [&](const Row& row, std::size_t k) -> std::string {
     if (row.times[k].empty()) return "—";
     const auto [lo, hi] = std::minmax_element(row.times[k].begin(), row.times[k].end());
@@ -411,7 +438,8 @@ int main(int argc, char** argv) {
     };
     std::cout << "| " << row.mesh << " | " << flips(0) << " | " << flips(1) << " |";
     if (opt.exact) std::cout << " " << flips(exact_index) << " |";
-    std::cout << " " << (row.double_non_Delaunay ? std::to_string(*row.double_non_Delaunay) : "—") << " | "
+    std::cout << " " << (row.filtered_non_Delaunay ? std::to_string(*row.filtered_non_Delaunay) : "—") << " | "
+              << (row.double_non_Delaunay ? std::to_string(*row.double_non_Delaunay) : "—") << " | "
               << range(row, 0) << " | " << range(row, 1) << " | " << range(row, 2) << " |\n";
   }
 
@@ -425,20 +453,19 @@ int main(int argc, char** argv) {
       }
 
   if (opt.filter_stats) {
-    std::cout << "\nPredicate decisions of the filtered kernel (one untimed run):\n\n"
-                 "| mesh | delaunay_sign calls | static filter | interval | exact rational | convex_corner_sign calls "
-                 "| interval | exact rational | triangle ineq. calls | exact | flipped lengths |\n"
-                 "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    std::cout << "\nPredicate calls of the filtered kernel (one untimed run; ties = exact sign zero, which only "
+                 "the exact stage can decide):\n\n"
+                 "| mesh | delaunay_sign calls | ties | convex_corner_sign calls | ties | triangle ineq. calls | "
+                 "flipped lengths |\n|---|---:|---:|---:|---:|---:|---:|\n";
     for (const Row& row : rows) {
       const Filter_counts& c = row.stats;
-      std::cout << "| " << row.mesh << " | " << c.delaunay_calls << " | " << c.delaunay_static << " | "
-                << c.delaunay_interval << " | " << c.delaunay_exact << " | " << c.convex_calls << " | "
-                << c.convex_interval << " | " << c.convex_exact << " | " << c.triangle_calls << " | "
-                << c.triangle_exact << " | " << c.flipped_length_calls << " |\n";
+      std::cout << "| " << row.mesh << " | " << c.delaunay_calls << " | " << c.delaunay_ties << " | "
+                << c.convex_calls << " | " << c.convex_ties << " | " << c.triangle_calls << " | "
+                << c.flipped_length_calls << " |\n";
     }
   }
   if (opt.breakdown) {
-    std::cout << "\nBreakdown (medians of " << opt.repeat
+    std::cout << "\nBreakdown (CPU time, medians of " << opt.repeat
               << " runs, ms): construction only, flip_to_Delaunay only, and CGAL::copy_face_graph of the mesh "
                  "(the first step of CGAL's IDT constructor):\n\n"
                  "| mesh | build (filtered) | flip (filtered) | build (double) | flip (double) | "

@@ -161,7 +161,7 @@ double signed_area_z(const Mesh& m, Mesh::Face_index f) {
 // ---------------------------------------------------------------------------
 // Whole corpus
 
-TEST(ReadSurfaceMesh, AllSurfaces_Corpus) {
+TEST(ReadSurfaceMeshSlow, AllCorpusSurfaces) {
   const fs::path dir = corpus_dir();
   if (!fs::is_directory(dir)) GTEST_SKIP() << "CGAL data corpus not found: " << dir;
   std::vector<fs::path> files;
@@ -428,3 +428,25 @@ TEST(ReadSurfaceMesh, DeterministicAndConvenience) {
   IT::read_surface_mesh(data("io/quad_grid.off"), c);
   EXPECT_EQ(c.number_of_faces(), 9u);
 }
+
+TEST(ReadSurfaceMesh, DegeneratePolygonIsStillTriangulated) {
+  Mesh m;
+  const auto r = ITIO::read_surface_mesh(data("io/collinear_quad.off"), m);
+  EXPECT_EQ(r.triangulated_polygons, 1u);
+  EXPECT_EQ(r.degenerate_polygon_triangulations, 1u);
+  EXPECT_EQ(m.number_of_faces(), 2u);
+  EXPECT_EQ(r.degenerate_triangles, 2u);
+  EXPECT_EQ(check_against_soup(data("io/collinear_quad.off"), m, r), "");
+}
+
+TEST(ReadSurfaceMesh, RepairMergesDuplicatePointsWithMapping) {
+  Mesh m;
+  const auto r = ITIO::read_surface_mesh(data("io/duplicate_points.off"), m);
+  EXPECT_TRUE(r.repaired);
+  EXPECT_EQ(r.merged_duplicate_points, 2u);
+  EXPECT_EQ(r.removed_duplicate_polygons, 1u);
+  EXPECT_EQ(r.vertex_to_file_vertex, (std::vector<std::size_t>{0, 1, 2, 5}));
+  EXPECT_EQ(r.face_to_file_face, (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(check_against_soup(data("io/duplicate_points.off"), m, r), "");
+}
+

@@ -349,6 +349,48 @@ public:
     ++removed_vertices_;
   }
 
+  /// Whether `v` is a boundary vertex of degree three with two distinct faces,
+  /// no loop and a border loop longer than its two boundary edges, so that
+  /// `remove_boundary_degree_3_vertex(v)` applies.
+  bool is_removable_boundary_degree_3(Vertex_index v) const {
+    if (!is_border(v) || degree(v) != 3) return false;
+    const Halfedge_index b_in = halfedge(v), b_out = next(b_in);
+    if (!is_border(b_out) || next(b_out) == b_in) return false;
+    const Halfedge_index a1 = next(opposite(b_out));  // v -> w
+    return face_[a1] != face_[opposite(a1)] && target_[a1] != v.idx() && target_[b_out] != v.idx() &&
+           source(b_in) != v && next(opposite(a1)) == opposite(b_in);
+  }
+
+  /// Removes a boundary vertex `v` of degree three, the inverse of
+  /// `split_edge()` on a boundary edge: its faces `(x,v,w)` and `(w,v,y)` merge
+  /// into `(x,w,y)`, which is returned, and its boundary edges `x-v` and `v-y`
+  /// into one: the edge of `halfedge(v)`, which then joins `x` and `y`. The
+  /// edge `v-w` and the edge of `v-y` are removed.
+  /// \pre `is_removable_boundary_degree_3(v)`.
+  Face_index remove_boundary_degree_3_vertex(Vertex_index v) {
+    const Halfedge_index b_in = halfedge(v);           // border, x -> v (kept, becomes x -> y)
+    const Halfedge_index b_out = next(b_in);           // border, v -> y (removed)
+    const Halfedge_index i_in = opposite(b_out);       // y -> v, in face F1 = (y, v, w)
+    const Halfedge_index a1 = next(i_in);              // v -> w (removed)
+    const Halfedge_index s1 = next(a1);                // w -> y
+    const Halfedge_index a2 = opposite(a1);            // w -> v, in face F2 = (w, v, x)
+    const Halfedge_index o_in = next(a2);              // v -> x (kept, becomes y -> x)
+    const Halfedge_index s2 = next(o_in);              // x -> w
+    const size_type y = target_[b_out], w = target_[a1];
+    const size_type keep = face_[a2], gone = face_[i_in];
+    next_[b_in] = next_[b_out];
+    target_[b_in] = y;
+    set_triangle(keep, o_in, s2, s1);
+    if (v_halfedge_[y] == b_out.idx()) v_halfedge_[y] = b_in;
+    if (v_halfedge_[w] == a1.idx()) v_halfedge_[w] = s2;
+    remove_edge(edge(b_out));
+    remove_edge(edge(a1));
+    remove_face(gone);
+    v_halfedge_[v] = null_index;
+    ++removed_vertices_;
+    return Face_index(keep);
+  }
+
   /// @}
 
   /// \name Validation
@@ -374,13 +416,15 @@ public:
       if (is_removed(h) || face(h) != f) return "face " + std::to_string(f) + ": bad halfedge";
     }
     std::vector<size_type> incoming(vertex_capacity(), 0);
-    for (const Halfedge_index h : halfedges()) ++incoming[target_[h]];
+    std::vector<unsigned char> has_incoming_border(vertex_capacity(), 0);
+    for (const Halfedge_index h : halfedges()) {
+      ++incoming[target_[h]];
+      if (is_border(h)) has_incoming_border[target_[h]] = 1;
+    }
     for (const Vertex_index v : vertices()) {
       const Halfedge_index h = halfedge(v);
       if (is_removed(h) || target(h) != v) return "vertex " + std::to_string(v) + ": bad halfedge";
-      bool has_border = false;
-      for (const Halfedge_index g : halfedges())
-        if (target(g) == v && is_border(g)) { has_border = true; break; }
+      const bool has_border = has_incoming_border[v] != 0;
       if (has_border != is_border(h)) return "vertex " + std::to_string(v) + ": halfedge is not its border halfedge";
       if (degree(v) != incoming[v]) return "vertex " + std::to_string(v) + " is not manifold";
     }

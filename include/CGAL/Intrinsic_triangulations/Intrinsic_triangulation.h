@@ -455,13 +455,18 @@ public:
 
   /// Removes vertex `v`: flips edges at `v` (legal flips only) until it has
   /// degree three (interior) or two (boundary), then removes it with its
-  /// edges, merging its faces. Exact for a flat vertex (angle sum 2 pi, or pi
+  /// edges, merging its faces. A boundary vertex that no legal flip brings
+  /// below degree three (a straight one, angle sum pi, as made by
+  /// `split_edge()`: its last flip would need a diamond with a straight
+  /// corner) is removed by joining its two boundary edges into one, of their
+  /// summed length. Exact for a flat vertex (angle sum 2 pi, or pi
   /// on the boundary, as for inserted vertices); at a cone the surface's
   /// geometry changes (see the simplification package for flattening).
   /// Returns false, with nothing removed but possibly some flips done, when
   /// no legal flip reduces the degree or the merged face would be degenerate.
   bool remove_vertex(Vertex_index v) {
-    const size_type target_degree = is_boundary(v) ? 2 : 3;
+    const bool boundary = is_boundary(v);
+    const size_type target_degree = boundary ? 2 : 3;
     for (size_type guard = 0; degree(v) > target_degree; ++guard) {
       if (guard > 4 * number_of_edges()) return false;
       bool flipped = false;
@@ -476,7 +481,7 @@ public:
         }
         h = dc_.next_around_target(h);
       } while (h != h0);
-      if (!flipped) return false;
+      if (!flipped) return boundary && degree(v) == 3 && join_boundary_edges_at(v);
     }
     if (target_degree == 3) {
       if (!dc_.is_removable_degree_3(v)) return false;
@@ -496,6 +501,21 @@ public:
 
   /// @}
 
+private:
+  // Removes the boundary vertex v of degree three (see remove_vertex()).
+  bool join_boundary_edges_at(Vertex_index v) {
+    if (!dc_.is_removable_boundary_degree_3(v)) return false;
+    const Halfedge_index b_in = halfedge(v), b_out = next(b_in);
+    const Halfedge_index a1 = next(opposite(b_out));  // v -> w
+    const FT joined = length(b_in) + length(b_out);
+    if (!Traits::strict_triangle_inequality(joined, length(next(a1)), length(prev(opposite(a1))))) return false;
+    corr_.before_remove_vertex(*this, v);
+    dc_.remove_boundary_degree_3_vertex(v);
+    length_[edge(b_in).idx()] = joined;
+    return true;
+  }
+
+public:
   /// \name Algorithms
   /// @{
 

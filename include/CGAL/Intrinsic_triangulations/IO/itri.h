@@ -147,6 +147,7 @@ struct Itri_file {
 };
 
 namespace internal {
+namespace itri {
 
 // Shortest text that reads back as the same double: at most 17 significant digits.
 inline void append_double(std::string& out, double x) {
@@ -350,6 +351,7 @@ Itri_file<Traits> build_itri(Itri_contents&& c, const std::string& name, Geometr
 
 inline std::string quoted_path(const std::string& path) { return "'" + path + "'"; }
 
+} // namespace itri
 } // namespace internal
 
 /// \ingroup PkgIntrinsicTriangulationsIO
@@ -402,11 +404,11 @@ void write_itri(std::ostream& os, const Intrinsic_triangulation<Traits, Correspo
     buf += "# intrinsic triangulation (see doc/itri_format.md); kernel ";
     buf += Traits::name();
     buf += "\n# ";
-    internal::append_uint(buf, tr.number_of_vertices());
+    internal::itri::append_uint(buf, tr.number_of_vertices());
     buf += " vertices, ";
-    internal::append_uint(buf, tr.number_of_edges());
+    internal::itri::append_uint(buf, tr.number_of_edges());
     buf += " edges, ";
-    internal::append_uint(buf, tr.number_of_faces());
+    internal::itri::append_uint(buf, tr.number_of_faces());
     buf += " faces\n";
   }
 
@@ -422,17 +424,17 @@ void write_itri(std::ostream& os, const Intrinsic_triangulation<Traits, Correspo
     switch (r.kind) {
     case Kind::input_vertex:
       buf += "v V ";
-      internal::append_uint(buf, r.index);
+      internal::itri::append_uint(buf, r.index);
       break;
     case Kind::face_point:
       buf += "v F ";
-      internal::append_uint(buf, r.index);
+      internal::itri::append_uint(buf, r.index);
       for (const double b : r.barycentric) {
         if (!std::isfinite(b))
           throw Invalid_argument("write_itri: vertex " + std::to_string(v.idx()) +
                                  " has a non-finite barycentric coordinate");
         buf += ' ';
-        internal::append_double(buf, b);
+        internal::itri::append_double(buf, b);
       }
       break;
     case Kind::unknown:
@@ -445,7 +447,7 @@ void write_itri(std::ostream& os, const Intrinsic_triangulation<Traits, Correspo
 
   for (const Edge_index e : tr.edges()) {
     buf += "e ";
-    internal::append_double(buf, Traits::to_double(tr.length(e)));
+    internal::itri::append_double(buf, Traits::to_double(tr.length(e)));
     buf += '\n';
     flush(false);
   }
@@ -455,11 +457,11 @@ void write_itri(std::ostream& os, const Intrinsic_triangulation<Traits, Correspo
     buf += 'f';
     for (const Halfedge_index h : {h0, h1, h2}) {
       buf += ' ';
-      internal::append_uint(buf, vnew[tr.source(h).idx()]);
+      internal::itri::append_uint(buf, vnew[tr.source(h).idx()]);
     }
     for (const Halfedge_index h : {h0, h1, h2}) {
       buf += ' ';
-      internal::append_uint(buf, enew[tr.edge(h).idx()]);
+      internal::itri::append_uint(buf, enew[tr.edge(h).idx()]);
     }
     buf += '\n';
     flush(false);
@@ -469,7 +471,7 @@ void write_itri(std::ostream& os, const Intrinsic_triangulation<Traits, Correspo
     for (const Edge_index e : tr.edges()) {
       if (!tr.is_constrained(e)) continue;
       buf += "c ";
-      internal::append_uint(buf, enew[e.idx()]);
+      internal::itri::append_uint(buf, enew[e.idx()]);
       buf += '\n';
       flush(false);
     }
@@ -486,16 +488,16 @@ template <class Traits, class Correspondence>
 void write_itri(const std::string& path, const Intrinsic_triangulation<Traits, Correspondence>& tr,
                 const Itri_write_options& opts = {}) {
   std::ofstream os(path, std::ios::binary | std::ios::trunc);
-  if (!os) throw Intrinsic_error("write_itri: cannot open " + internal::quoted_path(path) + " for writing");
+  if (!os) throw Intrinsic_error("write_itri: cannot open " + internal::itri::quoted_path(path) + " for writing");
   try {
     write_itri(os, tr, opts);
   } catch (const Invalid_argument&) {
     throw;
   } catch (const Intrinsic_error&) {
-    throw Intrinsic_error("write_itri: cannot write " + internal::quoted_path(path));
+    throw Intrinsic_error("write_itri: cannot write " + internal::itri::quoted_path(path));
   }
   os.close();
-  if (!os) throw Intrinsic_error("write_itri: cannot write " + internal::quoted_path(path));
+  if (!os) throw Intrinsic_error("write_itri: cannot write " + internal::itri::quoted_path(path));
 }
 
 /// \ingroup PkgIntrinsicTriangulationsIO
@@ -506,7 +508,7 @@ void write_itri(const std::string& path, const Intrinsic_triangulation<Traits, C
 ///         non-positive or non-finite length, an index out of range; also for
 ///         a file without vertex, edge or face records.
 inline Itri_contents parse_itri(std::istream& is, const std::string& name = "<stream>") {
-  return internal::Itri_parser(name).parse(is);
+  return internal::itri::Itri_parser(name).parse(is);
 }
 
 /// \ingroup PkgIntrinsicTriangulationsIO
@@ -524,7 +526,7 @@ inline Itri_contents parse_itri(std::istream& is, const std::string& name = "<st
 template <class Traits = Filtered_intrinsic_traits>
 Itri_file<Traits> read_itri(std::istream& is, const std::string& name = "<stream>",
                             Geometry_check check = Geometry_check::strict) {
-  return internal::build_itri<Traits>(parse_itri(is, name), name, check);
+  return internal::itri::build_itri<Traits>(parse_itri(is, name), name, check);
 }
 
 /// \ingroup PkgIntrinsicTriangulationsIO
@@ -533,8 +535,8 @@ Itri_file<Traits> read_itri(std::istream& is, const std::string& name = "<stream
 template <class Traits = Filtered_intrinsic_traits>
 Itri_file<Traits> read_itri(const std::string& path, Geometry_check check = Geometry_check::strict) {
   std::ifstream is(path, std::ios::binary);
-  if (!is) throw Input_error("read_itri: cannot open " + internal::quoted_path(path));
-  return read_itri<Traits>(is, internal::quoted_path(path), check);
+  if (!is) throw Input_error("read_itri: cannot open " + internal::itri::quoted_path(path));
+  return read_itri<Traits>(is, internal::itri::quoted_path(path), check);
 }
 
 } // namespace IO

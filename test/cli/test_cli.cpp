@@ -357,6 +357,15 @@ Snapshot snapshot(const T& tr) {
   return s;
 }
 
+// CGAL's CORE (extLong arithmetic, used by CORE::Expr when deciding signs of
+// deep expressions) relies on signed integer overflow, which UBSan reports as
+// fatal in sanitizer builds. Exact-kernel runs that reach it are skipped there.
+#ifdef INTRINSIC_SANITIZE
+constexpr bool sanitized_build = true;
+#else
+constexpr bool sanitized_build = false;
+#endif
+
 bool corpus_available(const std::string& name) {
   return fs::exists(fs::path(INTRINSIC_CGAL_MESHES_DIR) / name);
 }
@@ -466,8 +475,9 @@ TEST(Cli, DefaultKernelIsFiltered) {
 
 TEST(Cli, MollifyHandlesExactlyDegenerateFaces) {
   const fs::path input = cli_data / "collinear_face.off";
-  for (const char* kernel : {"filtered", "double", "exact"}) {
+  for (const std::string kernel : {"filtered", "double", "exact"}) {
     SCOPED_TRACE(kernel);
+    if (kernel == "exact" && sanitized_build) continue;  // CORE's extLong overflow, see sanitized_build
     expect_error({"delaunay", input.string(), "--kernel", kernel}, "--mollify");
     const Json j = delaunay(input, kernel, {"--mollify"});
     if (!j.has("mollify_epsilon")) continue;
@@ -685,6 +695,7 @@ TEST(Cli, CorpusMeshesExact) {
   // Small meshes without exactly cocircular diamonds: with those (cube.off,
   // planar meshes) the exact triangulation is Delaunay but rounding its
   // lengths to double can make the filtered count non-zero.
+  if (sanitized_build) GTEST_SKIP() << "CORE's extLong overflows (UBSan) on these inputs";
   const std::vector<std::string> names{"blob.off", "ellipsoid.off", "fold.off", "3torus.off", "pyramid.off"};
   std::size_t ran = 0;
   for (const auto& name : names) {

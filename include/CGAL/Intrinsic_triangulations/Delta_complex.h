@@ -62,6 +62,63 @@ public:
     build(number_of_vertices, faces, face_edges, number_of_edges);
   }
 
+  /// Builds a complex from a halfedge structure given as arrays over the
+  /// halfedges `0 .. 2E-1` (halfedges `2e` and `2e+1` forming edge `e`):
+  /// the next halfedge, the target vertex and the face (`null_index` for a
+  /// border halfedge) of each, for `number_of_vertices` vertices and
+  /// `number_of_faces` faces, and optionally the halfedge of each face
+  /// (otherwise one of its halfedges). This is how a FaceGraph is read: its
+  /// own gluing, border loops included, is kept as it is.
+  /// \throws Invalid_connectivity if an index is out of range, a face is not
+  ///         a triangle, `next` does not chain halfedges, a vertex is in no face
+  ///         or is not manifold (several fans).
+  static Delta_complex from_halfedges(size_type number_of_vertices, size_type number_of_faces,
+                                      std::vector<size_type> next, std::vector<size_type> target,
+                                      std::vector<size_type> face,
+                                      const std::vector<size_type>& face_halfedge = {}) {
+    Delta_complex c;
+    const std::size_t nh = next.size();
+    if (nh % 2 != 0 || target.size() != nh || face.size() != nh)
+      throw Invalid_connectivity("halfedge arrays of inconsistent sizes");
+    if (number_of_faces == 0) throw Invalid_connectivity("the triangulation has no face");
+    c.next_ = std::move(next);
+    c.target_ = std::move(target);
+    c.face_ = std::move(face);
+    c.v_halfedge_.assign(number_of_vertices, null_index);
+    c.f_halfedge_.assign(number_of_faces, null_index);
+    std::vector<size_type> incoming(number_of_vertices, 0);
+    for (size_type h = 0; h < nh; ++h) {
+      const size_type n = c.next_[h], v = c.target_[h], f = c.face_[h];
+      if (n >= nh || v >= number_of_vertices || (f != null_index && f >= number_of_faces))
+        throw Invalid_connectivity("halfedge " + std::to_string(h) + " has an index out of range");
+      if (c.face_[n] != f || c.target_[n ^ 1u] != v)
+        throw Invalid_connectivity("halfedge " + std::to_string(h) + ": next is not its successor in its face");
+      ++incoming[v];
+      if (c.v_halfedge_[v] == null_index || (f == null_index && c.face_[c.v_halfedge_[v]] != null_index))
+        c.v_halfedge_[v] = h;
+      if (f != null_index) {
+        if (c.next_[c.next_[n]] != h) throw Invalid_connectivity("face " + std::to_string(f) + " is not a triangle");
+        c.f_halfedge_[f] = h;
+      }
+    }
+    if (!face_halfedge.empty()) {
+      if (face_halfedge.size() != number_of_faces) throw Invalid_connectivity("one halfedge per face is needed");
+      for (size_type f = 0; f < number_of_faces; ++f) {
+        if (face_halfedge[f] >= nh || c.face_[face_halfedge[f]] != f)
+          throw Invalid_connectivity("face " + std::to_string(f) + ": its halfedge is not in it");
+        c.f_halfedge_[f] = face_halfedge[f];
+      }
+    }
+    for (size_type f = 0; f < number_of_faces; ++f)
+      if (c.f_halfedge_[f] == null_index) throw Invalid_connectivity("face " + std::to_string(f) + " has no halfedge");
+    for (size_type v = 0; v < number_of_vertices; ++v) {
+      if (c.v_halfedge_[v] == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
+      if (c.degree(Vertex_index(v)) != incoming[v])
+        throw Invalid_connectivity("non-manifold vertex " + std::to_string(v) + " (several fans of faces)");
+    }
+    return c;
+  }
+
   /// @}
 
   /// \name Navigation

@@ -117,7 +117,9 @@ public:
                                    const NamedParameters& np = parameters::default_values(),
                                    Geometry_check check = Geometry_check::strict) {
     auto arrays = internal::read_face_graph<FT>(g, np, [](const FT& x) { return Traits::sqrt(x); });
-    init(arrays.number_of_vertices, arrays.faces, arrays.face_edges, std::move(arrays.lengths), check);
+    dc_ = Delta_complex::from_halfedges(arrays.number_of_vertices, arrays.number_of_faces, std::move(arrays.next),
+                                        std::move(arrays.target), std::move(arrays.face), arrays.face_halfedge);
+    set_geometry(std::move(arrays.lengths), check);
   }
 
   /// Builds a Delta-complex from faces `faces[f] = {v0,v1,v2}` (counterclockwise),
@@ -537,10 +539,12 @@ public:
       else
         return is_constrained(e) || bool(get(ecm, e));
     };
+    // Seeding the queue with every edge is the same as checking every edge
+    // once and queueing the failures: cheaper on nearly Delaunay inputs.
     std::vector<Edge_index> stack;
     std::vector<unsigned char> queued(dc_.edge_capacity(), 0);
-    stack.reserve(dc_.edge_capacity());
-    for (const Edge_index e : edges()) { stack.push_back(e); queued[e.idx()] = 1; }
+    for (const Edge_index e : edges())
+      if (!is_fixed(e) && !is_Delaunay(e)) { stack.push_back(e); queued[e.idx()] = 1; }
     std::size_t flips = 0;
     const std::size_t bound = 1000 * (std::size_t(number_of_edges()) + 10);
     while (!stack.empty()) {
@@ -664,9 +668,15 @@ private:
             const std::vector<std::array<size_type, 3>>& face_edges, std::vector<FT> lengths, Geometry_check check) {
     if (lengths.size() >= null_index / 2) throw Invalid_argument("too many edges");
     dc_ = Delta_complex(nv, face_vertices, face_edges, static_cast<size_type>(lengths.size()));
+    set_geometry(std::move(lengths), check);
+  }
+
+  // Installs the lengths on the built connectivity and validates them.
+  void set_geometry(std::vector<FT> lengths, Geometry_check check) {
+    if (lengths.size() != dc_.edge_capacity()) throw Invalid_argument("one length per edge is needed");
     length_ = std::move(lengths);
     constrained_.assign(length_.size(), 0);
-    input_vertices_ = nv;
+    input_vertices_ = dc_.vertex_capacity();
     for (const Edge_index e : edges()) {
       const double d = Traits::to_double(length(e));
       if (!std::isfinite(d))

@@ -70,18 +70,24 @@ struct Filtered_intrinsic_traits : internal::Double_length_constructions {
 
   /// Whether `a < b + c`, `b < c + a` and `c < a + b` hold exactly.
   static bool strict_triangle_inequality(double a, double b, double c) {
-    if (!(a > 0 && b > 0 && c > 0) || !std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c)) return false;
-    const auto holds = [](double x, double y, double z) {
-      // x < y + z, decided exactly.
-      const double s = y + z;
-      const double slack = s * std::numeric_limits<double>::epsilon();
-      if (x < s - slack) return true;
-      if (x > s + slack) return false;
-      const Exact_rational qx(x), qy(y), qz(z), qs = qy + qz;
-      return qx < qs;
-    };
-    return holds(a, b, c) && holds(b, c, a) && holds(c, a, b);
+    if (!(a > 0 && b > 0 && c > 0) || !(a + b + c < std::numeric_limits<double>::infinity())) return false;
+    return less_than_sum(a, b, c) && less_than_sum(b, c, a) && less_than_sum(c, a, b);
   }
+
+private:
+  // x < y + z, decided exactly: the rounded sum is within one ulp of the exact one.
+  static bool less_than_sum(double x, double y, double z) {
+    const double s = y + z;
+    const double slack = s * std::numeric_limits<double>::epsilon();
+    if (x < s - slack) return true;
+    if (x > s + slack) return false;
+    return less_than_sum_exactly(x, y, z);
+  }
+  static bool less_than_sum_exactly(double x, double y, double z) {
+    const Exact_rational qx(x), qy(y), qz(z), qs = qy + qz;
+    return qx < qs;
+  }
+
 };
 
 /// \ingroup PkgIntrinsicTriangulationsTraits

@@ -78,23 +78,38 @@ FT coordinate_to(const NT& x) {
 template <class FT, class Point, class Sqrt>
 FT point_distance(const Point& p, const Point& q, const Sqrt& sqrt_) {
   constexpr int dim = Ambient_dimension<Point>::value;
-  FT s(0);
-  for (int i = 0; i < dim; ++i) {
-    const FT d = coordinate_to<FT>(p.cartesian(i)) - coordinate_to<FT>(q.cartesian(i));
-    s = s + d * d;
+  using Coordinate = std::decay_t<decltype(p.cartesian(0))>;
+  if constexpr (std::is_same_v<FT, double> && std::is_floating_point_v<Coordinate>) {
+    // The common case, kept lean: non-finite coordinates give a non-finite
+    // length, which the triangulation reports with the edge's vertices.
+    double s = 0;
+    for (int i = 0; i < dim; ++i) {
+      const double d = double(p.cartesian(i)) - double(q.cartesian(i));
+      s += d * d;
+    }
+    return sqrt_(s);
   }
-  return sqrt_(s);
+  else {
+    FT s(0);
+    for (int i = 0; i < dim; ++i) {
+      const FT d = coordinate_to<FT>(p.cartesian(i)) - coordinate_to<FT>(q.cartesian(i));
+      s = s + d * d;
+    }
+    return sqrt_(s);
+  }
 }
 
 template <class FT>
 struct Face_graph_arrays {
-  size_type number_of_vertices = 0;
-  std::vector<std::array<size_type, 3>> faces, face_edges;
-  std::vector<FT> lengths;
+  size_type number_of_vertices = 0, number_of_faces = 0;
+  std::vector<size_type> next, target, face;  // per halfedge, halfedges 2e and 2e+1 forming edge e
+  std::vector<size_type> face_halfedge;       // per face: the graph's halfedge(f)
+  std::vector<FT> lengths;                    // per edge
 };
 
-// Extracts the arrays; triangulation vertex i is the vertex of index i of the
-// graph's (initialized) vertex index map, face f likewise.
+// Reads the graph's own halfedge structure; triangulation vertex i is the
+// vertex of index i of the graph's (initialized) vertex index map, face f and
+// edge e likewise (edge e's halfedge 2e is `halfedge(e, g)`).
 template <class FT, class FaceGraph, class NamedParameters, class Sqrt>
 Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters& np, const Sqrt& sqrt_) {
   using parameters::choose_parameter;
@@ -102,52 +117,57 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, g));
   const auto vim = get_initialized_vertex_index_map(g, np);
   const auto fim = get_initialized_face_index_map(g, np);
-  const auto him = get_initialized_halfedge_index_map(g, np);
 
   Face_graph_arrays<FT> out;
   const std::size_t nv = static_cast<std::size_t>(std::distance(vertices(g).begin(), vertices(g).end()));
   const std::size_t nf = static_cast<std::size_t>(std::distance(faces(g).begin(), faces(g).end()));
-  const std::size_t nh = static_cast<std::size_t>(num_halfedges(g));
   if (nf == 0) throw Invalid_connectivity("the input mesh has no face");
+  if (nv >= null_index || 2 * std::size_t(num_edges(g)) >= null_index)
+    throw Invalid_argument("the input mesh is too large for 32-bit indices");
   out.number_of_vertices = static_cast<size_type>(nv);
-  for (const auto v : vertices(g))
-    if (static_cast<std::size_t>(get(vim, v)) >= nv)
-      throw Invalid_argument("the input's vertex indices are not in [0, number of vertices): collect its garbage first");
+  out.number_of_faces = static_cast<size_type>(nf);
 
-  std::vector<size_type> halfedge_edge(nh, null_index);
-  size_type ne = 0;
+  // Edge e of the graph (edge index map) gives our halfedges 2e (the one of
+  // smaller halfedge index) and 2e+1; computed on the fly, so one pass
+  // suffices. (`halfedge(edge(h))` need not be canonical: CGAL's edge
+  // descriptors may remember an orientation.)
+  const auto eim = get_initialized_edge_index_map(g, np);
+  const auto him = get_initialized_halfedge_index_map(g, np);
+  const std::size_t ne = static_cast<std::size_t>(std::distance(edges(g).begin(), edges(g).end()));
+  const auto ours = [&](const auto h) -> size_type {
+    const std::size_t i = get(eim, edge(h, g));
+    if (i >= ne) throw Invalid_argument("the input's edge indices are out of range: collect its garbage first");
+    return static_cast<size_type>(2 * i + (get(him, h) < get(him, opposite(h, g)) ? 0 : 1));
+  };
+  out.next.assign(2 * ne, null_index);
+  out.target.assign(2 * ne, null_index);
+  out.face.assign(2 * ne, null_index);
+  out.lengths.resize(ne);
+  using GT = boost::graph_traits<FaceGraph>;
   for (const auto e : edges(g)) {
-    const auto h = halfedge(e, g);
-    const std::size_t i = get(him, h), j = get(him, opposite(h, g));
-    if (i >= nh || j >= nh) throw Invalid_argument("the input's halfedge indices are out of range");
-    halfedge_edge[i] = halfedge_edge[j] = ne++;
+    const std::size_t ei = get(eim, e);
+    if (ei >= ne) throw Invalid_argument("the input's edge indices are out of range: collect its garbage first");
+    const auto h0 = halfedge(e, g);
+    const auto h1 = opposite(h0, g);
+    const std::size_t v0 = get(vim, target(h0, g)), v1 = get(vim, target(h1, g));
+    if (v0 >= nv || v1 >= nv)
+      throw Invalid_argument("the input's vertex indices are not in [0, number of vertices): collect its garbage first");
+    const size_type k0 = static_cast<size_type>(2 * ei + (get(him, h0) < get(him, h1) ? 0 : 1)), k1 = k0 ^ 1u;
+    out.next[k0] = ours(next(h0, g));
+    out.next[k1] = ours(next(h1, g));
+    out.target[k0] = static_cast<size_type>(v0);
+    out.target[k1] = static_cast<size_type>(v1);
+    const auto f0 = face(h0, g), f1 = face(h1, g);
+    if (f0 != GT::null_face()) out.face[k0] = static_cast<size_type>(get(fim, f0));
+    if (f1 != GT::null_face()) out.face[k1] = static_cast<size_type>(get(fim, f1));
+    out.lengths[ei] = point_distance<FT>(get(vpm, target(h1, g)), get(vpm, target(h0, g)), sqrt_);
   }
-  out.lengths.assign(ne, FT(0));
-  std::vector<unsigned char> has_length(ne, 0);
-  out.faces.assign(nf, {});
-  out.face_edges.assign(nf, {});
+  out.face_halfedge.assign(nf, null_index);
   for (const auto f : faces(g)) {
     const std::size_t fi = get(fim, f);
     if (fi >= nf) throw Invalid_argument("the input's face indices are out of range: collect its garbage first");
-    int k = 0;
-    for (const auto h : halfedges_around_face(halfedge(f, g), g)) {
-      if (k == 3) throw Invalid_connectivity("face " + std::to_string(fi) + " is not a triangle");
-      const auto s = source(h, g), t = target(h, g);
-      const size_type e = halfedge_edge[get(him, h)];
-      out.faces[fi][k] = static_cast<size_type>(get(vim, s));
-      out.face_edges[fi][k] = e;
-      if (!has_length[e]) {
-        const FT l = point_distance<FT>(get(vpm, s), get(vpm, t), sqrt_);
-        out.lengths[e] = l;
-        has_length[e] = 1;
-      }
-      ++k;
-    }
-    if (k != 3) throw Invalid_connectivity("face " + std::to_string(fi) + " is not a triangle");
+    out.face_halfedge[fi] = ours(halfedge(f, g));
   }
-  // Edges used by no face (isolated edges of a graph) are not part of a surface.
-  for (size_type e = 0; e < ne; ++e)
-    if (!has_length[e]) throw Invalid_connectivity("edge " + std::to_string(e) + " of the input is in no face");
   return out;
 }
 

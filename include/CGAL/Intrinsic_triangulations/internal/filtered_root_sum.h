@@ -15,6 +15,7 @@
 #include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
 
 #include <CGAL/Exact_rational.h>
+#include <CGAL/Mpzf.h>
 #include <CGAL/enum.h>
 
 #include <cmath>
@@ -62,14 +63,67 @@ inline Approximate_value accurate_difference_of_squares(double u, double v, doub
   return {r, 2 * unit_roundoff * std::abs(r) + 64 * unit_roundoff * unit_roundoff * abs_sum};
 }
 
-// Exact fallback on rationals.
+// Exact fallback. The expression is a polynomial in the doubles (no
+// division), so an exact floating-point ring type suffices: CGAL's Mpzf where
+// available (much faster than rationals), else exact rationals.
+#ifdef CGAL_HAS_MPZF
+using Exact_ring_for_doubles = Mpzf;
+#else
+using Exact_ring_for_doubles = Exact_rational;
+#endif
+
 inline Sign exact_root_sum_sign(double u1, double v1, double w1, double u2, double v2, double w2) {
-  using Q = Exact_rational;
+  using Q = Exact_ring_for_doubles;
   const Q qu1(u1), qv1(v1), qw1(w1), qu2(u2), qv2(v2), qw2(w2);
   const Q a = qu1 * qu1, b = qv1 * qv1, c = qw1 * qw1, d = qu2 * qu2, e = qv2 * qv2, f = qw2 * qw2;
   const Q x1 = a + b - c, x2 = d + e - f;
   const Q d1 = sixteen_area_squared<Q>(a, b, c), d2 = sixteen_area_squared<Q>(d, e, f);
   return sign_of_root_sum<Q>(x1, d1, x2, d2);
+}
+
+// Double-double arithmetic (unevaluated sums hi + lo), for the stage that
+// settles nearly cocircular diamonds whose X are not small (isosceles
+// trapezoids of CAD tessellations).
+struct Double_double {
+  double hi, lo;
+};
+inline Double_double dd_square(double a) {
+  const double p = a * a;
+  return {p, std::fma(a, a, -p)};
+}
+inline Double_double dd_add(const Double_double& a, const Double_double& b) {
+  double s, e;
+  two_sum(a.hi, b.hi, s, e);
+  e += a.lo + b.lo;
+  const double hi = s + e;
+  return {hi, e - (hi - s)};
+}
+inline Double_double dd_neg(const Double_double& a) { return {-a.hi, -a.lo}; }
+inline Double_double dd_mul(const Double_double& a, const Double_double& b) {
+  const double p = a.hi * b.hi;
+  double e = std::fma(a.hi, b.hi, -p);
+  e += a.hi * b.lo + a.lo * b.hi;
+  const double hi = p + e;
+  return {hi, e - (hi - p)};
+}
+
+// Sign of X1^2 D2 - X2^2 D1 in double-double with a generous error bound
+// (each operation errs by a few 2^-104 of the magnitudes involved); ZERO
+// when the bound does not decide.
+inline Sign dd_compare_sign(double u1, double v1, double w1, double u2, double v2, double w2) {
+  const Double_double a = dd_square(u1), b = dd_square(v1), c = dd_square(w1);
+  const Double_double d = dd_square(u2), e = dd_square(v2), f = dd_square(w2);
+  const Double_double x1 = dd_add(dd_add(a, b), dd_neg(c)), x2 = dd_add(dd_add(d, e), dd_neg(f));
+  const Double_double four{4, 0};
+  const Double_double d1 = dd_add(dd_mul(four, dd_mul(a, b)), dd_neg(dd_mul(x1, x1)));
+  const Double_double d2 = dd_add(dd_mul(four, dd_mul(d, e)), dd_neg(dd_mul(x2, x2)));
+  const Double_double p = dd_add(dd_mul(dd_mul(x1, x1), d2), dd_neg(dd_mul(dd_mul(x2, x2), d1)));
+  const double s1 = a.hi + b.hi + c.hi, s2 = d.hi + e.hi + f.hi;
+  const double magnitude = s1 * s1 * (4 * d.hi * e.hi + s2 * s2) + s2 * s2 * (4 * a.hi * b.hi + s1 * s1);
+  const double bound = 1e-28 * magnitude;
+  if (p.hi > bound) return POSITIVE;
+  if (p.hi < -bound) return NEGATIVE;
+  return ZERO;
 }
 
 // 16 area^2 = 4 u^2 v^2 - X^2 in double from an approximate X; returns false
@@ -87,6 +141,19 @@ inline bool approximate_sixteen_area_squared(double u, double v, const Approxima
 }
 
 inline Sign filtered_root_sum_sign(double u1, double v1, double w1, double u2, double v2, double w2) {
+  // Stage 1, the common case: both signs clear in plain double. The bound
+  // 8u * (sum of squares) covers the roundings as long as the sums are far
+  // from overflow and underflow (subnormal squares err by far less).
+  {
+    const double a = u1 * u1, b = v1 * v1, c = w1 * w1, d = u2 * u2, e = v2 * v2, f = w2 * w2;
+    const double s1 = a + b + c, s2 = d + e + f;
+    if (s1 > 1e-280 && s1 < 1e280 && s2 > 1e-280 && s2 < 1e280) {
+      const double x1 = a + b - c, x2 = d + e - f;
+      const double e1 = 8 * unit_roundoff * s1, e2 = 8 * unit_roundoff * s2;
+      if (x1 > e1 && x2 > e2) return POSITIVE;
+      if (x1 < -e1 && x2 < -e2) return NEGATIVE;
+    }
+  }
   // Keep every intermediate (degree 8 in the lengths) far from overflow and underflow.
   const auto in_range = [](double t) { return t > 1e-30 && t < 1e30; };
   if (!(in_range(u1) && in_range(v1) && in_range(w1) && in_range(u2) && in_range(v2) && in_range(w2)))
@@ -115,8 +182,11 @@ inline Sign filtered_root_sum_sign(double u1, double v1, double w1, double u2, d
   const double rl = 2.1 * rx1 + rd2 + 3 * unit_roundoff, rr = 2.1 * rx2 + rd1 + 3 * unit_roundoff;
   const double diff = lhs - rhs;
   const double bound = rl * lhs + rr * rhs + 2 * unit_roundoff * (lhs + rhs);
-  if (std::abs(diff) <= bound) return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
-  const Sign s = diff > 0 ? POSITIVE : NEGATIVE;
+  Sign s = diff > 0 ? POSITIVE : NEGATIVE;
+  if (std::abs(diff) <= bound) {
+    s = dd_compare_sign(u1, v1, w1, u2, v2, w2);
+    if (s == ZERO) return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
+  }
   return p1 ? s : Sign(-int(s));
 }
 

@@ -1,0 +1,502 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Flat domains with boundary and constraints, and robustness of the number
+// traits.
+//
+// Oracles: CGAL::Constrained_Delaunay_triangulation_2 (exact predicates) with
+// the domain boundary and the constrained segments as constraints, restricted
+// to the domain by nesting levels; for the robustness tests, the sign of the
+// cotangent sum evaluated exactly with CORE::Expr from Heron's formula on the
+// stored lengths (an independent formula), next to
+// Filtered_intrinsic_traits::delaunay_sign.
+
+#include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_triangulations/flip_to_Delaunay.h>
+
+#include <CGAL/CORE_Expr.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_2.h>
+#include <CGAL/Triangulation_data_structure_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <numbers>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace {
+
+namespace IT = CGAL::Intrinsic_triangulations;
+using IT::Edge_index;
+using IT::Face_index;
+using IT::Flip_status;
+using IT::Halfedge_index;
+using IT::size_type;
+using IT::Vertex_index;
+using Tri = IT::Intrinsic_triangulation<>;
+using Double_tri = IT::Intrinsic_triangulation<IT::Double_intrinsic_traits>;
+using K = CGAL::Epick;
+using Point = K::Point_2;
+using Edge_set = std::set<std::pair<long, long>>;
+using Faces = std::vector<std::array<unsigned, 3>>;
+
+// Constrained triangulations with vertex info (input index) and face info (nesting level).
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<unsigned, K>;
+using Fb = CGAL::Triangulation_face_base_with_info_2<int, K, CGAL::Constrained_triangulation_face_base_2<K>>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+using CT = CGAL::Constrained_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+
+std::pair<long, long> upair(long a, long b) { return a < b ? std::pair{a, b} : std::pair{b, a}; }
+
+std::string difference(const Edge_set& got, const Edge_set& expected) {
+  std::ostringstream os;
+  std::size_t extra = 0, missing = 0;
+  for (const auto& e : got)
+    if (!expected.count(e) && extra++ < 5) os << " extra " << e.first << "-" << e.second;
+  for (const auto& e : expected)
+    if (!got.count(e) && missing++ < 5) os << " missing " << e.first << "-" << e.second;
+  if (extra + missing == 0) return {};
+  os << " (" << extra << " extra, " << missing << " missing)";
+  return os.str();
+}
+
+// A constrained triangulation of points and constraint segments (pairs of point indices), with
+// its faces' nesting levels: 0 outside, 1 inside the outer boundary, 2 in a hole, ...
+template <class T2>
+T2 constrained(const std::vector<Point>& pts, const std::vector<std::pair<unsigned, unsigned>>& constraints) {
+  T2 t;
+  std::vector<typename T2::Vertex_handle> vh;
+  for (unsigned i = 0; i < pts.size(); ++i) {
+    vh.push_back(t.insert(pts[i]));
+    vh.back()->info() = i;
+  }
+  EXPECT_EQ(t.number_of_vertices(), pts.size());
+  for (const auto& [a, b] : constraints) t.insert_constraint(vh[a], vh[b]);
+  // Nesting levels by flooding from the infinite face, one level more across each constraint.
+  for (auto f = t.all_faces_begin(); f != t.all_faces_end(); ++f) f->info() = -1;
+  std::deque<std::pair<typename T2::Face_handle, int>> queue{{t.infinite_face(), 0}};
+  std::deque<std::pair<typename T2::Face_handle, int>> next_level;
+  while (!queue.empty()) {
+    while (!queue.empty()) {
+      const auto [f, level] = queue.front();
+      queue.pop_front();
+      if (f->info() != -1) continue;
+      f->info() = level;
+      for (int i = 0; i < 3; ++i) {
+        const auto g = f->neighbor(i);
+        if (g->info() != -1) continue;
+        if (t.is_constrained(typename T2::Edge(f, i))) next_level.emplace_back(g, level + 1);
+        else queue.emplace_back(g, level);
+      }
+    }
+    std::swap(queue, next_level);
+  }
+  return t;
+}
+
+template <class T2>
+Faces domain_faces(const T2& t) {  // faces of odd nesting level, counterclockwise
+  Faces faces;
+  for (auto f = t.finite_faces_begin(); f != t.finite_faces_end(); ++f)
+    if (f->info() % 2 == 1) faces.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  return faces;
+}
+
+Edge_set edges_of(const Faces& faces) {
+  Edge_set s;
+  for (const auto& f : faces)
+    for (int k = 0; k < 3; ++k) s.insert(upair(f[k], f[(k + 1) % 3]));
+  return s;
+}
+
+Edge_set edges_of(const Tri& t) {
+  Edge_set s;
+  for (const Edge_index e : t.edges()) s.insert(upair(t.source(t.halfedge(e)), t.target(t.halfedge(e))));
+  return s;
+}
+
+Edge_set boundary_edges_of(const Tri& t) {
+  Edge_set s;
+  for (const Edge_index e : t.edges())
+    if (t.is_boundary(e)) s.insert(upair(t.source(t.halfedge(e)), t.target(t.halfedge(e))));
+  return s;
+}
+
+Tri intrinsic_from(const std::vector<Point>& pts, const Faces& faces) {
+  CGAL::Surface_mesh<Point> m;
+  for (const Point& p : pts) m.add_vertex(p);
+  for (const auto& f : faces) {
+    const auto fd = m.add_face(CGAL::SM_Vertex_index(f[0]), CGAL::SM_Vertex_index(f[1]), CGAL::SM_Vertex_index(f[2]));
+    EXPECT_TRUE(fd.is_valid());
+  }
+  return Tri(m);
+}
+
+Edge_index find_edge(const Tri& t, long a, long b) {
+  for (const Edge_index e : t.edges())
+    if (upair(t.source(t.halfedge(e)), t.target(t.halfedge(e))) == upair(a, b)) return e;
+  return Edge_index();
+}
+
+template <class Fixed>
+int scramble(Tri& t, std::mt19937& rng, int flips, const Fixed& fixed) {
+  int done = 0;
+  for (int k = 0; k < 20 * flips && done < flips; ++k) {
+    const Edge_index e(size_type(rng() % t.complex().edge_capacity()));
+    if (!fixed(e) && t.flip(e) == Flip_status::flipped) ++done;
+  }
+  return done;
+}
+int scramble(Tri& t, std::mt19937& rng, int flips) {
+  return scramble(t, rng, flips, [](Edge_index) { return false; });
+}
+
+// A non-convex outer polygon (an irregular "C") and a quadrilateral hole, perturbed so that no
+// four vertices are cocircular; returns the polygon vertices first, then random interior points.
+struct Domain {
+  std::vector<Point> points;
+  std::vector<std::pair<unsigned, unsigned>> boundary;
+  std::size_t number_of_boundary_vertices = 0;
+};
+
+Domain c_shaped_domain_with_hole(unsigned seed, int interior_points) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  const std::vector<std::pair<double, double>> outer{{0, 0}, {10, 0.3}, {10.2, 3}, {4, 3.4}, {3.8, 6.6},
+                                                     {10.1, 7}, {9.8, 10}, {0.2, 9.7}};
+  const std::vector<std::pair<double, double>> hole{{1.2, 1.5}, {2.6, 1.3}, {2.9, 7.9}, {1.4, 8.3}};
+  Domain d;
+  for (const auto& ring : {outer, hole}) {
+    const unsigned first = unsigned(d.points.size());
+    for (const auto& [x, y] : ring) d.points.emplace_back(x + jitter(rng), y + jitter(rng));
+    const unsigned n = unsigned(ring.size());
+    for (unsigned i = 0; i < n; ++i) d.boundary.emplace_back(first + i, first + (i + 1) % n);
+  }
+  d.number_of_boundary_vertices = d.points.size();
+  CGAL::Polygon_2<K> po(d.points.begin(), d.points.begin() + long(outer.size()));
+  CGAL::Polygon_2<K> ph(d.points.begin() + long(outer.size()), d.points.end());
+  std::uniform_real_distribution<double> u(0.0, 10.3);
+  while (int(d.points.size() - d.number_of_boundary_vertices) < interior_points) {
+    const Point p(u(rng), u(rng));
+    if (po.bounded_side(p) != CGAL::ON_BOUNDED_SIDE || ph.bounded_side(p) != CGAL::ON_UNBOUNDED_SIDE) continue;
+    bool near_boundary = false;  // keep interior points off the boundary
+    for (const auto& [a, b] : d.boundary)
+      if (CGAL::squared_distance(p, K::Segment_2(d.points[a], d.points[b])) < 0.01) near_boundary = true;
+    if (!near_boundary) d.points.push_back(p);
+  }
+  return d;
+}
+
+// The exact sign of cot(alpha) + cot(beta) for the diamond of edge e, from the stored lengths,
+// with Heron's formula in CORE::Expr: cot = (b^2 + c^2 - a^2) / (4 area).
+CGAL::Sign exact_cotan_sum_sign(double e, double a1, double b1, double a2, double b2) {
+  using E = CORE::Expr;
+  const auto four_area = [](const E& a, const E& b, const E& c) {
+    return CGAL::sqrt((a + b + c) * (b + c - a) * (a - b + c) * (a + b - c));
+  };
+  const E le(e), x1(a1), y1(b1), x2(a2), y2(b2);
+  const E cot1 = (x1 * x1 + y1 * y1 - le * le) / four_area(le, x1, y1);
+  const E cot2 = (x2 * x2 + y2 * y2 - le * le) / four_area(le, x2, y2);
+  return CGAL::sign(cot1 + cot2);
+}
+
+template <class T>
+int count_exactly_non_Delaunay(const T& t, bool use_core) {
+  int n = 0;
+  for (const Edge_index e : t.edges()) {
+    if (t.is_boundary(e)) continue;
+    const Halfedge_index h = t.halfedge(e), o = t.opposite(h);
+    const double l = t.length(h), a1 = t.length(t.next(h)), b1 = t.length(t.prev(h)), a2 = t.length(t.next(o)),
+                 b2 = t.length(t.prev(o));
+    const CGAL::Sign s = use_core ? exact_cotan_sum_sign(l, a1, b1, a2, b2)
+                                  : IT::Filtered_intrinsic_traits::delaunay_sign(a1, b1, l, a2, b2);
+    if (s == CGAL::NEGATIVE) ++n;
+  }
+  return n;
+}
+
+// ===========================================================================
+// Domains with boundary
+// ===========================================================================
+
+TEST(FlatConstrained, PolygonWithAHoleMatchesCGALsConstrainedDelaunayTriangulation) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const Domain d = c_shaped_domain_with_hole(seed, 150);
+    const CDT reference = constrained<CDT>(d.points, d.boundary);
+    const Faces expected_faces = domain_faces(reference);
+    // Start from a plain (non-Delaunay) constrained triangulation of the same domain.
+    const CT start = constrained<CT>(d.points, d.boundary);
+    Tri t = intrinsic_from(d.points, domain_faces(start));
+    ASSERT_EQ(t.check_validity(), "");
+    ASSERT_EQ(t.number_of_faces(), expected_faces.size());
+    EXPECT_EQ(long(t.number_of_vertices()) - long(t.number_of_edges()) + long(t.number_of_faces()), 0);  // an annulus
+    Edge_set boundary;
+    for (const auto& [a, b] : d.boundary) boundary.insert(upair(a, b));
+    EXPECT_EQ(boundary_edges_of(t), boundary);
+    std::mt19937 rng(seed);
+    scramble(t, rng, int(t.number_of_edges()));
+    EXPECT_GT(t.number_of_non_Delaunay_edges(), 0u);
+    t.flip_to_Delaunay();
+    EXPECT_TRUE(t.is_Delaunay());
+    // Boundary edges are never flipped, and the rest is the constrained Delaunay triangulation.
+    EXPECT_EQ(boundary_edges_of(t), boundary);
+    const std::string diff = difference(edges_of(t), edges_of(expected_faces));
+    EXPECT_TRUE(diff.empty()) << "seed " << seed << ":" << diff;
+    double area = 0;
+    for (const auto& f : expected_faces) area += K::Triangle_2(d.points[f[0]], d.points[f[1]], d.points[f[2]]).area();
+    EXPECT_NEAR(t.total_area(), area, 1e-10);
+  }
+}
+
+TEST(FlatConstrained, BoundaryEdgesRefuseEveryFlip) {
+  const Domain d = c_shaped_domain_with_hole(9, 40);
+  Tri t = intrinsic_from(d.points, domain_faces(constrained<CT>(d.points, d.boundary)));
+  for (const auto& [a, b] : d.boundary) {
+    const Edge_index e = find_edge(t, a, b);
+    ASSERT_TRUE(e.is_valid());
+    EXPECT_TRUE(t.is_boundary(e));
+    EXPECT_EQ(t.flip(e), Flip_status::boundary);
+  }
+}
+
+// Interior segments: edges of a plain insertion triangulation of random points that are not
+// Delaunay edges (so that the constraint matters), pairwise non-crossing since they come from
+// one triangulation.
+struct Constrained_case {
+  std::vector<Point> points;
+  Faces start;
+  std::vector<std::pair<unsigned, unsigned>> segments;
+};
+
+Constrained_case constrained_case(unsigned seed) {
+  Constrained_case c;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 120; ++i) c.points.emplace_back(u(rng), u(rng));
+  const CT plain = constrained<CT>(c.points, {});
+  const CDT delaunay = constrained<CDT>(c.points, {});
+  Edge_set delaunay_edges;
+  for (auto e = delaunay.finite_edges_begin(); e != delaunay.finite_edges_end(); ++e)
+    delaunay_edges.insert(upair(e->first->vertex(CDT::cw(e->second))->info(), e->first->vertex(CDT::ccw(e->second))->info()));
+  for (auto e = plain.finite_edges_begin(); e != plain.finite_edges_end(); ++e) {
+    const unsigned a = e->first->vertex(CT::cw(e->second))->info(), b = e->first->vertex(CT::ccw(e->second))->info();
+    if (!delaunay_edges.count(upair(a, b)) && !plain.is_infinite(e->first) && !plain.is_infinite(e->first->neighbor(e->second)) &&
+        c.segments.size() < 15 && rng() % 3 == 0)
+      c.segments.emplace_back(a, b);
+  }
+  for (auto f = plain.finite_faces_begin(); f != plain.finite_faces_end(); ++f)
+    c.start.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  return c;
+}
+
+Edge_set reference_edges(const Constrained_case& c) {
+  const CDT reference = constrained<CDT>(c.points, c.segments);
+  Edge_set s;
+  for (auto e = reference.finite_edges_begin(); e != reference.finite_edges_end(); ++e)
+    s.insert(upair(e->first->vertex(CDT::cw(e->second))->info(), e->first->vertex(CDT::ccw(e->second))->info()));
+  return s;
+}
+
+TEST(FlatConstrained, SegmentsMarkedWithSetConstrainedMatchCGALsConstrainedDelaunayTriangulation) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const Constrained_case c = constrained_case(seed);
+    ASSERT_GE(c.segments.size(), 5u);
+    Tri t = intrinsic_from(c.points, c.start);
+    for (const auto& [a, b] : c.segments) {
+      const Edge_index e = find_edge(t, a, b);
+      ASSERT_TRUE(e.is_valid());
+      t.set_constrained(e, true);
+    }
+    std::mt19937 rng(seed);
+    scramble(t, rng, 300);  // flip() refuses the constrained edges
+    t.flip_to_Delaunay();
+    EXPECT_EQ(t.number_of_non_Delaunay_edges(), 0u);
+    int non_Delaunay_constraints = 0;
+    for (const auto& [a, b] : c.segments) {
+      const Edge_index e = find_edge(t, a, b);
+      ASSERT_TRUE(e.is_valid()) << "constrained edge " << a << "-" << b << " was flipped";
+      EXPECT_TRUE(t.is_constrained(e));
+      non_Delaunay_constraints += t.is_Delaunay(e) ? 0 : 1;
+    }
+    EXPECT_GT(non_Delaunay_constraints, 0);  // the constraints matter
+    const std::string diff = difference(edges_of(t), reference_edges(c));
+    EXPECT_TRUE(diff.empty()) << "seed " << seed << ":" << diff;
+  }
+}
+
+// A readable property map Edge_index -> bool over a vector of flags indexed by edge index.
+struct Edge_flags_map {
+  using key_type = Edge_index;
+  using value_type = bool;
+  using reference = bool;
+  using category = boost::readable_property_map_tag;
+  const std::vector<char>* flags = nullptr;
+  friend bool get(const Edge_flags_map& m, Edge_index e) { return (*m.flags)[e.idx()] != 0; }
+};
+
+TEST(FlatConstrained, SegmentsGivenByTheEdgeIsConstrainedMapNamedParameterMatchCGALsConstrainedDelaunayTriangulation) {
+  for (unsigned seed = 5; seed <= 8; ++seed) {
+    const Constrained_case c = constrained_case(seed);
+    ASSERT_GE(c.segments.size(), 5u);
+    Tri t = intrinsic_from(c.points, c.start);
+    std::vector<char> flags(t.complex().edge_capacity(), 0);
+    for (const auto& [a, b] : c.segments) {
+      const Edge_index e = find_edge(t, a, b);
+      ASSERT_TRUE(e.is_valid() && e.idx() < flags.size());
+      flags[e.idx()] = 1;
+    }
+    std::mt19937 rng(seed);
+    scramble(t, rng, 300, [&](Edge_index e) { return flags[e.idx()] != 0; });  // flips keep edge indices
+    const Edge_flags_map map{&flags};
+    if (seed % 2) {
+      t.flip_to_Delaunay(CGAL::parameters::edge_is_constrained_map(map));
+    } else {
+      IT::flip_to_Delaunay(t, CGAL::parameters::edge_is_constrained_map(map));  // the free function
+    }
+    for (const auto& [a, b] : c.segments) {
+      const Edge_index e = find_edge(t, a, b);
+      ASSERT_TRUE(e.is_valid()) << "constrained edge " << a << "-" << b << " was flipped";
+      EXPECT_FALSE(t.is_constrained(e));  // the map does not change the triangulation's own flags
+    }
+    const std::string diff = difference(edges_of(t), reference_edges(c));
+    EXPECT_TRUE(diff.empty()) << "seed " << seed << ":" << diff;
+    // Without the map, the same triangulation continues to the unconstrained Delaunay triangulation.
+    EXPECT_GT(t.flip_to_Delaunay(), 0u);
+    const CDT plain_delaunay = constrained<CDT>(c.points, {});
+    Edge_set dt;
+    for (auto e = plain_delaunay.finite_edges_begin(); e != plain_delaunay.finite_edges_end(); ++e)
+      dt.insert(upair(e->first->vertex(CDT::cw(e->second))->info(), e->first->vertex(CDT::ccw(e->second))->info()));
+    EXPECT_TRUE(difference(edges_of(t), dt).empty());
+  }
+}
+
+// ===========================================================================
+// Robustness: plain double predicates against the default (exact) ones
+// ===========================================================================
+
+// Four points on the unit circle, at 86, 117, 243 and 275 degrees (cos and sin rounded to
+// double), triangulated by the diagonal 0-2. Found by the search below (seed 24).
+const std::array<Point, 4> nearly_cocircular = {Point(0x1.1db8f6d6a5133p-4, 0x1.fec0b7170fff6p-1),
+                                                Point(-0x1.d0e2e2b44ddffp-2, 0x1.c83201d3d2c6dp-1),
+                                                Point(-0x1.d0e2e2b44de03p-2, -0x1.c83201d3d2c6cp-1),
+                                                Point(0x1.64fd6b8c280eep-4, -0x1.fe0d3b41815a2p-1)};
+
+template <class T>
+T diamond(const std::array<Point, 4>& p) {
+  const auto d = [&](int i, int j) {
+    const double dx = p[i].x() - p[j].x(), dy = p[i].y() - p[j].y();
+    return std::sqrt(dx * dx + dy * dy);
+  };
+  return T(std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}},
+           std::vector<std::array<double, 3>>{{d(0, 1), d(1, 2), d(2, 0)}, {d(0, 2), d(2, 3), d(3, 0)}});
+}
+
+TEST(Robustness, DoublePredicatesLeaveANonDelaunayEdgeThatTheDefaultTraitsFlip) {
+  Double_tri dbl = diamond<Double_tri>(nearly_cocircular);
+  Tri flt = diamond<Tri>(nearly_cocircular);
+  ASSERT_EQ(dbl.lengths(), flt.lengths());  // the same stored lengths
+  // By the exact sign on the stored lengths, the diagonal 0-2 is not Delaunay...
+  EXPECT_EQ(count_exactly_non_Delaunay(flt, true), 1);
+  EXPECT_EQ(count_exactly_non_Delaunay(flt, false), 1);
+  // ... but double arithmetic rounds its (tiny, negative) cotangent sum to a non-negative value.
+  const Edge_index diagonal(2u);
+  ASSERT_EQ(upair(dbl.source(dbl.halfedge(diagonal)), dbl.target(dbl.halfedge(diagonal))), upair(0, 2));
+  EXPECT_TRUE(dbl.is_Delaunay(diagonal));
+  EXPECT_FALSE(flt.is_Delaunay(diagonal));
+  EXPECT_EQ(dbl.flip_to_Delaunay(), 0u);
+  EXPECT_EQ(count_exactly_non_Delaunay(dbl, true), 1);  // left non-Delaunay
+  EXPECT_EQ(count_exactly_non_Delaunay(dbl, false), 1);
+  EXPECT_EQ(flt.flip_to_Delaunay(), 1u);
+  EXPECT_EQ(count_exactly_non_Delaunay(flt, true), 0);  // the default model is Delaunay exactly
+  EXPECT_EQ(count_exactly_non_Delaunay(flt, false), 0);
+  EXPECT_EQ(upair(flt.source(flt.halfedge(diagonal)), flt.target(flt.halfedge(diagonal))), upair(1, 3));
+}
+
+TEST(Robustness, ADeterministicSearchFindsNearlyCocircularDiamondsWhereDoubleFails) {
+  // Four points on the unit circle at integer degrees, one per quadrant (seeded).
+  int double_fails = 0, tried = 0;
+  bool fixed_case_found = false;
+  for (unsigned seed = 0; seed < 300; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> deg(1, 89);
+    std::array<Point, 4> p;
+    for (int k = 0; k < 4; ++k) {
+      const double a = (90 * k + deg(rng)) * std::numbers::pi / 180;
+      p[k] = Point(std::cos(a), std::sin(a));
+    }
+    ++tried;
+    Double_tri dbl = diamond<Double_tri>(p);
+    Tri flt = diamond<Tri>(p);
+    dbl.flip_to_Delaunay();
+    flt.flip_to_Delaunay();
+    EXPECT_EQ(count_exactly_non_Delaunay(flt, true), 0) << "seed " << seed;
+    if (count_exactly_non_Delaunay(dbl, true) > 0) {
+      ++double_fails;
+      if (p == nearly_cocircular) fixed_case_found = true;
+    }
+  }
+  EXPECT_EQ(tried, 300);
+  EXPECT_GE(double_fails, 3);
+  EXPECT_TRUE(fixed_case_found);  // seed 24 gives the fixed configuration above (with this libm)
+}
+
+TEST(Robustness, OnAScrambledNearlyCocircularPolygonTheDefaultTraitsEndExactlyDelaunay) {
+  // 24 points on the unit circle (rounded), fan-triangulated then scrambled: every diamond is
+  // nearly cocircular, so double predicates decide many of them wrongly.
+  int double_left_bad = 0;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 2 * std::numbers::pi);
+    std::vector<double> angles(24);
+    for (double& a : angles) a = u(rng);
+    std::sort(angles.begin(), angles.end());
+    std::vector<Point> p;
+    for (const double a : angles) p.emplace_back(std::cos(a), std::sin(a));
+    std::vector<std::array<int, 3>> faces;
+    std::vector<std::array<double, 3>> lengths;
+    const auto d = [&](int i, int j) {
+      const double dx = p[i].x() - p[j].x(), dy = p[i].y() - p[j].y();
+      return std::sqrt(dx * dx + dy * dy);
+    };
+    for (int i = 1; i + 1 < 24; ++i) {
+      faces.push_back({0, i, i + 1});
+      lengths.push_back({d(0, i), d(i, i + 1), d(i + 1, 0)});
+    }
+    Tri flt(faces, lengths);
+    Double_tri dbl(faces, lengths);
+    std::mt19937 r2(seed + 100);
+    scramble(flt, r2, 60);
+    flt.flip_to_Delaunay();
+    EXPECT_EQ(count_exactly_non_Delaunay(flt, true), 0) << "seed " << seed;
+    EXPECT_EQ(count_exactly_non_Delaunay(flt, false), 0) << "seed " << seed;
+    try {
+      dbl.flip_to_Delaunay();
+      double_left_bad += count_exactly_non_Delaunay(dbl, true);
+    } catch (const IT::Non_termination&) {
+      ++double_left_bad;  // cycling is the other failure mode of inexact predicates
+    }
+  }
+  EXPECT_GT(double_left_bad, 0);
+}
+
+} // namespace

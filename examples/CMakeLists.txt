@@ -15,5 +15,6 @@ file(GLOB _intrinsic_cli_sources CONFIGURE_DEPENDS
 if(_intrinsic_cli_sources)
   intrinsic_add_executable(intrinsic ${_intrinsic_cli_sources})
   target_include_directories(intrinsic PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/cli")
+  target_compile_definitions(intrinsic PRIVATE INTRINSIC_VERSION="${PROJECT_VERSION}")
   install(TARGETS intrinsic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

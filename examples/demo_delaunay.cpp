@@ -8,7 +8,9 @@
 // Reads IN (OFF/OBJ/PLY/STL), builds its intrinsic triangulation, flips it to
 // intrinsic Delaunay and prints a before/after table: minimum and maximum
 // corner angle, negative cotan weights (which break the maximum principle of
-// the cotan Laplacian), non-Delaunay edges, flips and times. The surface
+// the cotan Laplacian; weights that are negative only by rounding, about
+// -1e-16, on nearly cocircular diamonds, are counted apart), non-Delaunay
+// edges (exact test on the stored lengths), flips and times. The surface
 // itself is unchanged: same vertices, same total area, same angle sums.
 // With --out-dir, also writes DIR/demo_delaunay.json with the same values.
 // Exits with 1 on error or if an edge is left non-Delaunay, 0 otherwise.
@@ -45,7 +47,8 @@ struct Stats {
   std::size_t vertices = 0, edges = 0, faces = 0;
   double min_angle_deg = 0, max_angle_deg = 0;
   std::size_t angles_below_5_deg = 0, angles_above_150_deg = 0;
-  std::size_t negative_cotan_weights = 0;
+  std::size_t negative_cotan_weights = 0;           // below -1e-12 (|cot a| + |cot b|)
+  std::size_t rounding_level_negative_weights = 0;  // negative, but only by rounding
   std::size_t non_delaunay_edges = 0;
   double total_area = 0;
 };
@@ -69,8 +72,16 @@ Stats statistics(const Tri& tri) {
   }
   s.min_angle_deg = lo;
   s.max_angle_deg = hi;
-  for (const auto e : tri.edges())
-    if (Tri::Traits_type::to_double(tri.cotan_weight(e)) < 0) ++s.negative_cotan_weights;
+  // A nearly cocircular diamond has a weight of about +-1e-16 (|cot a| + |cot b|)
+  // whatever its diagonal: count those separately from the real negative weights.
+  for (const auto e : tri.edges()) {
+    const auto h = tri.halfedge(e);
+    const double w = Tri::Traits_type::to_double(tri.cotan_weight(e));
+    const double scale = std::abs(Tri::Traits_type::to_double(tri.cotan(h))) +
+                         std::abs(Tri::Traits_type::to_double(tri.cotan(tri.opposite(h))));
+    if (w < -1e-12 * scale) ++s.negative_cotan_weights;
+    else if (w < 0) ++s.rounding_level_negative_weights;
+  }
   // The exact test (filtered predicate on the stored lengths), whatever the kernel.
   const auto& dc = tri.complex();
   for (const auto e : tri.edges()) {
@@ -121,6 +132,7 @@ std::string json_stats(const Stats& s) {
     << ",\"min_angle_deg\":" << json_number(s.min_angle_deg) << ",\"max_angle_deg\":" << json_number(s.max_angle_deg)
     << ",\"angles_below_5_deg\":" << s.angles_below_5_deg << ",\"angles_above_150_deg\":" << s.angles_above_150_deg
     << ",\"negative_cotan_weights\":" << s.negative_cotan_weights
+    << ",\"rounding_level_negative_cotan_weights\":" << s.rounding_level_negative_weights
     << ",\"non_delaunay_edges\":" << s.non_delaunay_edges << ",\"total_area\":" << json_number(s.total_area) << "}";
   return o.str();
 }
@@ -173,6 +185,9 @@ int run(const std::string& in, const std::optional<std::string>& out_dir) {
             std::to_string(after.angles_above_150_deg));
   print_row("negative cotan weights", std::to_string(before.negative_cotan_weights),
             std::to_string(after.negative_cotan_weights));
+  if (before.rounding_level_negative_weights + after.rounding_level_negative_weights > 0)
+    print_row("  + negative by rounding only", std::to_string(before.rounding_level_negative_weights),
+              std::to_string(after.rounding_level_negative_weights));
   print_row("non-Delaunay edges", std::to_string(before.non_delaunay_edges), std::to_string(after.non_delaunay_edges));
   print_row("edges", std::to_string(before.edges), std::to_string(after.edges));
   print_row("flips", "", std::to_string(flips));

@@ -87,12 +87,15 @@ constexpr const char* delaunay_usage_text =
     "JSON keys: input, format, kernel, file_vertices, file_faces, input_vertices,\n"
     "input_faces, input_edges, vertices, edges, faces, boundary_edges, degenerate_faces,\n"
     "input_non_delaunay_edges, flips, non_delaunay_edges, non_delaunay_edges_native,\n"
+    "non_delaunay_edges_rounded,\n"
     "input_min_angle_deg, min_angle_deg, max_angle_deg, mollify_epsilon (with\n"
     "--mollify), valid (with --check), out (with --out), repairs {...},\n"
     "time_ms {load, build, mollify, flip, stats, write, total}.\n"
-    "non_delaunay_edges is always counted with the exact predicate of the filtered\n"
-    "kernel on the stored lengths (rounded to double for --kernel exact);\n"
-    "non_delaunay_edges_native with the predicate of the chosen kernel.\n";
+    "non_delaunay_edges is always counted with an exact predicate on the stored\n"
+    "lengths: the filtered kernel's for double lengths (filtered, double), the exact\n"
+    "kernel's on its exact lengths (exact); non_delaunay_edges_native with the\n"
+    "predicate of the chosen kernel; non_delaunay_edges_rounded with the filtered\n"
+    "predicate on the lengths rounded to double.\n";
 
 // A usage error: exit status 2.
 struct Usage_error : std::runtime_error {
@@ -295,8 +298,10 @@ std::string run_delaunay(const Delaunay_options& opt, const Mesh& mesh, const IT
   time.real("flip", ms_since(t0), 3);
 
   t0 = Clock::now();
-  const std::size_t non_delaunay = count_non_delaunay_filtered(tr);
+  const std::size_t non_delaunay_rounded = count_non_delaunay_filtered(tr);
   const std::size_t non_delaunay_native = tr.number_of_non_Delaunay_edges();
+  // Exact on the stored lengths: for exact lengths that is the exact kernel's own predicate.
+  const std::size_t non_delaunay = Traits::has_exact_constructions ? non_delaunay_native : non_delaunay_rounded;
   const Angle_range angles = corner_angles(tr);
   std::size_t boundary_edges = 0;
   for (const IT::Edge_index e : tr.edges())
@@ -335,6 +340,7 @@ std::string run_delaunay(const Delaunay_options& opt, const Mesh& mesh, const IT
       .num("flips", flips)
       .num("non_delaunay_edges", non_delaunay)
       .num("non_delaunay_edges_native", non_delaunay_native)
+      .num("non_delaunay_edges_rounded", non_delaunay_rounded)
       .real("input_min_angle_deg", input_angles.min_deg)
       .real("min_angle_deg", angles.min_deg)
       .real("max_angle_deg", angles.max_deg);

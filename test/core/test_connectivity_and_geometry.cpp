@@ -527,8 +527,9 @@ TEST(DeltaComplex, RemovingADegreeThreeVertexUndoesInsertInFace) {
   expect_handshake_and_prev_next(c);
 }
 
-TEST(DeltaComplex, DegreeThreeVertexOfASelfGluedFanIsNotRemovable) {
-  // In the folded triangle with an inserted vertex, the corner vertex 1 has degree 2 in distinct faces...
+TEST(DeltaComplex, OnlyInteriorDegreeThreeVerticesWithThreeDistinctFacesAreRemovable) {
+  // The folded triangle: vertex 1 has degree one, vertex 0 is on the boundary; a vertex inserted
+  // in its (self-glued) face has three distinct faces and is removable again.
   Delta_complex c(2, {{0, 0, 1}}, {{0, 1, 1}}, 2);
   EXPECT_FALSE(c.is_removable_degree_3(Vertex_index(1u)));  // degree one
   EXPECT_FALSE(c.is_removable_degree_3(Vertex_index(0u)));  // on the boundary
@@ -1115,6 +1116,12 @@ TEST(IntrinsicInsertion, RejectsNonPositiveBarycentricCoordinatesAndParametersOu
   EXPECT_THROW(t.split_edge(h, -0.5), IT::Invalid_argument);
   EXPECT_EQ(t.number_of_vertices(), 4u);
   EXPECT_EQ(t.check_validity(), "");
+  // An edge whose two sides are in one face (the folded triangle) cannot be split.
+  Tri folded(2, Faces{{0, 0, 1}}, Faces{{0, 1, 1}}, std::vector<double>{1.0, 2.0});
+  EXPECT_THROW(folded.split_edge(folded.halfedge(Edge_index(1u)), 0.5), IT::Invalid_argument);
+  EXPECT_NO_THROW(folded.split_edge(folded.halfedge(Edge_index(0u)), 0.5));  // the loop on the boundary
+  EXPECT_EQ(folded.check_validity(), "");
+  EXPECT_NEAR(folded.total_area(), std::sqrt(15.0) / 4, 1e-15);
 }
 
 TEST(IntrinsicInsertion, RemovingInsertedVerticesRestoresTheCountsAndTheArea) {
@@ -1169,7 +1176,9 @@ TEST(IntrinsicInsertion, RemovingAStraightBoundaryVertexJoinsItsTwoBoundaryEdges
   ASSERT_TRUE(joined.is_valid());
   EXPECT_TRUE(t.is_boundary(joined));
   EXPECT_TRUE(t.length(joined) == Q(3));
-  EXPECT_TRUE(t.face_area(Face_index(0u)) + t.face_area(Face_index(1u)) == area);
+  Q after(0);
+  for (const Face_index f : t.faces()) after = after + t.face_area(f);  // face indices may have changed
+  EXPECT_TRUE(after == area);
   // In double, the same removal restores the lengths up to rounding.
   Tri d(std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}},
         std::vector<std::array<double, 3>>{{3.0, 4.0, 5.0}, {5.0, 3.0, 4.0}});
@@ -1326,6 +1335,55 @@ TEST(Laplacian, IsSymmetricWithZeroRowSums) {
       diag[j] += t.cotan_weight(e);
     }
     for (Eigen::Index i = 0; i < L.rows(); ++i) EXPECT_NEAR(D(i, i), diag[i], 1e-12);
+  }
+}
+
+// The Dirichlet energy of the piecewise-linear interpolant of u, face by face: each face laid
+// out in the plane from its lengths (law of cosines), the gradient solved from the corner values.
+double face_gradient_energy(const Tri& t, const Eigen::VectorXd& u) {
+  double energy = 0;
+  for (const Face_index f : t.faces()) {
+    const Halfedge_index h = t.halfedge(f);
+    const int i = int(t.source(h)), j = int(t.target(h)), k = int(t.target(t.next(h)));
+    const double lij = t.length(h), ljk = t.length(t.next(h)), lki = t.length(t.prev(h));
+    const double x = (lij * lij + lki * lki - ljk * ljk) / (2 * lij), y = std::sqrt(lki * lki - x * x);
+    // g . (lij, 0) = u_j - u_i and g . (x, y) = u_k - u_i.
+    const double gx = (u[j] - u[i]) / lij, gy = (u[k] - u[i] - gx * x) / y;
+    energy += 0.5 * lij * y * (gx * gx + gy * gy);
+  }
+  return energy;
+}
+
+TEST(Laplacian, QuadraticFormIsTheDirichletEnergyAlsoOnDeltaComplexesWithLoopsAndMultipleEdges) {
+  std::vector<Tri> cases;
+  // A tetrahedron with a flipped edge (a double edge 2-3).
+  const Mesh_data tet{{P3(0, 0, 0), P3(1.2, 0.1, 0), P3(0.3, 1.1, 0.2), P3(0.4, 0.3, 0.9)},
+                      {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}};
+  cases.push_back(tet.triangulation());
+  ASSERT_EQ(cases.back().flip(find_edge(cases.back(), 0, 1)), Flip_status::flipped);
+  // The sphere of two triangles glued along all three edges, flipped into a loop.
+  cases.emplace_back(3, Faces{{0, 1, 2}, {0, 2, 1}}, Faces{{0, 1, 2}, {2, 1, 0}}, std::vector<double>{3.0, 3.5, 4.0});
+  ASSERT_EQ(cases.back().flip(Edge_index(0u)), Flip_status::flipped);
+  // The sphere of two folded triangles glued along a loop.
+  cases.emplace_back(3, Faces{{0, 0, 1}, {0, 0, 2}}, Faces{{0, 1, 1}, {0, 2, 2}}, std::vector<double>{1.0, 1.5, 0.8});
+  // A bumpy disk after inserting vertices and flipping to Delaunay.
+  cases.push_back(bumpy_grid(4).triangulation());
+  for (int k = 0; k < 5; ++k) cases.back().insert_in_face(Face_index(size_type(2 * k)), {1.0, 2.0, 1.5});
+  cases.back().flip_to_Delaunay();
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  for (const Tri& t : cases) {
+    ASSERT_EQ(t.check_validity(), "");
+    const Eigen::SparseMatrix<double> L = IT::cotan_Laplacian(t);
+    const Eigen::MatrixXd D(L);
+    EXPECT_EQ((D - D.transpose()).norm(), 0.0);
+    EXPECT_LE((L * Eigen::VectorXd::Ones(L.rows())).cwiseAbs().maxCoeff(), 1e-12);
+    for (int trial = 0; trial < 3; ++trial) {
+      Eigen::VectorXd u(L.rows());
+      for (Eigen::Index i = 0; i < u.size(); ++i) u[i] = g(rng);
+      const double e = face_gradient_energy(t, u);
+      EXPECT_NEAR(u.dot(L * u), e, 1e-10 * (1 + e));
+    }
   }
 }
 

@@ -63,7 +63,7 @@ public:
   }
 
   /// Builds a complex from a halfedge structure given as arrays over the
-  /// halfedges `0 .. 2E-1` (halfedges `2e` and `2e+1` forming edge `e`):
+  /// the halfedges, numbered from 0 to 2E-1 (halfedges `2e` and `2e+1` forming edge `e`):
   /// the next halfedge, the target vertex and the face (`null_index` for a
   /// border halfedge) of each, for `number_of_vertices` vertices and
   /// `number_of_faces` faces, and optionally the halfedge of each face

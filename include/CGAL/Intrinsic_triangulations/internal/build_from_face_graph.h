@@ -108,8 +108,8 @@ struct Face_graph_arrays {
 };
 
 // Reads the graph's own halfedge structure; triangulation vertex i is the
-// vertex of index i of the graph's (initialized) vertex index map, face f and
-// edge e likewise (edge e's halfedge 2e is `halfedge(e, g)`).
+// vertex of index i of the graph's (initialized) vertex index map, face f
+// likewise, and edge e the e-th edge of edges(g).
 template <class FT, class FaceGraph, class NamedParameters, class Sqrt>
 Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters& np, const Sqrt& sqrt_) {
   using parameters::choose_parameter;
@@ -127,26 +127,37 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
   out.number_of_vertices = static_cast<size_type>(nv);
   out.number_of_faces = static_cast<size_type>(nf);
 
-  // Edge e of the graph (edge index map) gives our halfedges 2e (the one of
-  // smaller halfedge index) and 2e+1; computed on the fly, so one pass
+  // Edge e is the e-th edge of edges(g) (the edge index order of a
+  // Surface_mesh without garbage), with our halfedge 2e the one of smaller
+  // halfedge index and 2e+1 the other; computed on the fly, so one pass
   // suffices. (`halfedge(edge(h))` need not be canonical: CGAL's edge
-  // descriptors may remember an orientation.)
-  const auto eim = get_initialized_edge_index_map(g, np);
+  // descriptors may remember an orientation.) The numbering goes through the
+  // halfedge index map only: CGAL 5.5 cannot make an edge index map of a
+  // Polyhedron_3 without ids (its edge descriptor always claims an id()) nor
+  // of a Triangulation_2 (its edge descriptor has no hash).
   const auto him = get_initialized_halfedge_index_map(g, np);
-  const std::size_t ne = static_cast<std::size_t>(std::distance(edges(g).begin(), edges(g).end()));
-  const auto ours = [&](const auto h) -> size_type {
-    const std::size_t i = get(eim, edge(h, g));
-    if (i >= ne) throw Invalid_argument("the input's edge indices are out of range: collect its garbage first");
-    return static_cast<size_type>(2 * i + (get(him, h) < get(him, opposite(h, g)) ? 0 : 1));
+  const std::size_t nh = static_cast<std::size_t>(num_halfedges(g));
+  std::vector<size_type> edge_of(nh, null_index);
+  std::size_t ne = 0;
+  for (const auto& e : edges(g)) {
+    const std::size_t i = get(him, halfedge(e, g)), j = get(him, opposite(halfedge(e, g), g));
+    if (i >= nh || j >= nh)
+      throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
+    edge_of[i] = edge_of[j] = static_cast<size_type>(ne++);
+  }
+  const auto ours = [&](const auto& h) -> size_type {
+    const std::size_t i = get(him, h);
+    if (i >= nh || edge_of[i] == null_index)
+      throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
+    return static_cast<size_type>(2 * std::size_t(edge_of[i]) + (i < get(him, opposite(h, g)) ? 0 : 1));
   };
   out.next.assign(2 * ne, null_index);
   out.target.assign(2 * ne, null_index);
   out.face.assign(2 * ne, null_index);
   out.lengths.resize(ne);
   using GT = boost::graph_traits<FaceGraph>;
-  for (const auto e : edges(g)) {
-    const std::size_t ei = get(eim, e);
-    if (ei >= ne) throw Invalid_argument("the input's edge indices are out of range: collect its garbage first");
+  for (const auto& e : edges(g)) {
+    const std::size_t ei = edge_of[get(him, halfedge(e, g))];
     const auto h0 = halfedge(e, g);
     const auto h1 = opposite(h0, g);
     const std::size_t v0 = get(vim, target(h0, g)), v1 = get(vim, target(h1, g));
@@ -163,7 +174,7 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
     out.lengths[ei] = point_distance<FT>(get(vpm, target(h1, g)), get(vpm, target(h0, g)), sqrt_);
   }
   out.face_halfedge.assign(nf, null_index);
-  for (const auto f : faces(g)) {
+  for (const auto& f : faces(g)) {
     const std::size_t fi = get(fim, f);
     if (fi >= nf) throw Invalid_argument("the input's face indices are out of range: collect its garbage first");
     out.face_halfedge[fi] = ours(halfedge(f, g));

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 namespace CGAL {
@@ -61,8 +62,15 @@ Sign convex_corner_sign_from_squares(const NT& ab2, const NT& ac2, const NT& bc2
 
 // Area of a triangle with sides a, b, c by Kahan's arrangement of Heron's
 // formula, accurate for needles; 0 when the triangle inequality fails.
+// Exact number types take Heron's formula as it is: it is exact there, and
+// the comparisons of Kahan's sort would cost exact zero tests (exponential
+// for CORE::Expr when two sides are equal but built differently).
 template <class NT>
 NT triangle_area(NT a, NT b, NT c) {
+  if constexpr (!std::is_floating_point_v<NT>) {
+    using CGAL::sqrt;
+    return sqrt((a + b + c) * (b + c - a) * (c + a - b) * (a + b - c)) / NT(4);
+  }
   if (a < b) std::swap(a, b);
   if (a < c) std::swap(a, c);
   if (b < c) std::swap(b, c);

@@ -38,40 +38,11 @@ done
 [[ -f "$mesh" ]] || { echo "demo.sh: no such mesh '$mesh'" >&2; exit 1; }
 
 cd "$root"
-jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
-start=$SECONDS
-phase() { printf '\n=== %s (t=%ds)\n' "$1" $((SECONDS - start)); }
-
-phase "dependencies"
-./scripts/install-deps.sh
-
-if [[ -n "${CMAKE_GENERATOR:-}" ]]; then
-  generator="$CMAKE_GENERATOR"
-elif command -v ninja >/dev/null 2>&1; then
-  generator=Ninja
-else
-  generator="Unix Makefiles"
-fi
-
-# The same build tree and options as `scripts/test.sh` (Release), so that the
-# two scripts share build/ without reconfiguring each other's options.
+source ./scripts/common.sh
+install_dependencies
 build="build"
-configure_args=(
-  -DCMAKE_BUILD_TYPE=Release
-  -DINTRINSIC_SANITIZE=OFF
-  -DINTRINSIC_BUILD_TESTS=ON
-  -DINTRINSIC_BUILD_EXAMPLES=ON
-)
-# A build tree configured with another generator cannot be reused.
-if [[ -f "$build/CMakeCache.txt" ]] &&
-   ! grep -qxF "CMAKE_GENERATOR:INTERNAL=$generator" "$build/CMakeCache.txt"; then
-  rm -rf "$build"
-fi
-
-phase "configure $build"
-mkdir -p "$build"
-cmake -S . -B "$build" -G "$generator" "${configure_args[@]}" >"$build/configure.log" 2>&1 ||
-  { cat "$build/configure.log"; exit 1; }
+configure_args=("${release_configure_args[@]}")
+configure_build_tree
 
 phase "build intrinsic demo_delaunay (-j$jobs)"
 cmake --build "$build" -j "$jobs" --target intrinsic demo_delaunay

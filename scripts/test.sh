@@ -20,20 +20,8 @@ for arg in "$@"; do
   esac
 done
 
-jobs="${JOBS:-$(nproc 2>/dev/null || echo 2)}"
-start=$SECONDS
-phase() { printf '\n=== %s (t=%ds)\n' "$1" $((SECONDS - start)); }
-
-phase "dependencies"
-./scripts/install-deps.sh
-
-if [[ -n "${CMAKE_GENERATOR:-}" ]]; then
-  generator="$CMAKE_GENERATOR"
-elif command -v ninja >/dev/null 2>&1; then
-  generator=Ninja
-else
-  generator="Unix Makefiles"
-fi
+source ./scripts/common.sh
+install_dependencies
 
 if ((sanitize)); then
   build="build-asan"
@@ -53,26 +41,11 @@ if ((sanitize)); then
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 else
   build="build"
-  configure_args=(
-    -DCMAKE_BUILD_TYPE=Release
-    -DINTRINSIC_SANITIZE=OFF
-    -DINTRINSIC_BUILD_TESTS=ON
-    -DINTRINSIC_BUILD_EXAMPLES=ON
-  )
+  configure_args=("${release_configure_args[@]}")
   ctest_filter=()
 fi
 
-# A build tree configured with another generator cannot be reused.
-if [[ -f "$build/CMakeCache.txt" ]] &&
-   ! grep -qxF "CMAKE_GENERATOR:INTERNAL=$generator" "$build/CMakeCache.txt"; then
-  rm -rf "$build"
-fi
-
-phase "configure $build"
-mkdir -p "$build"
-cmake -S . -B "$build" -G "$generator" "${configure_args[@]}" >"$build/configure.log" 2>&1 ||
-  { cat "$build/configure.log"; exit 1; }
-grep -E '^-- Intrinsic_triangulations' "$build/configure.log" || true
+configure_build_tree
 
 phase "build $build (-j$jobs)"
 cmake --build "$build" -j "$jobs"

@@ -29,7 +29,11 @@ if(INTRINSIC_SANITIZE)
   set(_intrinsic_sanitize_flags
     -fsanitize=address,undefined
     -fno-omit-frame-pointer
-    -fno-sanitize-recover=all)
+    -fno-sanitize-recover=all
+    # Recoverable only so that test/ubsan-suppressions.txt can silence a known
+    # overflow inside CGAL's bundled CORE library (extLong); everywhere else
+    # halt_on_error=1 (scripts/test.sh) still stops at the first report.
+    -fsanitize-recover=signed-integer-overflow)
   target_compile_options(intrinsic_sanitize INTERFACE ${_intrinsic_sanitize_flags})
   target_link_options(intrinsic_sanitize INTERFACE ${_intrinsic_sanitize_flags})
   target_compile_definitions(intrinsic_sanitize INTERFACE INTRINSIC_SANITIZE=1)

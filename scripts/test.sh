@@ -38,7 +38,7 @@ if ((sanitize)); then
   # test (it builds a separate, uninstrumented consumer).
   ctest_filter=(-LE 'slow|^install$')
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:strict_init_order=1:check_initialization_order=1}"
-  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$PWD/test/ubsan-suppressions.txt}"
 else
   build="build"
   configure_args=("${release_configure_args[@]}")

@@ -51,6 +51,15 @@ inline std::uint32_t read_be32(const unsigned char* b) {
          std::uint32_t(b[3]);
 }
 
+// The end of the line starting at `ls` (its newline, or `e`) and the start of
+// its trailing `#` comment (or the line end), shared by the OFF record scans.
+inline void find_line_end_and_comment(const char* ls, const char* e, const char*& le, const char*& ce) {
+  le = static_cast<const char*>(std::memchr(ls, '\n', static_cast<std::size_t>(e - ls)));
+  if (!le) le = e;
+  ce = static_cast<const char*>(std::memchr(ls, '#', static_cast<std::size_t>(le - ls)));
+  if (!ce) ce = le;
+}
+
 inline void validate_off(const std::string& path, const std::string& data) {
   const char* const b = data.data();
   const char* const e = b + data.size();
@@ -185,10 +194,8 @@ inline void validate_off(const std::string& path, const std::string& data) {
       fail<Input_error>(path, "truncated OFF file: it ends after " + std::to_string(i) + " of " +
                                   std::to_string(nv) + " vertices");
     const char* ls = p;
-    const char* le = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(e - p)));
-    if (!le) le = e;
-    const char* ce = static_cast<const char*>(std::memchr(ls, '#', static_cast<std::size_t>(le - ls)));
-    if (!ce) ce = le;
+    const char *le, *ce;
+    find_line_end_and_comment(ls, e, le, ce);
     scan_line_numbers(ls, ce, entries, stop, stop_at);
     const auto where = [&] { return "vertex " + std::to_string(i) + " (" + lines.at(ls) + ")"; };
     if (entries.size() < n_coords) {
@@ -228,10 +235,8 @@ inline void validate_off(const std::string& path, const std::string& data) {
       fail<Input_error>(path, "truncated OFF file: it ends after " + std::to_string(f) + " of " +
                                   std::to_string(nf) + " faces");
     const char* ls = p;
-    const char* le = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(e - p)));
-    if (!le) le = e;
-    const char* ce = static_cast<const char*>(std::memchr(ls, '#', static_cast<std::size_t>(le - ls)));
-    if (!ce) ce = le;
+    const char *le, *ce;
+    find_line_end_and_comment(ls, e, le, ce);
     scan_line_numbers(ls, ce, entries, stop, stop_at);
     const auto where = [&] { return "face " + std::to_string(f) + " (" + lines.at(ls) + ")"; };
     if (entries.empty())

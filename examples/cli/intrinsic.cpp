@@ -16,6 +16,7 @@
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation_traits.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/delaunay_refine.h>  // command_refine.h (included in the anonymous namespace)
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -55,6 +56,7 @@ constexpr const char* usage_text =
     "  delaunay IN [options]   build the intrinsic triangulation of the mesh IN\n"
     "                          (OFF, OBJ, PLY or STL), flip it to intrinsic Delaunay\n"
     "                          and print one JSON line of statistics on stdout\n"
+    "  refine IN [options]     intrinsic Delaunay refinement (see 'intrinsic refine --help')\n"
     "  help [COMMAND]          print this help (or the help of COMMAND)\n"
     "\n"
     "  --help, -h              print this help\n"
@@ -472,6 +474,8 @@ int command_delaunay(int argc, char** argv) {
   return std::cout ? 0 : 1;
 }
 
+#include "command_refine.h"
+
 // One line: newlines and other control characters of a message become spaces.
 std::string one_line(std::string s) {
   for (char& c : s)
@@ -505,6 +509,7 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (cmd == "delaunay") return command_delaunay(argc, argv);
+  if (cmd == "refine") return command_refine(argc, argv);
   if (cmd.size() > 1 && cmd[0] == '-') throw Usage_error("unknown option '" + std::string(cmd) + "' (try 'intrinsic --help')");
   throw Usage_error("unknown command '" + std::string(cmd) + "' (expected delaunay or help)");
 }

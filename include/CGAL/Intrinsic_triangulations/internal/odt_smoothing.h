@@ -1,0 +1,208 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_ODT_SMOOTHING_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_ODT_SMOOTHING_H
+
+// Intrinsic optimal Delaunay smoothing of inserted vertices: each free
+// inserted vertex (flat, off segments) moves to the area-weighted average of
+// the circumcenters of its faces, computed in the flat layout of its star. A
+// move is a removal followed by an insertion at the new point (located in the
+// retriangulated star by the same layout), then local Delaunay flips: every
+// change goes through the triangulation's public operations, so the
+// correspondence policy hears it.
+
+#include <CGAL/Intrinsic_triangulations/Index_types.h>
+#include <CGAL/Intrinsic_triangulations/Refinement_statistics.h>
+#include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/local_Delaunay_flips.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+namespace internal {
+
+template <class Tri>
+class Odt_smoother {
+  using Traits = typename Tri::Traits_type;
+  using P = std::array<double, 2>;
+
+public:
+  Odt_smoother(Tri& t, Refinement_statistics& st) : t_(t), st_(st), flipper_(t) {}
+
+  void run(std::size_t iterations) {
+    for (std::size_t it = 0; it < iterations; ++it) {
+      std::vector<Vertex_index> movable;
+      for (const Vertex_index v : t_.vertices())
+        if (!t_.is_input_vertex(v) && !is_segment_vertex(v)) movable.push_back(v);
+      if (movable.empty()) break;
+      for (const Vertex_index v : movable)
+        if (!t_.complex().is_removed(v)) move(v);
+      ++st_.odt_iterations;
+    }
+  }
+
+private:
+  double len(Halfedge_index h) const { return Traits::to_double(t_.length(h)); }
+  bool is_segment(Edge_index e) const { return t_.is_boundary(e) || t_.is_constrained(e); }
+  bool is_segment_vertex(Vertex_index v) const {
+    if (t_.is_boundary(v)) return true;
+    const Halfedge_index h0 = t_.halfedge(v);
+    Halfedge_index h = h0;
+    do {
+      if (t_.is_constrained(Tri::edge(h))) return true;
+      h = t_.complex().next_around_target(h);
+    } while (h != h0);
+    return false;
+  }
+  static double orient(const P& a, const P& b, const P& c) {
+    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  }
+
+  void move(Vertex_index v) {
+    // The star, laid out flat around the origin: p[i] = source(in[i]); face i is (p[i], v, p[i+1]).
+    std::vector<Halfedge_index> in;
+    const Halfedge_index h0 = t_.halfedge(v);
+    Halfedge_index h = h0;
+    do {
+      if (!t_.face(h).is_valid()) return;
+      in.push_back(h);
+      h = t_.complex().next_around_target(h);
+    } while (h != h0 && in.size() < 4096);
+    const std::size_t n = in.size();
+    if (n < 3 || h != h0) return;
+    std::unordered_map<size_type, P> position;
+    std::vector<P> p(n);
+    double beta = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vertex_index u = t_.source(in[i]);
+      if (u == v || position.count(u.idx())) return;  // a loop or a repeated neighbour: no flat polygon
+      p[i] = P{len(in[i]) * std::cos(beta), len(in[i]) * std::sin(beta)};
+      position[u.idx()] = p[i];
+      beta -= t_.corner_angle(in[i]);
+    }
+    if (std::abs(-beta - 2 * std::numbers::pi) > 1e-9) return;  // not flat
+    // The area-weighted mean of the circumcenters.
+    P x{0, 0};
+    double total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const P& a = p[i];
+      const P& b = p[(i + 1) % n];
+      const double area = -0.5 * (a[0] * b[1] - a[1] * b[0]);  // (a, 0, b) is counterclockwise
+      const double d = 2 * (a[0] * b[1] - a[1] * b[0]);
+      if (!(area > 0) || d == 0) return;
+      const double sa = a[0] * a[0] + a[1] * a[1], sb = b[0] * b[0] + b[1] * b[1];
+      const P c{(b[1] * sa - a[1] * sb) / d, (a[0] * sb - b[0] * sa) / d};
+      x[0] += area * c[0];
+      x[1] += area * c[1];
+      total += area;
+    }
+    x[0] /= total;
+    x[1] /= total;
+    // The new point must see every side of the star (its kernel), with a margin.
+    for (std::size_t i = 0; i < n; ++i) {
+      const P& a = p[i];
+      const P& b = p[(i + 1) % n];
+      const double l2 = (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
+      if (!(orient(a, x, b) > 1e-6 * l2)) return;
+    }
+    if (std::hypot(x[0], x[1]) < 1e-9 * std::sqrt(total)) return;  // already there
+    std::vector<Halfedge_index> link(n);
+    for (std::size_t i = 0; i < n; ++i) link[i] = t_.prev(in[i]);  // p[i+1] -> p[i]
+    std::vector<Vertex_index> ring;
+    for (std::size_t i = 0; i < n; ++i) ring.push_back(t_.source(in[i]));
+    if (!t_.remove_vertex(v)) {
+      for (const Vertex_index u : ring) flipper_.push_edges_around(u);
+      st_.flips += flipper_.run(touched_);
+      return;
+    }
+    Vertex_index w = insert_in_star(link, position, x);
+    if (!w.is_valid()) w = insert_in_star(link, position, P{0, 0});  // back where it was
+    if (!w.is_valid()) {
+      ++st_.odt_lost_vertices;
+      for (const Vertex_index u : ring) flipper_.push_edges_around(u);
+    } else {
+      ++st_.odt_moves;
+      flipper_.push_link_of(w);
+    }
+    st_.flips += flipper_.run(touched_);
+    touched_.clear();
+  }
+
+  // Inserts the point x of the star's layout in the face of the
+  // retriangulated star holding it.
+  Vertex_index insert_in_star(const std::vector<Halfedge_index>& link,
+                              const std::unordered_map<size_type, P>& position, const P& x) {
+    std::vector<Face_index> faces;
+    std::vector<unsigned char> is_link_edge;
+    const auto mark = [&](Edge_index e) {
+      if (is_link_edge.size() <= e.idx()) is_link_edge.resize(std::size_t(e.idx()) + 1, 0);
+      is_link_edge[e.idx()] = 1;
+    };
+    for (const Halfedge_index l : link) mark(Tri::edge(l));
+    for (const Halfedge_index l : link) {
+      const Face_index f = t_.face(l);
+      if (f.is_valid() && std::find(faces.begin(), faces.end(), f) == faces.end()) faces.push_back(f);
+    }
+    for (std::size_t i = 0; i < faces.size() && faces.size() < 8192; ++i) {
+      const Halfedge_index fh = t_.halfedge(faces[i]);
+      for (const Halfedge_index s : {fh, t_.next(fh), t_.prev(fh)}) {
+        const Edge_index e = Tri::edge(s);
+        if (e.idx() < is_link_edge.size() && is_link_edge[e.idx()]) continue;
+        const Face_index g = t_.face(Tri::opposite(s));
+        if (g.is_valid() && std::find(faces.begin(), faces.end(), g) == faces.end()) faces.push_back(g);
+      }
+    }
+    Face_index best;
+    std::array<double, 3> best_b{0, 0, 0};
+    double best_min = -1e-12;
+    for (const Face_index f : faces) {
+      const Halfedge_index fh = t_.halfedge(f);
+      std::array<P, 3> c;
+      bool ok = true;
+      const std::array<Halfedge_index, 3> s{fh, t_.next(fh), t_.prev(fh)};
+      for (int k = 0; k < 3; ++k) {
+        const auto it = position.find(t_.source(s[k]).idx());
+        if (it == position.end()) { ok = false; break; }
+        c[k] = it->second;
+      }
+      if (!ok) continue;
+      const double area = orient(c[0], c[1], c[2]);
+      if (!(area > 0)) continue;
+      const std::array<double, 3> b{orient(x, c[1], c[2]) / area, orient(c[0], x, c[2]) / area,
+                                    orient(c[0], c[1], x) / area};
+      const double m = (std::min)({b[0], b[1], b[2]});
+      if (m > best_min) { best_min = m; best = f; best_b = b; }
+    }
+    if (!best.is_valid() || !(best_min > 1e-9)) return Vertex_index();
+    try {
+      return t_.insert_in_face(best, {Traits::from_double(best_b[0]), Traits::from_double(best_b[1]),
+                                      Traits::from_double(best_b[2])});
+    } catch (const Invalid_argument&) {
+      return Vertex_index();
+    }
+  }
+
+  Tri& t_;
+  Refinement_statistics& st_;
+  Local_Delaunay_flipper<Tri> flipper_;
+  std::vector<Face_index> touched_;
+};
+
+// Runs `iterations` rounds of smoothing over the free inserted vertices of t.
+template <class Tri>
+void optimal_Delaunay_smoothing(Tri& t, std::size_t iterations, Refinement_statistics& st) {
+  Odt_smoother<Tri>(t, st).run(iterations);
+}
+
+} // namespace internal
+} // namespace Intrinsic_triangulations
+} // namespace CGAL
+
+#endif

@@ -10,7 +10,6 @@
 #include <CGAL/Intrinsic_triangulations/internal/odt_smoothing.h>
 
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/boost/graph/named_params_helper.h>
 
 #include <cmath>
 #include <cstddef>

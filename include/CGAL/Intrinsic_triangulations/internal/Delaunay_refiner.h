@@ -251,7 +251,11 @@ private:
   }
 
   void insert_circumcenter(Face_index f, std::array<double, 3> b) {
-    constexpr double on_side = 1e-9;
+    // A point this close (in barycentric coordinates) to a side is put on the
+    // side: inserted in the face, the sliver next to the side would have an
+    // area known only to about sqrt(eps) times the face's (its height is below
+    // what the rounded lengths resolve), and the total area would drift.
+    constexpr double on_side = 1e-4;
     for (double& x : b) x = (std::max)(x, 0.0);
     const double sum = b[0] + b[1] + b[2];
     for (double& x : b) x /= sum;
@@ -322,7 +326,7 @@ private:
       ring.push_back(t_.source(h));
       h = t_.complex().next_around_target(h);
     } while (h != h0);
-    if (!t_.remove_vertex(v)) {
+    if (!remove_flat_vertex(t_, v, stats_.flips)) {
       for (const Vertex_index u : ring) flipper_.push_edges_around(u);  // remove_vertex may have flipped
       stats_.flips += flipper_.run(touched_);
       return false;

@@ -77,6 +77,39 @@ private:
   std::vector<Edge_index> stack_;
 };
 
+// Removes the flat interior vertex v (an inserted one). Its degree is first
+// brought down to three by flipping spokes, always the flippable spoke whose
+// far end has the smallest diamond angle: the core remove_vertex() flips the
+// first flippable spoke, which next to a straight vertex (a boundary vertex
+// of angle pi, convex only by rounding) makes a face of nearly zero area
+// whose area the lengths no longer resolve. Returns whether v was removed;
+// counts the flips.
+template <class Tri>
+bool remove_flat_vertex(Tri& t, Vertex_index v, std::size_t& flips) {
+  if (t.is_boundary(v)) return false;
+  for (std::size_t guard = 0; t.degree(v) > 3; ++guard) {
+    if (guard > 4 * std::size_t(t.number_of_edges())) return false;
+    Edge_index best;
+    double best_angle = 0;
+    const Halfedge_index h0 = t.halfedge(v);
+    Halfedge_index h = h0;
+    do {
+      // h runs p -> v; the diamond angle at p is the sum of the corners at p of face(h) and face(opposite(h)).
+      const Edge_index e = Tri::edge(h);
+      if (t.source(h) != v && !t.is_constrained(e) && t.can_flip(e)) {
+        const Halfedge_index o = Tri::opposite(h);
+        const double angle_p = t.corner_angle(t.prev(h)) + t.corner_angle(o);
+        if (!best.is_valid() || angle_p < best_angle) { best = e; best_angle = angle_p; }
+      }
+      h = t.complex().next_around_target(h);
+    } while (h != h0);
+    if (!best.is_valid()) return false;
+    t.flip_unchecked(best);
+    ++flips;
+  }
+  return t.remove_vertex(v);
+}
+
 } // namespace internal
 } // namespace Intrinsic_triangulations
 } // namespace CGAL

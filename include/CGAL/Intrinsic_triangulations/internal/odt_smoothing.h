@@ -117,7 +117,7 @@ private:
     for (std::size_t i = 0; i < n; ++i) link[i] = t_.prev(in[i]);  // p[i+1] -> p[i]
     std::vector<Vertex_index> ring;
     for (std::size_t i = 0; i < n; ++i) ring.push_back(t_.source(in[i]));
-    if (!t_.remove_vertex(v)) {
+    if (!remove_flat_vertex(t_, v, st_.flips)) {
       for (const Vertex_index u : ring) flipper_.push_edges_around(u);
       st_.flips += flipper_.run(touched_);
       return;
@@ -180,7 +180,7 @@ private:
       const double m = (std::min)({b[0], b[1], b[2]});
       if (m > best_min) { best_min = m; best = f; best_b = b; }
     }
-    if (!best.is_valid() || !(best_min > 1e-9)) return Vertex_index();
+    if (!best.is_valid() || !(best_min > 1e-4)) return Vertex_index();  // near a side: see Delaunay_refiner
     try {
       return t_.insert_in_face(best, {Traits::from_double(best_b[0]), Traits::from_double(best_b[1]),
                                       Traits::from_double(best_b[2])});

@@ -1,0 +1,131 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Refinement benchmark (target bench_refine): on every corpus mesh with at
+// least --min-vertices vertices (default 1000) and on blade.off, times
+// delaunay_refine() (default traits) at 25 and 30 degrees, --repeat times
+// (default 5, median; construction of the triangulation not timed), and
+// prints a Markdown table: input vertices, milliseconds and result vertices
+// at each bound, the budget flag, and the medians over the meshes.
+//
+// Usage: bench_refine [--repeat N] [--min-vertices N] [--meshes-dir DIR] [mesh.off ...]
+// (with mesh names, only those, by file name in the meshes directory).
+
+#include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
+#include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_triangulations/delaunay_refine.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#ifndef INTRINSIC_CGAL_MESHES_DIR
+#define INTRINSIC_CGAL_MESHES_DIR ""
+#endif
+
+namespace {
+
+namespace IT = CGAL::Intrinsic_triangulations;
+namespace fs = std::filesystem;
+using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
+using Tri = IT::Intrinsic_triangulation<>;
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+struct Row {
+  std::string name;
+  std::size_t input_vertices = 0;
+  double ms[2] = {0, 0};
+  std::size_t vertices[2] = {0, 0};
+  bool budget[2] = {false, false};
+  double min_refinable[2] = {0, 0};
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+  int repeat = 5;
+  std::size_t min_vertices = 1000;
+  std::string dir = INTRINSIC_CGAL_MESHES_DIR;
+  if (const char* env = std::getenv("INTRINSIC_CGAL_MESHES_DIR"); env && *env) dir = env;
+  std::vector<std::string> names;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--min-vertices" && i + 1 < argc) min_vertices = std::size_t(std::atoll(argv[++i]));
+    else if (a == "--meshes-dir" && i + 1 < argc) dir = argv[++i];
+    else names.push_back(a);
+  }
+  if (names.empty()) {
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.is_regular_file()) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+  }
+  const bool all = argc == 1 || names.size() > 20;
+  std::vector<Row> rows;
+  for (const std::string& name : names) {
+    Mesh m;
+    try {
+      IT::read_surface_mesh((fs::path(dir) / name).string(), m, IT::Read_options{});
+    } catch (const std::exception&) {
+      continue;
+    }
+    if (all && m.number_of_vertices() < min_vertices && name != "blade.off") continue;
+    Row r;
+    r.name = name;
+    r.input_vertices = m.number_of_vertices();
+    try {
+      for (int k = 0; k < 2; ++k) {
+        const double angle = k == 0 ? 25 : 30;
+        std::vector<double> times;
+        for (int rep = 0; rep < repeat; ++rep) {
+          Tri t(m, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
+          bool degenerate = false;
+          for (const auto f : t.faces()) {
+            const auto s = t.side_lengths(f);
+            degenerate = degenerate || !IT::Filtered_intrinsic_traits::strict_triangle_inequality(s[0], s[1], s[2]);
+          }
+          if (degenerate) t.mollify();
+          const auto t0 = std::chrono::steady_clock::now();
+          const auto st = IT::delaunay_refine(t, IT::refinement_parameters::min_angle(angle));
+          times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+          r.vertices[k] = t.number_of_vertices();
+          r.budget[k] = st.max_insertions_reached;
+          r.min_refinable[k] = st.min_angle_refinable_deg;
+        }
+        r.ms[k] = median(times);
+      }
+    } catch (const std::exception& e) {
+      std::cerr << name << ": " << e.what() << "\n";
+      continue;
+    }
+    rows.push_back(r);
+  }
+  std::printf("| mesh | input vertices | ms at 25 | vertices at 25 | ms at 30 | vertices at 30 | budget hit |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---|\n");
+  std::vector<double> med25, med30;
+  for (const Row& r : rows) {
+    std::printf("| %s | %zu | %.1f | %zu | %.1f | %zu | %s |\n", r.name.c_str(), r.input_vertices, r.ms[0], r.vertices[0],
+                r.ms[1], r.vertices[1], (r.budget[0] || r.budget[1]) ? "yes" : "no");
+    if (r.input_vertices >= min_vertices) {
+      med25.push_back(r.ms[0]);
+      med30.push_back(r.ms[1]);
+    }
+  }
+  std::printf("\nmedian over %zu meshes of >= %zu vertices: %.1f ms at 25 degrees, %.1f ms at 30 degrees (%d repeats)\n",
+              med25.size(), min_vertices, median(med25), median(med30), repeat);
+  return 0;
+}

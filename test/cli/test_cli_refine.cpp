@@ -1,0 +1,192 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// `intrinsic refine`, run as a subprocess: the JSON keys of the issue, the
+// .itri output read back and checked independently (angles, Delaunay test,
+// circumradii from the lengths), and the error contract for bad options.
+
+#include <CGAL/Intrinsic_triangulations/IO/itri.h>
+#include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef INTRINSIC_CLI_PATH
+TEST(CliRefine, Unavailable) { GTEST_SKIP() << "the intrinsic CLI target is not built"; }
+#else
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace IT = CGAL::Intrinsic_triangulations;
+
+const fs::path cli_data = fs::path(INTRINSIC_TEST_DATA_DIR) / "cli";
+
+struct Refine_run {
+  int status = -1;
+  std::string out, err, command;
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream is(p, std::ios::binary);
+  std::ostringstream os;
+  os << is.rdbuf();
+  return os.str();
+}
+
+fs::path scratch(const std::string& stem, const std::string& ext) {
+  const fs::path dir = fs::path(INTRINSIC_BINARY_DIR) / "test-scratch";
+  fs::create_directories(dir);
+  return dir / ("cli_refine_" + stem + "_" + std::to_string(::getpid()) + ext);
+}
+
+Refine_run run(const std::vector<std::string>& args) {
+  const fs::path out = scratch("stdout", ".txt"), err = scratch("stderr", ".txt");
+  Refine_run r;
+  r.command = quote(INTRINSIC_CLI_PATH);
+  for (const auto& a : args) {
+    r.command += ' ';
+    r.command += quote(a);
+  }
+  const int w = std::system((r.command + " </dev/null >" + quote(out.string()) + " 2>" + quote(err.string())).c_str());
+  r.status = (w != -1 && WIFEXITED(w)) ? WEXITSTATUS(w) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+// The raw text of the value of the first `"key":` in a one-line JSON object
+// (numbers, booleans, strings; objects up to their closing brace).
+std::string raw_value(const std::string& json, const std::string& key) {
+  const std::string k = "\"" + key + "\":";
+  const auto p = json.find(k);
+  if (p == std::string::npos) return {};
+  std::size_t i = p + k.size(), depth = 0;
+  std::string v;
+  for (; i < json.size(); ++i) {
+    const char c = json[i];
+    if (c == '{') ++depth;
+    if (c == '}' && depth == 0) break;
+    if (c == '}') --depth;
+    if (c == ',' && depth == 0) break;
+    v += c;
+  }
+  return v;
+}
+double number(const std::string& json, const std::string& key) {
+  const std::string v = raw_value(json, key);
+  if (v.empty()) throw std::runtime_error("missing JSON key " + key);
+  return std::stod(v);
+}
+
+void expect_usage_error(const Refine_run& r) {
+  EXPECT_EQ(r.status, 2) << r.command;
+  EXPECT_TRUE(r.out.empty()) << r.command;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("intrinsic: error: ", 0), 0u) << r.err;
+}
+
+TEST(CliRefine, JsonHasTheIssueKeysAndDescribesTheResult) {
+  const Refine_run r = run({"refine", (cli_data / "blob.off").string(), "--min-angle", "30"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty());
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  for (const char* k : {"inserted_vertices", "min_angle_refinable_deg", "exempt_faces", "vertices", "min_angle_deg",
+                        "non_delaunay_edges", "refine", "input_vertices", "segment_splits", "removed_vertices", "flips"})
+    EXPECT_FALSE(raw_value(r.out, k).empty()) << "missing key " << k << " in " << r.out;
+  EXPECT_EQ(raw_value(r.out, "command"), "\"refine\"");
+  EXPECT_GT(number(r.out, "inserted_vertices"), 0);
+  EXPECT_EQ(number(r.out, "vertices"),
+            number(r.out, "input_vertices") + number(r.out, "inserted_vertices") - number(r.out, "removed_vertices"));
+  EXPECT_GE(number(r.out, "min_angle_refinable_deg"), 30 - 1e-9);
+  EXPECT_EQ(number(r.out, "non_delaunay_edges"), 0);
+  EXPECT_GE(number(r.out, "refine"), 0);
+  EXPECT_EQ(raw_value(r.out, "max_insertions_reached"), "false");
+}
+
+TEST(CliRefine, OutputFileIsTheRefinedDelaunayTriangulation) {
+  const fs::path itri = scratch("out", ".itri");
+  const double radius = 0.15;
+  const Refine_run r = run({"refine", (cli_data / "blob.off").string(), "--min-angle=30", "--max-circumradius",
+                     std::to_string(radius), "--out", itri.string(), "--check"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(raw_value(r.out, "valid"), "true");
+  const auto file = IT::IO::read_itri(itri.string());
+  const auto& t = file.triangulation;
+  fs::remove(itri);
+  EXPECT_EQ(double(t.number_of_vertices()), number(r.out, "vertices"));
+  double min_angle = 180;
+  for (const auto f : t.faces()) {
+    const auto s = t.side_lengths(f);
+    for (int k = 0; k < 3; ++k) {
+      const double a = s[k], b = s[(k + 1) % 3], c = s[(k + 2) % 3];
+      min_angle = std::min(min_angle, std::acos((b * b + c * c - a * a) / (2 * b * c)) * 180 / std::numbers::pi);
+    }
+    // Circumradius abc / (4 area), Heron.
+    const double p = (s[0] + s[1] + s[2]) / 2;
+    const double area = std::sqrt(p * (p - s[0]) * (p - s[1]) * (p - s[2]));
+    EXPECT_LE(s[0] * s[1] * s[2] / (4 * area), radius * (1 + 1e-9));
+  }
+  if (number(r.out, "exempt_faces") == 0) {
+    EXPECT_GE(min_angle, 30 - 1e-9);
+  }
+  EXPECT_NEAR(min_angle, number(r.out, "min_angle_deg"), 1e-6);
+  EXPECT_TRUE(t.is_Delaunay());
+}
+
+TEST(CliRefine, OdtAndKernelsAndBudgetAreAccepted) {
+  const std::string mesh = (cli_data / "blob.off").string();
+  const Refine_run o = run({"refine", mesh, "--odt", "3", "--min-angle", "30"});
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_FALSE(raw_value(o.out, "odt").empty());
+  EXPECT_FALSE(raw_value(o.out, "mean_min_angle_deg").empty());
+  const Refine_run d = run({"refine", mesh, "--kernel", "double"});
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_EQ(raw_value(d.out, "kernel"), "\"double\"");
+  const Refine_run z = run({"refine", mesh, "--min-angle", "30", "--max-insertions", "0"});
+  ASSERT_EQ(z.status, 0) << z.err;
+  EXPECT_EQ(number(z.out, "inserted_vertices"), 0);
+  EXPECT_EQ(raw_value(z.out, "max_insertions_reached"), "true");
+}
+
+TEST(CliRefine, BadOptionsAreUsageErrors) {
+  const std::string mesh = (cli_data / "blob.off").string();
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"refine", mesh, "--min-angle", "0"}, {"refine", mesh, "--min-angle", "40"},
+        {"refine", mesh, "--min-angle", "abc"}, {"refine", mesh, "--min-angle", "nan"},
+        {"refine", mesh, "--min-angle=-3"}, {"refine", mesh, "--max-circumradius", "-1"},
+        {"refine", mesh, "--max-circumradius", "0"}, {"refine", mesh, "--max-insertions", "-3"},
+        {"refine", mesh, "--odt", "x"}, {"refine", mesh, "--kernel", "foo"}, {"refine", mesh, "--frobnicate"},
+        {"refine", mesh, "--common-subdivision", "out.obj"}, {"refine"}, {"refine", mesh, mesh}})
+    expect_usage_error(run(args));
+  const Refine_run missing = run({"refine", (cli_data / "no_such_file.off").string()});
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_TRUE(missing.out.empty());
+  const Refine_run help = run({"refine", "--help"});
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--min-angle"), std::string::npos);
+}
+
+} // namespace
+
+#endif

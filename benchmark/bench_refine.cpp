@@ -4,7 +4,7 @@
 // Refinement benchmark (target bench_refine): on every corpus mesh with at
 // least --min-vertices vertices (default 1000) and on blade.off, times
 // delaunay_refine() (default traits) at 25 and 30 degrees, --repeat times
-// (default 5, median; construction of the triangulation not timed), and
+// (default 5, median of the thread's CPU time; construction of the triangulation not timed), and
 // prints a Markdown table: input vertices, milliseconds and result vertices
 // at each bound, the budget flag, and the medians over the meshes.
 //
@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -37,6 +38,13 @@ namespace IT = CGAL::Intrinsic_triangulations;
 namespace fs = std::filesystem;
 using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
 using Tri = IT::Intrinsic_triangulation<>;
+
+// CPU time of this thread, in ms: robust on a shared machine.
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -99,9 +107,9 @@ int main(int argc, char** argv) {
             degenerate = degenerate || !IT::Filtered_intrinsic_traits::strict_triangle_inequality(s[0], s[1], s[2]);
           }
           if (degenerate) t.mollify();
-          const auto t0 = std::chrono::steady_clock::now();
+          const double t0 = thread_cpu_ms();
           const auto st = IT::delaunay_refine(t, IT::refinement_parameters::min_angle(angle));
-          times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+          times.push_back(thread_cpu_ms() - t0);
           r.vertices[k] = t.number_of_vertices();
           r.budget[k] = st.max_insertions_reached;
           r.min_refinable[k] = st.min_angle_refinable_deg;

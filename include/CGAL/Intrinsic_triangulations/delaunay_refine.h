@@ -203,32 +203,32 @@ const auto& unwrap_refinement_parameters(const Refinement_named_parameters<NP>& 
 /// \throws Invalid_argument for an angle outside (0, 35], a NaN or
 ///         non-positive circumradius bound.
 template <class Tri, class NamedParameters = CGAL::parameters::Default_named_parameters>
-Refinement_statistics delaunay_refine(Tri& t, const NamedParameters& np_in = NamedParameters()) {
+Refinement_statistics delaunay_refine(Tri& t, const NamedParameters& np = NamedParameters()) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using CGAL::parameters::is_default_parameter;
-  const auto& np = internal::unwrap_refinement_parameters(np_in);
-  using NP = std::remove_cvref_t<decltype(np)>;
+  const auto& params = internal::unwrap_refinement_parameters(np);
+  using NP = std::remove_cvref_t<decltype(params)>;
 
-  const double angle = choose_parameter(get_parameter(np, refinement_np::min_angle_t()), 25.0);
+  const double angle = choose_parameter(get_parameter(params, refinement_np::min_angle_t()), 25.0);
   if (!(angle > 0) || !(angle <= 35))
     throw Invalid_argument("delaunay_refine: the minimum angle must be in (0, 35] degrees, got " +
                            std::to_string(angle));
   internal::Refinement_settings<Tri> s;
   s.min_angle_rad = angle * std::numbers::pi / 180;
-  s.max_circumradius = choose_parameter(get_parameter(np, refinement_np::max_circumradius_t()),
+  s.max_circumradius = choose_parameter(get_parameter(params, refinement_np::max_circumradius_t()),
                                         std::numeric_limits<double>::infinity());
   if (std::isnan(s.max_circumradius) || !(s.max_circumradius > 0))
     throw Invalid_argument("delaunay_refine: the maximum circumradius must be positive");
   if constexpr (!is_default_parameter<NP, refinement_np::sizing_function_t>::value)
-    s.sizing = get_parameter(np, refinement_np::sizing_function_t());
+    s.sizing = get_parameter(params, refinement_np::sizing_function_t());
   if constexpr (!is_default_parameter<NP, refinement_np::face_is_bad_t>::value)
-    s.face_is_bad = get_parameter(np, refinement_np::face_is_bad_t());
+    s.face_is_bad = get_parameter(params, refinement_np::face_is_bad_t());
   const std::size_t default_budget = 20 * std::size_t(t.number_of_vertices()) + 100000;
-  s.max_insertions = choose_parameter(get_parameter(np, refinement_np::max_insertions_t()), default_budget);
-  const std::size_t odt = choose_parameter(get_parameter(np, refinement_np::odt_iterations_t()), std::size_t(0));
+  s.max_insertions = choose_parameter(get_parameter(params, refinement_np::max_insertions_t()), default_budget);
+  const std::size_t odt = choose_parameter(get_parameter(params, refinement_np::odt_iterations_t()), std::size_t(0));
   if constexpr (!is_default_parameter<NP, CGAL::internal_np::edge_is_constrained_t>::value) {
-    const auto ecm = get_parameter(np, CGAL::internal_np::edge_is_constrained);
+    const auto ecm = get_parameter(params, CGAL::internal_np::edge_is_constrained);
     for (const Edge_index e : t.edges())
       if (get(ecm, e)) t.set_constrained(e, true);
   }

@@ -84,11 +84,15 @@ public:
     Evaluation ev;
     const Halfedge_index h0 = t_.halfedge(f), h1 = t_.next(h0), h2 = t_.next(h1);
     const double a = len(h0), b = len(h1), c = len(h2);
-    ev.min_angle = (std::min)({t_.corner_angle(h0), t_.corner_angle(h1), t_.corner_angle(h2)});
     const double area = internal::triangle_area(a, b, c);
     const double R = area > 0 ? a * b * c / (4 * area) : std::numeric_limits<double>::infinity();
-    const double shortest = (std::min)({a, b, c});
-    ev.priority = R / shortest;
+    // The smallest angle is opposite the shortest side; atan2 of the same
+    // quantities as corner_angle(), so that the test agrees with the reported angles.
+    double s0 = a, s1 = b, s2 = c;
+    if (s1 < s0) std::swap(s0, s1);
+    if (s2 < s0) std::swap(s0, s2);
+    ev.min_angle = std::atan2(4 * area, s1 * s1 + s2 * s2 - s0 * s0);
+    ev.priority = R / s0;
     ev.angle_bad = ev.min_angle < s_.min_angle_rad;
     bool other_bad = R > s_.max_circumradius;
     if (!other_bad && s_.sizing) other_bad = R > s_.sizing(t_, f);

@@ -455,6 +455,46 @@ public:
     return v;
   }
 
+  /// Multiplies the length of every edge at `v` by `factor` (a loop at `v`
+  /// by `factor` squared): the discrete conformal change of scale factor
+  /// `u = 2 log(factor)` at `v` alone, which changes the angles at `v` and at
+  /// its neighbours but no other length. Returns false, with nothing changed,
+  /// when a face at `v` would violate the strict triangle inequality.
+  /// Correspondence policies that define `before_scale_vertex(t, v, factor)`
+  /// and `after_scale_vertex(t, v, factor)` are told (optional hooks).
+  /// \throws Invalid_argument if `factor` is not positive and finite.
+  bool scale_vertex(Vertex_index v, const FT& factor) {
+    if (!(factor > FT(0)) || !std::isfinite(Traits::to_double(factor)))
+      throw Invalid_argument("scale_vertex needs a positive finite factor");
+    const auto scaled = [&](Halfedge_index g) -> FT {
+      const FT& l = length(g);
+      const bool at_source = source(g) == v, at_target = target(g) == v;
+      if (at_source && at_target) return l * factor * factor;
+      return (at_source || at_target) ? l * factor : l;
+    };
+    const Halfedge_index h0 = halfedge(v);
+    Halfedge_index h = h0;
+    do {
+      if (!dc_.is_border(h)) {
+        const Halfedge_index n = next(h), p = next(n);
+        if (!Traits::strict_triangle_inequality(scaled(h), scaled(n), scaled(p))) return false;
+      }
+      h = dc_.next_around_target(h);
+    } while (h != h0);
+    if constexpr (requires { corr_.before_scale_vertex(*this, v, factor); }) corr_.before_scale_vertex(*this, v, factor);
+    // Each edge at v once: loops are met twice around v, scale them on the first meeting.
+    h = h0;
+    do {
+      const Edge_index e = edge(h);
+      const bool loop = source(h) == v;
+      if (!loop || (h.idx() & 1u) == 0) length_[e.idx()] = loop ? length_[e.idx()] * factor * factor
+                                                               : length_[e.idx()] * factor;
+      h = dc_.next_around_target(h);
+    } while (h != h0);
+    if constexpr (requires { corr_.after_scale_vertex(*this, v, factor); }) corr_.after_scale_vertex(*this, v, factor);
+    return true;
+  }
+
   /// Removes vertex `v`: flips edges at `v` (legal flips only) until it has
   /// degree three (interior) or two (boundary), then removes it with its
   /// edges, merging its faces. A boundary vertex that no legal flip brings
@@ -492,11 +532,14 @@ public:
       const Halfedge_index s2 = next(next(dc_.next_around_target(dc_.next_around_target(in0))));
       if (!Traits::strict_triangle_inequality(length(s0), length(s1), length(s2))) return false;
       corr_.before_remove_vertex(*this, v);
-      dc_.remove_degree_3_vertex(v);
+      const Face_index merged = dc_.remove_degree_3_vertex(v);
+      notify_after_remove_vertex(v, merged);
     } else {
       if (!dc_.is_removable_ear(v)) return false;
+      const Halfedge_index across = opposite(next(opposite(halfedge(v))));  // the ear's inner side, seen from outside
       corr_.before_remove_vertex(*this, v);
       dc_.remove_ear_vertex(v);
+      notify_after_remove_vertex(v, face(across));
     }
     return true;
   }
@@ -512,9 +555,18 @@ private:
     const FT joined = length(b_in) + length(b_out);
     if (!Traits::strict_triangle_inequality(joined, length(next(a1)), length(prev(opposite(a1))))) return false;
     corr_.before_remove_vertex(*this, v);
-    dc_.remove_boundary_degree_3_vertex(v);
+    const Face_index merged = dc_.remove_boundary_degree_3_vertex(v);
     length_[edge(b_in).idx()] = joined;
+    notify_after_remove_vertex(v, merged);
     return true;
+  }
+
+  // Optional hook after a removal: `f` is the face that now covers the removed
+  // vertex's place (the merged face, or for an ear the face across its inner
+  // side, null if there is none).
+  void notify_after_remove_vertex(Vertex_index v, Face_index f) {
+    if constexpr (requires { corr_.after_remove_vertex(*this, v, f); }) corr_.after_remove_vertex(*this, v, f);
+    else { (void)v; (void)f; }
   }
 
 public:
@@ -586,6 +638,9 @@ public:
     } else {
       (void)e;
     }
+    // Optional hook: a policy that records operations (to replay them) needs to know of this step.
+    if constexpr (requires { corr_.after_make_flipped_edge_Delaunay(*this, e); })
+      corr_.after_make_flipped_edge_Delaunay(*this, e);
   }
 
   /// Intrinsic mollification (Sharp & Crane 2020): adds the smallest

@@ -29,6 +29,16 @@ struct No_correspondence {
   template <class Tri, class V, class E> void after_split_edge(const Tri&, V, E) {}
   /// Called before vertex `v` is removed.
   template <class Tri, class V> void before_remove_vertex(const Tri&, V) {}
+  /// Optional hook: called before the lengths at vertex `v` are scaled by `factor` (`scale_vertex()`).
+  template <class Tri, class V, class FT> void before_scale_vertex(const Tri&, V, const FT&) {}
+  /// Optional hook: called after the lengths at vertex `v` were scaled by `factor` (`scale_vertex()`).
+  template <class Tri, class V, class FT> void after_scale_vertex(const Tri&, V, const FT&) {}
+  /// Optional hook: called after vertex `v` was removed; `f` is the face now
+  /// covering its place (the merged face; for an ear, the face across its
+  /// inner side, null if none).
+  template <class Tri, class V, class F> void after_remove_vertex(const Tri&, V, F) {}
+  /// Optional hook: called at the end of `make_flipped_edge_Delaunay(e)`.
+  template <class Tri, class E> void after_make_flipped_edge_Delaunay(const Tri&, E) {}
 };
 
 } // namespace Intrinsic_triangulations

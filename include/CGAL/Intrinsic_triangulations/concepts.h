@@ -41,6 +41,15 @@ concept IntrinsicTriangulationTraits = requires(const typename T::FT& x, double 
 /// triangulation `Tri`, through the hooks below, so that it can keep its own
 /// data (integer coordinates, signposts, an operation log) current. The hooks
 /// are static in the sense of compile-time dispatch: no virtual call.
+///
+/// Optional hooks, called only when the policy defines them (detected at
+/// compile time, so that older policies stay models):
+/// `before_scale_vertex(t, v, factor)` and `after_scale_vertex(t, v, factor)`
+/// around `Intrinsic_triangulation::scale_vertex()`,
+/// `after_remove_vertex(t, v, f)` after a vertex removal (`f`: the face now
+/// covering the removed vertex's place), and
+/// `after_make_flipped_edge_Delaunay(t, e)` at the end of
+/// `Intrinsic_triangulation::make_flipped_edge_Delaunay()`.
 template <class P, class Tri>
 concept CorrespondencePolicy =
     requires(P& p, const Tri& t, typename Tri::Edge_index e, typename Tri::Vertex_index v,

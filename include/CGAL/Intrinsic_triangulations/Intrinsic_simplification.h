@@ -1,0 +1,446 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_SIMPLIFICATION_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_SIMPLIFICATION_H
+
+#include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_triangulations/Simplification_policies.h>
+#include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+/// \file Intrinsic_simplification.h
+/// Intrinsic simplification (after Liu, Gillespie, Chislett, Sharp, Jacobson
+/// and Crane 2023, "Surface Simplification using Intrinsic Error Metrics"):
+/// original vertices are removed one by one, cheapest first, by flattening
+/// them with a discrete conformal change and removing them intrinsically.
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+
+/// \ingroup PkgIntrinsicTriangulationsSimplification
+///
+/// The parameters of `simplify()`.
+/// \tparam Cost a cost: `double operator()(const Context&, Vertex_index) const`
+///         (see `Simplification::Curvature_cost`).
+/// \tparam Visitor see `Simplification::Default_visitor`.
+template <class Cost = Simplification::Curvature_cost, class Visitor = Simplification::Default_visitor>
+struct Simplification_parameters {
+  /// The cost of removing a vertex (smaller is removed first).
+  Cost cost{};
+  /// Told of each step.
+  Visitor visitor{};
+  /// Vertices that are never removed.
+  std::vector<Vertex_index> constrained_vertices{};
+  /// Restore the intrinsic Delaunay property around each removal by local flips.
+  bool restore_Delaunay = true;
+  /// The largest number of Newton steps of one flattening.
+  int max_newton_iterations = 100;
+  /// The flattening stops when the angle sum is within this many radians of its target.
+  double flattening_tolerance = 1e-12;
+};
+
+/// \ingroup PkgIntrinsicTriangulationsSimplification
+/// What `simplify()` did.
+struct Simplification_result {
+  std::size_t initial_vertices = 0;  ///< Vertices before.
+  std::size_t vertices = 0;          ///< Vertices after.
+  std::size_t removed_vertices = 0;  ///< Vertices removed.
+  /// Vertices skipped, by `Simplification::Skip_reason` (each skipped vertex once).
+  std::array<std::size_t, Simplification::number_of_skip_reasons> skipped{};
+  std::size_t Delaunay_flips = 0;    ///< Flips made to restore the Delaunay property.
+  double last_cost = 0;              ///< The cost of the last vertex removed.
+  /// The number of skipped vertices.
+  std::size_t skipped_vertices() const {
+    std::size_t n = 0;
+    for (const std::size_t s : skipped) n += s;
+    return n;
+  }
+};
+
+namespace internal {
+
+// The state of one simplification: measures, queue, scratch buffers. All
+// buffers are sized once, so the loop does not allocate (the queue grows by
+// amortized pushes and is compacted when stale entries dominate).
+template <class Tri>
+class Simplifier {
+public:
+  using Traits = typename Tri::Traits_type;
+  using FT = typename Tri::FT;
+
+  explicit Simplifier(Tri& t) : t_(t) {}
+
+  // The cost's view.
+  const Simplification::Vertex_measures& measures(Vertex_index v) const { return measures_[v.idx()]; }
+  double total_area() const { return total_area_; }
+  const Tri& triangulation() const { return t_; }
+  template <class Fn>
+  void for_each_neighbor(Vertex_index v, Fn&& fn) const {
+    const Halfedge_index h0 = t_.halfedge(v);
+    Halfedge_index h = h0;
+    do {
+      fn(len(h));
+      h = t_.complex().next_around_target(h);
+    } while (h != h0);
+  }
+
+  template <class Stop, class Params>
+  Simplification_result run(const Stop& stop, Params& params) {
+    using namespace Simplification;
+    if (!(params.flattening_tolerance > 0) || !std::isfinite(params.flattening_tolerance))
+      throw Invalid_argument("simplify: the flattening tolerance must be positive and finite");
+    if (params.max_newton_iterations < 1)
+      throw Invalid_argument("simplify: at least one Newton iteration is needed");
+    const Delta_complex& dc = t_.complex();
+    const size_type nv = dc.vertex_capacity();
+    constrained_.assign(nv, 0);
+    for (const Vertex_index v : params.constrained_vertices) {
+      if (!v.is_valid() || v.idx() >= nv || dc.is_removed(v))
+        throw Invalid_argument("simplify: a constrained vertex is not a vertex of the triangulation");
+      constrained_[v.idx()] = 1;
+    }
+    if (std::string msg = t_.check_validity(); !msg.empty())
+      throw Invalid_argument("simplify: the triangulation is not valid: " + msg);
+
+    measures_.assign(nv, {});
+    total_area_ = 0;
+    for (const Face_index f : t_.faces()) {
+      const double a = Traits::to_double(t_.face_area(f));
+      total_area_ += a;
+      const Halfedge_index h = t_.halfedge(f);
+      for (const Halfedge_index g : {h, t_.next(h), t_.prev(h)}) measures_[t_.target(g).idx()].area += a / 3;
+    }
+    for (const Vertex_index v : t_.vertices()) {
+      const double k = t_.angle_defect(v);
+      (k >= 0 ? measures_[v.idx()].positive_curvature : measures_[v.idx()].negative_curvature) += std::abs(k);
+    }
+    stamp_.assign(nv, 0);
+    failed_.assign(nv, 0);
+    mark_.assign(nv, 0);
+    epoch_ = 0;
+    queued_.assign(dc.edge_capacity(), 0);
+    heap_.clear();
+    heap_.reserve(std::size_t(4) * nv + 16);
+
+    Simplification_result res;
+    res.initial_vertices = t_.number_of_vertices();
+    // Removals keep the Delaunay property locally: start from a Delaunay triangulation.
+    if (params.restore_Delaunay) res.Delaunay_flips += t_.flip_to_Delaunay();
+    for (const Vertex_index v : t_.vertices())
+      if (!constrained_[v.idx()]) heap_.push_back({params.cost(*this, v), v.idx(), 0});
+    std::make_heap(heap_.begin(), heap_.end(), Entry_greater{});
+    params.visitor.on_started(t_);
+
+    while (!heap_.empty()) {
+      std::pop_heap(heap_.begin(), heap_.end(), Entry_greater{});
+      const Entry top = heap_.back();
+      heap_.pop_back();
+      const Vertex_index v(top.v);
+      if (dc.is_removed(v) || failed_[top.v] || stamp_[top.v] != top.stamp) continue;
+      if (stop(top.cost, std::size_t(t_.number_of_vertices()), res.initial_vertices)) break;
+      params.visitor.on_selected(t_, v, top.cost);
+      dirty_.clear();
+      last_flips_ = 0;
+      const int reason = try_remove(v, params);
+      res.Delaunay_flips += last_flips_;
+      if (reason >= 0) {
+        failed_[top.v] = 1;
+        ++res.skipped[std::size_t(reason)];
+        params.visitor.on_skipped(t_, v, Skip_reason(reason));
+      } else {
+        ++res.removed_vertices;
+        res.last_cost = top.cost;
+        params.visitor.on_removed(t_, v);
+      }
+      // New costs for the vertices whose one ring changed.
+      for (const size_type u : dirty_) {
+        if (dc.is_removed(Vertex_index(u)) || constrained_[u] || failed_[u]) continue;
+        heap_.push_back({params.cost(*this, Vertex_index(u)), u, ++stamp_[u]});
+        std::push_heap(heap_.begin(), heap_.end(), Entry_greater{});
+      }
+      if (heap_.size() > 4 * std::size_t(t_.number_of_vertices()) + 64) compact_heap();
+    }
+    res.vertices = t_.number_of_vertices();
+    params.visitor.on_finished(t_);
+    return res;
+  }
+
+private:
+  struct Entry {
+    double cost;
+    size_type v;
+    size_type stamp;
+  };
+  struct Entry_greater {
+    bool operator()(const Entry& a, const Entry& b) const {
+      return a.cost > b.cost || (a.cost == b.cost && a.v > b.v);
+    }
+  };
+  struct Corner {
+    double a, b, c;  // the two sides at the vertex and the opposite side
+  };
+
+  double len(Halfedge_index h) const { return Traits::to_double(t_.length(h)); }
+
+  void compact_heap() {
+    std::size_t k = 0;
+    for (const Entry& e : heap_)
+      if (!t_.complex().is_removed(Vertex_index(e.v)) && !failed_[e.v] && stamp_[e.v] == e.stamp) heap_[k++] = e;
+    heap_.resize(k);
+    std::make_heap(heap_.begin(), heap_.end(), Entry_greater{});
+  }
+
+  void mark_dirty(Vertex_index u) {
+    if (mark_[u.idx()] != epoch_) {
+      mark_[u.idx()] = epoch_;
+      dirty_.push_back(u.idx());
+    }
+  }
+
+  // The sum of the corner angles at the vertex with its incident lengths scaled by exp(u).
+  double angle_sum(double u, double* derivative) const {
+    const double s = std::exp(u);
+    double sum = 0, d = 0;
+    for (const Corner& k : fan_) {
+      const double a = s * k.a, b = s * k.b;
+      const double area = triangle_area(a, b, k.c);
+      sum += corner_angle(k.c, a, b);
+      d -= k.c * k.c / (2 * area);
+    }
+    if (derivative) *derivative = d;
+    return sum;
+  }
+
+  // The scale factor that flattens v (angle sum 2 pi inside, pi on the
+  // boundary): Newton's method on log(factor), kept inside the bracket where
+  // every face is valid and the sign of the residual is known, bisecting when
+  // a step leaves it. Returns 0 when it fails.
+  template <class Params>
+  double flattening_factor(Vertex_index v, bool boundary, const Params& params) {
+    const double target = boundary ? std::numbers::pi : 2 * std::numbers::pi;
+    double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+    for (const Corner& k : fan_) {
+      lo = (std::max)(lo, std::log(k.c / (k.a + k.b)));
+      if (k.a != k.b) hi = (std::min)(hi, std::log(k.c / std::abs(k.a - k.b)));
+    }
+    if (!(lo < 0 && 0 < hi)) return 0;  // the current lengths are not a valid fan
+    double u = 0;
+    for (int it = 0; it < params.max_newton_iterations; ++it) {
+      double d = 0;
+      const double r = angle_sum(u, &d) - target;
+      if (!std::isfinite(r)) return 0;
+      if (std::abs(r) <= params.flattening_tolerance) return std::exp(u);
+      // The angle sum decreases with u.
+      if (r > 0) lo = u; else hi = u;
+      double next = (d < 0 && std::isfinite(d)) ? u - r / d : std::numeric_limits<double>::quiet_NaN();
+      if (!(next > lo && next < hi)) {
+        if (std::isfinite(lo) && std::isfinite(hi)) next = 0.5 * (lo + hi);
+        else if (std::isfinite(lo)) next = (std::max)(lo + 1.0, u + 1.0);
+        else next = (std::min)(hi - 1.0, u - 1.0);
+      }
+      if (next == u) break;
+      u = next;
+    }
+    (void)v;
+    return 0;
+  }
+
+  // Tries to remove v; returns -1 on success, else the skip reason.
+  template <class Params>
+  int try_remove(Vertex_index v, Params& params) {
+    using Simplification::Skip_reason;
+    const Delta_complex& dc = t_.complex();
+    const bool boundary = t_.is_boundary(v);
+    fan_.clear();
+    ring_.clear();
+    const Halfedge_index h0 = t_.halfedge(v);
+    Halfedge_index h = h0;
+    do {
+      if (t_.source(h) == v) return int(Skip_reason::loop);
+      ring_.push_back({t_.source(h).idx(), 0.0});
+      if (!dc.is_border(h)) {
+        const Halfedge_index n = t_.next(h);
+        fan_.push_back({len(h), len(n), len(t_.next(n))});
+      }
+      h = dc.next_around_target(h);
+    } while (h != h0);
+    if (!boundary && fan_.size() < 3) return int(Skip_reason::not_removable);
+    if (boundary && fan_.size() == 1) {
+      // An ear: removable only if the face across its inner side exists.
+      const Halfedge_index across = t_.opposite(t_.next(t_.opposite(h0)));
+      if (dc.is_border(across)) return int(Skip_reason::last_face);
+    }
+    const double factor = flattening_factor(v, boundary, params);
+    if (!(factor > 0) || !t_.scale_vertex(v, FT(Traits::from_double(factor))))
+      return int(Skip_reason::flattening_failed);
+    // Neighbour weights from the flattened lengths (inverse distances).
+    double inv_sum = 0;
+    {
+      std::size_t k = 0;
+      h = h0;
+      do {
+        ring_[k].second = 1.0 / len(h);
+        inv_sum += ring_[k].second;
+        ++k;
+        h = dc.next_around_target(h);
+      } while (h != h0);
+    }
+    ++epoch_;
+    dirty_.clear();
+    reduce_degree(v, boundary);
+    if (!t_.remove_vertex(v)) {
+      // Leave the vertex with its curvature: undo the scaling on its current
+      // edges if they allow it, and make the flipped neighbourhood Delaunay again.
+      if (!dc.is_removed(v)) t_.scale_vertex(v, FT(Traits::from_double(1.0 / factor)));
+      for (const auto& entry : ring_) mark_dirty(Vertex_index(entry.first));
+      ring_.push_back({v.idx(), 0.0});
+      last_flips_ = params.restore_Delaunay ? restore_Delaunay_around_ring() : 0;
+      return int(Skip_reason::not_removable);
+    }
+    // Hand the measures on to the neighbours.
+    const Simplification::Vertex_measures m = measures_[v.idx()];
+    for (const auto& [u, w] : ring_) {
+      const double f = w / inv_sum;
+      auto& mu = measures_[u];
+      mu.positive_curvature += f * m.positive_curvature;
+      mu.negative_curvature += f * m.negative_curvature;
+      mu.area += f * m.area;
+      mark_dirty(Vertex_index(u));
+    }
+    last_flips_ = params.restore_Delaunay ? restore_Delaunay_around_ring() : 0;
+    return -1;
+  }
+
+  // Flips the edges at v, best ear first, until v has degree three (inside)
+  // or two (boundary): each flip cuts the ear of the link polygon with the
+  // smallest angle, which keeps the new triangles away from slivers (a
+  // greedy order makes needles whose lengths carry errors of the order of
+  // the square root of the machine epsilon). remove_vertex() finishes.
+  void reduce_degree(Vertex_index v, bool boundary) {
+    const Delta_complex& dc = t_.complex();
+    const size_type target = boundary ? 2 : 3;
+    for (std::size_t guard = 0; dc.degree(v) > target && guard < 4 * fan_.size() + 8; ++guard) {
+      Edge_index best;
+      double best_angle = std::numeric_limits<double>::infinity();
+      const Halfedge_index h0 = t_.halfedge(v);
+      Halfedge_index h = h0;
+      do {
+        const Edge_index e = t_.edge(h);
+        if (!t_.is_boundary(e) && !t_.is_constrained(e) && t_.can_flip(e)) {
+          // The link polygon's angle at source(h): its corners in the two faces of e.
+          const double a = t_.corner_angle(t_.prev(h)) + t_.corner_angle(t_.opposite(h));
+          if (a < best_angle) { best_angle = a; best = e; }
+        }
+        h = dc.next_around_target(h);
+      } while (h != h0);
+      if (!best.is_valid()) return;
+      t_.flip_unchecked(best);
+    }
+  }
+
+  // Lawson flips seeded with the edges at the former neighbours.
+  std::size_t restore_Delaunay_around_ring() {
+    const Delta_complex& dc = t_.complex();
+    stack_.clear();
+    for (const auto& entry : ring_) {
+      const Vertex_index u(entry.first);
+      if (dc.is_removed(u)) continue;
+      const Halfedge_index g0 = t_.halfedge(u);
+      Halfedge_index g = g0;
+      do {
+        const Edge_index e = t_.edge(g);
+        if (!queued_[e.idx()]) { queued_[e.idx()] = 1; stack_.push_back(e); }
+        g = dc.next_around_target(g);
+      } while (g != g0);
+    }
+    std::size_t flips = 0;
+    const std::size_t bound = 1000 * (stack_.size() + 10);
+    while (!stack_.empty()) {
+      const Edge_index e = stack_.back();
+      stack_.pop_back();
+      queued_[e.idx()] = 0;
+      if (t_.is_constrained(e) || t_.is_Delaunay(e)) continue;
+      if (!dc.is_flippable(e) || !t_.is_strictly_convex(e)) continue;
+      if (++flips > bound) {
+        // Only possible with inexact predicates: leave the rest as it is.
+        for (const Edge_index r : stack_) queued_[r.idx()] = 0;
+        stack_.clear();
+        break;
+      }
+      t_.flip_unchecked(e);
+      t_.make_flipped_edge_Delaunay(e);
+      const Halfedge_index a = t_.halfedge(e), b = t_.opposite(a);
+      for (const Halfedge_index g : {t_.next(a), t_.prev(a), t_.next(b), t_.prev(b)}) {
+        mark_dirty(t_.target(g));
+        const Edge_index ge = t_.edge(g);
+        if (!queued_[ge.idx()]) { queued_[ge.idx()] = 1; stack_.push_back(ge); }
+      }
+    }
+    return flips;
+  }
+
+  Tri& t_;
+  std::vector<Simplification::Vertex_measures> measures_;
+  double total_area_ = 0;
+  std::vector<unsigned char> constrained_, failed_, queued_;
+  std::vector<size_type> stamp_, mark_, dirty_;
+  size_type epoch_ = 0;
+  std::vector<Entry> heap_;
+  std::vector<Corner> fan_;
+  std::vector<std::pair<size_type, double>> ring_;
+  std::vector<Edge_index> stack_;
+  std::size_t last_flips_ = 0;
+};
+
+} // namespace internal
+
+/// \ingroup PkgIntrinsicTriangulationsSimplification
+///
+/// Simplifies `t` by removing vertices, cheapest first by `params.cost`,
+/// until `stop(cost, vertices, initial_vertices)` returns true (see
+/// `Simplification::Stop_at_vertex_count`, `Simplification::Stop_at_vertex_ratio`,
+/// `Simplification::Stop_at_cost`) or no vertex is left to try. The API
+/// follows CGAL's `Surface_mesh_simplification::edge_collapse()`.
+///
+/// Each removal: the vertex is flattened by a discrete conformal change of
+/// its one scale factor (`Intrinsic_triangulation::scale_vertex()`: the
+/// lengths at the vertex are scaled until its angle sum is 2 pi, or pi on the
+/// boundary; the lengths of the outer edges are kept, so its curvature moves
+/// to its neighbours and the total curvature is preserved), then
+/// `Intrinsic_triangulation::remove_vertex()` flips it to degree three (an
+/// ear, or a degree-three straight vertex, on the boundary) and removes it,
+/// and local Lawson flips restore the intrinsic Delaunay property. A vertex
+/// whose removal is impossible is left in place, counted by reason in the
+/// result, and never tried again; the triangulation stays valid (strict
+/// triangle inequality in every face). Constrained vertices and removed
+/// vertices are never removed. Each removal costs time proportional to the
+/// size of the neighbourhood (a binary heap with version stamps, buffers
+/// allocated once).
+///
+/// With `Tracked_points` as the correspondence policy, every input vertex
+/// keeps its location in the coarse triangulation (see `prolongation_matrix()`).
+///
+/// \throws Invalid_argument for bad parameters, a constrained vertex that is
+///         not a vertex of `t`, or an invalid `t`.
+template <class Traits, class Correspondence, class Stop, class Params = Simplification_parameters<>>
+Simplification_result simplify(Intrinsic_triangulation<Traits, Correspondence>& t, const Stop& stop,
+                               Params&& params = Params{}) {
+  internal::Simplifier<Intrinsic_triangulation<Traits, Correspondence>> s(t);
+  return s.run(stop, params);
+}
+
+} // namespace Intrinsic_triangulations
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_SIMPLIFICATION_H

@@ -1,0 +1,527 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Tests of intrinsic simplification (Intrinsic_simplification.h), point
+// tracking (Tracked_points.h), the operation log and the prolongation.
+//
+// Oracles independent of the simplifier: the Euler characteristic (Gauss-
+// Bonnet: the angle defects must add up to 2 pi (V - E + F)), the 3D
+// coordinates of a planar mesh (intrinsic geometry = Euclidean geometry:
+// tracked points and coarse edge lengths must match the plane), the
+// connectivity validator, the filtered exact Delaunay predicate, and a replay
+// of the recorded history from a fresh copy of the input.
+
+#include <CGAL/Intrinsic_triangulations/IO/itri.h>
+#include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
+#include <CGAL/Intrinsic_triangulations/Intrinsic_simplification.h>
+#include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_triangulations/Laplacian.h>
+#include <CGAL/Intrinsic_triangulations/Prolongation.h>
+#include <CGAL/Intrinsic_triangulations/Tracked_points.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace IT = CGAL::Intrinsic_triangulations;
+namespace S = IT::Simplification;
+namespace fs = std::filesystem;
+using Kernel = CGAL::Epick;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Tri = IT::Intrinsic_triangulation<IT::Filtered_intrinsic_traits, IT::Tracked_points>;
+
+namespace {
+
+// A planar n x n grid in z = 0 with diagonals alternating, slightly jittered
+// inside (deterministically) so that the Delaunay triangulation is unique.
+Mesh planar_grid(int n) {
+  Mesh m;
+  std::vector<Mesh::Vertex_index> v;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      double x = i, y = j;
+      if (i > 0 && j > 0 && i < n - 1 && j < n - 1) {
+        x += 0.23 * std::sin(1.7 * i + 3.1 * j);
+        y += 0.21 * std::cos(2.3 * i - 1.3 * j);
+      }
+      v.push_back(m.add_vertex(Kernel::Point_3(x, y, 0)));
+    }
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const auto a = v[j * n + i], b = v[j * n + i + 1], c = v[(j + 1) * n + i + 1], d = v[(j + 1) * n + i];
+      if ((i + j) % 2 == 0) { m.add_face(a, b, c); m.add_face(a, c, d); }
+      else { m.add_face(a, b, d); m.add_face(b, c, d); }
+    }
+  return m;
+}
+
+// A sphere-like closed mesh: an icosahedron subdivided and projected.
+Mesh bumpy_sphere(int level) {
+  Mesh m;
+  const double p = (1 + std::sqrt(5.0)) / 2;
+  std::vector<std::array<double, 3>> pts = {{-1, p, 0}, {1, p, 0},  {-1, -p, 0}, {1, -p, 0}, {0, -1, p},  {0, 1, p},
+                                            {0, -1, -p}, {0, 1, -p}, {p, 0, -1},  {p, 0, 1},  {-p, 0, -1}, {-p, 0, 1}};
+  std::vector<std::array<int, 3>> fs = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                        {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                        {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                        {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (int l = 0; l < level; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+      auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      pts.push_back({(pts[a][0] + pts[b][0]) / 2, (pts[a][1] + pts[b][1]) / 2, (pts[a][2] + pts[b][2]) / 2});
+      return mid[key] = int(pts.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> nf;
+    for (const auto& f : fs) {
+      const int a = midpoint(f[0], f[1]), b = midpoint(f[1], f[2]), c = midpoint(f[2], f[0]);
+      nf.push_back({f[0], a, c});
+      nf.push_back({f[1], b, a});
+      nf.push_back({f[2], c, b});
+      nf.push_back({a, b, c});
+    }
+    fs = nf;
+  }
+  std::vector<Mesh::Vertex_index> v;
+  for (const auto& q : pts) {
+    const double r = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    const double bump = 1 + 0.15 * std::sin(3 * q[0] / r) * std::cos(2 * q[1] / r);
+    v.push_back(m.add_vertex(Kernel::Point_3(bump * q[0] / r, bump * q[1] / r, bump * q[2] / r)));
+  }
+  for (const auto& f : fs) m.add_face(v[f[0]], v[f[1]], v[f[2]]);
+  return m;
+}
+
+long euler_characteristic(const Tri& t) {
+  return long(t.number_of_vertices()) - long(t.number_of_edges()) + long(t.number_of_faces());
+}
+
+double total_defect(const Tri& t) {
+  double s = 0;
+  for (const IT::Vertex_index v : t.vertices()) s += t.angle_defect(v);
+  return s;
+}
+
+// Every tracked point in a live face, with coordinates >= -1e-12 summing to 1.
+std::string check_points(const Tri& t) {
+  const IT::Tracked_points& tp = t.correspondence();
+  for (std::size_t p = 0; p < tp.number_of_points(); ++p) {
+    const IT::Surface_location l = tp.location(p);
+    if (l.vertex.is_valid()) {
+      if (l.vertex.idx() >= t.complex().vertex_capacity() || t.complex().is_removed(l.vertex))
+        return "point " + std::to_string(p) + " at a removed vertex";
+      continue;
+    }
+    if (!l.face.is_valid() || l.face.idx() >= t.complex().face_capacity() || t.complex().is_removed(l.face))
+      return "point " + std::to_string(p) + " in no live face";
+    const double s = l.bary[0] + l.bary[1] + l.bary[2];
+    if (std::abs(s - 1) > 1e-12) return "point " + std::to_string(p) + ": coordinates sum to " + std::to_string(s);
+    for (const double b : l.bary)
+      if (!(b >= -1e-12)) return "point " + std::to_string(p) + ": negative coordinate";
+  }
+  return {};
+}
+
+// Nonnegative rows summing to 1.
+std::string check_prolongation(const Eigen::SparseMatrix<double>& P) {
+  Eigen::SparseMatrix<double, Eigen::RowMajor> R = P;
+  for (Eigen::Index i = 0; i < R.rows(); ++i) {
+    double s = 0;
+    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, i); it; ++it) {
+      if (!(it.value() >= 0)) return "row " + std::to_string(i) + " has a negative entry";
+      s += it.value();
+    }
+    if (std::abs(s - 1) > 1e-12) return "row " + std::to_string(i) + " sums to " + std::to_string(s);
+  }
+  return {};
+}
+
+std::size_t non_Delaunay_edges(const Tri& t) {
+  std::size_t n = 0;
+  for (const IT::Edge_index e : t.edges()) {
+    if (t.is_boundary(e)) continue;
+    const IT::Halfedge_index h = t.halfedge(e), o = t.opposite(h);
+    if (IT::Filtered_intrinsic_traits::delaunay_sign(t.length(t.next(h)), t.length(t.prev(h)), t.length(h),
+                                                     t.length(t.next(o)), t.length(t.prev(o))) == CGAL::NEGATIVE)
+      ++n;
+  }
+  return n;
+}
+
+// Records the removed vertices.
+struct Recording_visitor : S::Default_visitor {
+  std::vector<IT::Vertex_index>* removed = nullptr;
+  std::vector<IT::Vertex_index>* skipped = nullptr;
+  template <class T> void on_removed(const T&, IT::Vertex_index v) { removed->push_back(v); }
+  template <class T> void on_skipped(const T&, IT::Vertex_index v, S::Skip_reason) { skipped->push_back(v); }
+};
+
+// A user cost: remove the vertices of largest index first.
+struct By_index {
+  template <class C> double operator()(const C&, IT::Vertex_index v) const { return -double(v.idx()); }
+};
+
+std::string corpus_dir() { return INTRINSIC_CGAL_MESHES_DIR; }
+
+} // namespace
+
+TEST(Simplification, ClosedMeshKeepsValidityTotalCurvatureAndDelaunay) {
+  const Mesh m = bumpy_sphere(3);  // 642 vertices
+  Tri t(m);
+  const long chi = euler_characteristic(t);
+  const auto res = IT::simplify(t, S::Stop_at_vertex_count(60));
+  EXPECT_EQ(t.number_of_vertices(), 60u);
+  EXPECT_EQ(res.removed_vertices, 642u - 60u);
+  EXPECT_EQ(t.check_validity(), "");
+  EXPECT_EQ(euler_characteristic(t), chi);
+  EXPECT_NEAR(total_defect(t), 2 * std::numbers::pi * double(chi), 1e-9);
+  EXPECT_EQ(non_Delaunay_edges(t), 0u);
+  EXPECT_EQ(check_points(t), "");
+  EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t)), "");
+}
+
+TEST(Simplification, FlatGridTrackedPointsMatchTheirPlanarPositions) {
+  const int n = 14;
+  const Mesh m = planar_grid(n);
+  Tri t(m);
+  // Keep the boundary: only interior (flat) vertices go, so the coarse
+  // triangulation is a triangulation of the same planar square.
+  Recording_visitor vis;
+  std::vector<IT::Vertex_index> removed, skipped;
+  vis.removed = &removed;
+  vis.skipped = &skipped;
+  IT::Simplification_parameters<S::Curvature_cost, Recording_visitor> params;
+  params.visitor = vis;
+  for (const IT::Vertex_index v : t.vertices())
+    if (t.is_boundary(v)) params.constrained_vertices.push_back(v);
+  // Three user points registered in input faces.
+  const std::size_t p0 = t.correspondence().add_point(t, IT::Face_index(5), {0.2, 0.3, 0.5});
+  const std::size_t p1 = t.correspondence().add_point(t, IT::Face_index(100), {1, 1, 1});
+  const std::size_t p2 = t.correspondence().add_point(t, IT::Face_index(222), {0.9, 0.05, 0.05});
+  const auto pos3 = [&](IT::Vertex_index v) { return m.point(Mesh::Vertex_index(v.idx())); };
+  const auto input_point = [&](IT::Face_index f, std::array<double, 3> b) {
+    const double s = b[0] + b[1] + b[2];
+    const IT::Halfedge_index h = t.halfedge(f);
+    const auto a = pos3(t.source(h)), c = pos3(t.target(h)), d = pos3(t.target(t.next(h)));
+    return std::array<double, 2>{(b[0] * a.x() + b[1] * c.x() + b[2] * d.x()) / s,
+                                 (b[0] * a.y() + b[1] * c.y() + b[2] * d.y()) / s};
+  };
+  const std::array<double, 2> q0 = input_point(IT::Face_index(5), {0.2, 0.3, 0.5});
+  const std::array<double, 2> q1 = input_point(IT::Face_index(100), {1, 1, 1});
+  const std::array<double, 2> q2 = input_point(IT::Face_index(222), {0.9, 0.05, 0.05});
+  const auto res = IT::simplify(t, S::Stop_at_vertex_count(4 * (n - 1) + 5), params);
+  EXPECT_EQ(t.number_of_vertices(), std::size_t(4 * (n - 1) + 5));
+  EXPECT_EQ(res.skipped_vertices(), 0u);
+  EXPECT_EQ(t.check_validity(), "");
+  ASSERT_EQ(check_points(t), "");
+  // Every coarse edge is a straight segment of the plane: its length is the distance of its ends.
+  for (const IT::Edge_index e : t.edges()) {
+    const auto a = pos3(t.source(t.halfedge(e))), b = pos3(t.target(t.halfedge(e)));
+    EXPECT_NEAR(t.length(e), std::sqrt(CGAL::squared_distance(a, b)), 1e-11);
+  }
+  // Every tracked point maps back to its own position.
+  const auto located = [&](std::size_t p) {
+    const IT::Surface_location l = t.correspondence().location(p);
+    if (l.vertex.is_valid()) {
+      const auto q = pos3(l.vertex);
+      return std::array<double, 2>{q.x(), q.y()};
+    }
+    const IT::Halfedge_index h = t.halfedge(l.face);
+    const auto a = pos3(t.source(h)), c = pos3(t.target(h)), d = pos3(t.target(t.next(h)));
+    return std::array<double, 2>{l.bary[0] * a.x() + l.bary[1] * c.x() + l.bary[2] * d.x(),
+                                 l.bary[0] * a.y() + l.bary[1] * c.y() + l.bary[2] * d.y()};
+  };
+  double worst = 0;
+  for (std::size_t i = 0; i < t.correspondence().number_of_input_vertices(); ++i) {
+    const auto q = located(i);
+    const auto r = m.point(Mesh::Vertex_index(IT::size_type(i)));
+    worst = (std::max)(worst, std::hypot(q[0] - r.x(), q[1] - r.y()));
+  }
+  for (const auto& [p, q] : {std::pair{p0, q0}, std::pair{p1, q1}, std::pair{p2, q2}}) {
+    const auto l = located(p);
+    worst = (std::max)(worst, std::hypot(l[0] - q[0], l[1] - q[1]));
+  }
+  EXPECT_LT(worst, 1e-11);
+  // Constrained vertices were never removed; no vertex was removed twice.
+  for (const IT::Vertex_index v : params.constrained_vertices) EXPECT_FALSE(t.complex().is_removed(v));
+  std::set<IT::Vertex_index> unique(removed.begin(), removed.end());
+  EXPECT_EQ(unique.size(), removed.size());
+  EXPECT_EQ(removed.size(), res.removed_vertices);
+}
+
+TEST(Simplification, ReplayOfTheHistoryRebuildsTheSameTriangulation) {
+  const Mesh m = bumpy_sphere(2);
+  Tri t(m);
+  t.correspondence().record_history(true);
+  IT::simplify(t, S::Stop_at_vertex_ratio(0.2));
+  Tri r(m);
+  t.correspondence().history().replay(r);
+  ASSERT_EQ(r.complex().vertex_capacity(), t.complex().vertex_capacity());
+  EXPECT_EQ(r.number_of_vertices(), t.number_of_vertices());
+  EXPECT_EQ(r.number_of_faces(), t.number_of_faces());
+  ASSERT_EQ(r.complex().edge_capacity(), t.complex().edge_capacity());
+  for (const IT::Edge_index e : t.edges()) {
+    ASSERT_FALSE(r.complex().is_removed(e));
+    EXPECT_EQ(r.length(e), t.length(e));
+    EXPECT_EQ(r.source(r.halfedge(e)), t.source(t.halfedge(e)));
+    EXPECT_EQ(r.target(r.halfedge(e)), t.target(t.halfedge(e)));
+  }
+  for (std::size_t p = 0; p < t.correspondence().number_of_points(); ++p) {
+    const auto a = t.correspondence().location(p), b = r.correspondence().location(p);
+    EXPECT_EQ(a.vertex, b.vertex);
+    EXPECT_EQ(a.face, b.face);
+  }
+  // A history does not apply to another triangulation.
+  Tri other(bumpy_sphere(1));
+  EXPECT_THROW(t.correspondence().history().replay(other), IT::Invalid_argument);
+}
+
+TEST(Simplification, SkippedVerticesAreCountedByReason) {
+  // Tetrahedron: one removal leaves two faces glued along their sides, whose
+  // vertices (degree two) cannot be removed.
+  {
+    Mesh m;
+    const auto a = m.add_vertex({0, 0, 0}), b = m.add_vertex({1, 0, 0}), c = m.add_vertex({0, 1, 0}),
+               d = m.add_vertex({0, 0, 1});
+    m.add_face(a, c, b); m.add_face(a, b, d); m.add_face(a, d, c); m.add_face(b, c, d);
+    Tri t(m);
+    const auto res = IT::simplify(t, S::Stop_at_vertex_count(1));
+    EXPECT_EQ(res.removed_vertices, 1u);
+    EXPECT_EQ(res.skipped[std::size_t(S::Skip_reason::not_removable)], 3u);
+    EXPECT_EQ(res.skipped_vertices(), 3u);
+    EXPECT_EQ(t.number_of_faces(), 2u);
+    EXPECT_EQ(t.check_validity(), "");
+    EXPECT_NEAR(total_defect(t), 4 * std::numbers::pi, 1e-9);
+    EXPECT_EQ(check_points(t), "");
+  }
+  // A single triangle: every vertex is an ear whose removal would remove the last face.
+  {
+    Mesh m;
+    m.add_face(m.add_vertex({0, 0, 0}), m.add_vertex({1, 0, 0}), m.add_vertex({0, 1, 0}));
+    Tri t(m);
+    const auto res = IT::simplify(t, S::Stop_at_vertex_count(1));
+    EXPECT_EQ(res.removed_vertices, 0u);
+    EXPECT_EQ(res.skipped[std::size_t(S::Skip_reason::last_face)], 3u);
+    EXPECT_EQ(t.check_validity(), "");
+  }
+}
+
+TEST(Simplification, BoundaryVerticesAreRemovedAndTotalCurvatureKept) {
+  const Mesh m = planar_grid(12);
+  Tri t(m);
+  const long chi = euler_characteristic(t);
+  const auto res = IT::simplify(t, S::Stop_at_vertex_count(20));
+  EXPECT_EQ(t.number_of_vertices(), 20u);
+  EXPECT_EQ(res.skipped_vertices(), 0u);
+  EXPECT_EQ(t.check_validity(), "");
+  EXPECT_NEAR(total_defect(t), 2 * std::numbers::pi * double(chi), 1e-9);
+  EXPECT_EQ(non_Delaunay_edges(t), 0u);
+  EXPECT_EQ(check_points(t), "");
+  EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t)), "");
+}
+
+TEST(Simplification, CostsAndStopPredicates) {
+  const Mesh m = bumpy_sphere(2);
+  {
+    Tri t(m);
+    IT::Simplification_parameters<S::Area_cost> p;
+    IT::simplify(t, S::Stop_at_vertex_ratio(0.5), p);
+    EXPECT_LE(double(t.number_of_vertices()), 0.5 * 162);
+    EXPECT_GT(double(t.number_of_vertices()), 0.5 * 162 - 1);
+  }
+  {
+    // The cost reached at half the vertices, then a run stopped by that cost.
+    Tri t(m), u(m);
+    IT::Simplification_parameters<S::Mixed_cost<>> p{S::Mixed_cost<>(0.3)};
+    const auto half = IT::simplify(t, S::Stop_at_vertex_ratio(0.5), p);
+    ASSERT_GT(half.last_cost, 0.0);
+    const auto res = IT::simplify(u, S::Stop_at_cost(half.last_cost), p);
+    EXPECT_LE(res.last_cost, half.last_cost);
+    EXPECT_GE(res.removed_vertices, half.removed_vertices);
+    EXPECT_LT(res.removed_vertices, 162u - 4u);
+    EXPECT_EQ(u.check_validity(), "");
+  }
+  {
+    Tri t(m);
+    IT::Simplification_parameters<By_index> p;
+    IT::simplify(t, S::Stop_at_vertex_count(100), p);
+    for (IT::size_type v = 0; v < 100; ++v) EXPECT_FALSE(t.complex().is_removed(IT::Vertex_index(v))) << v;
+  }
+}
+
+TEST(Simplification, BadParametersThrowInvalidArgument) {
+  EXPECT_THROW(S::Stop_at_vertex_count(0), IT::Invalid_argument);
+  EXPECT_THROW(S::Stop_at_vertex_ratio(0), IT::Invalid_argument);
+  EXPECT_THROW(S::Stop_at_vertex_ratio(1.5), IT::Invalid_argument);
+  EXPECT_THROW(S::Stop_at_vertex_ratio(std::nan("")), IT::Invalid_argument);
+  EXPECT_THROW(S::Stop_at_cost(-1), IT::Invalid_argument);
+  EXPECT_THROW(S::Mixed_cost<>(1.5), IT::Invalid_argument);
+  Tri t(bumpy_sphere(1));
+  IT::Simplification_parameters<> p;
+  p.constrained_vertices.push_back(IT::Vertex_index(100000));
+  EXPECT_THROW(IT::simplify(t, S::Stop_at_vertex_count(3), p), IT::Invalid_argument);
+  IT::Simplification_parameters<> q;
+  q.flattening_tolerance = 0;
+  EXPECT_THROW(IT::simplify(t, S::Stop_at_vertex_count(3), q), IT::Invalid_argument);
+  EXPECT_THROW(t.scale_vertex(IT::Vertex_index(0), 0.0), IT::Invalid_argument);
+  EXPECT_THROW(t.correspondence().add_point(t, IT::Face_index(0), {-1, 1, 1}), IT::Invalid_argument);
+  EXPECT_EQ(t.number_of_vertices(), 42u);  // nothing happened
+}
+
+TEST(Simplification, CoarseTriangulationFlipsRefinesWritesAndHasALaplacian) {
+  Tri t(bumpy_sphere(2));
+  IT::simplify(t, S::Stop_at_vertex_count(40));
+  // .itri round trip.
+  std::stringstream ss;
+  IT::IO::write_itri(ss, t);
+  const auto back = IT::IO::read_itri(ss);
+  EXPECT_EQ(back.triangulation.number_of_vertices(), 40u);
+  EXPECT_EQ(back.triangulation.number_of_faces(), t.number_of_faces());
+  std::vector<double> a, b;
+  for (const IT::Edge_index e : t.edges()) a.push_back(t.length(e));
+  for (const IT::Edge_index e : back.triangulation.edges()) b.push_back(back.triangulation.length(e));
+  EXPECT_EQ(a, b);
+  // Laplacian: symmetric, rows summing to zero, nonnegative weights (Delaunay).
+  const Eigen::SparseMatrix<double> L = IT::cotan_Laplacian(t);
+  EXPECT_LT((Eigen::SparseMatrix<double>(L - Eigen::SparseMatrix<double>(L.transpose()))).norm(), 1e-12);
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(L.cols());
+  EXPECT_LT((L * ones).norm(), 1e-9);
+  for (const IT::Edge_index e : t.edges()) EXPECT_GE(t.cotan_weight(e), -1e-12);
+  // Refinement and flips keep the points valid.
+  const IT::Face_index f = *t.faces().begin();
+  t.insert_in_face(f, {1, 1, 1});
+  EXPECT_EQ(check_points(t), "");
+  std::size_t flipped = 0;
+  for (const IT::Edge_index e : t.edges())
+    if (t.flip(e) == IT::Flip_status::flipped && ++flipped == 10) break;
+  EXPECT_EQ(flipped, 10u);
+  t.flip_to_Delaunay();
+  EXPECT_EQ(t.check_validity(), "");
+  EXPECT_EQ(check_points(t), "");
+  EXPECT_NEAR(total_defect(t), 4 * std::numbers::pi, 1e-9);
+}
+
+TEST(Simplification, PolygonMeshVerticesAreRemovedAtMostOnce) {
+  const fs::path path = fs::path(corpus_dir()) / "polygon_mesh.off";
+  if (!fs::exists(path)) GTEST_SKIP() << "no corpus";
+  Mesh m;
+  IT::read_surface_mesh(path.string(), m);
+  Tri t(m, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
+  t.mollify();
+  std::vector<IT::Vertex_index> removed, skipped;
+  IT::Simplification_parameters<S::Curvature_cost, Recording_visitor> p;
+  p.visitor.removed = &removed;
+  p.visitor.skipped = &skipped;
+  const std::size_t n0 = t.number_of_vertices();
+  const auto res = IT::simplify(t, S::Stop_at_vertex_count(3), p);
+  std::set<IT::Vertex_index> unique(removed.begin(), removed.end());
+  EXPECT_EQ(unique.size(), removed.size());
+  EXPECT_EQ(n0 - t.number_of_vertices(), removed.size());
+  for (const IT::Vertex_index v : skipped) EXPECT_EQ(unique.count(v), 0u);
+  EXPECT_EQ(res.removed_vertices + res.skipped_vertices() + t.number_of_vertices() >= n0, true);
+  EXPECT_EQ(t.check_validity(), "");
+  EXPECT_EQ(check_points(t), "");
+}
+
+// ---------------------------------------------------------------------------
+// Corpus: every surface mesh of CGAL's data set, simplified to 1000 vertices
+// and to 10% of its vertices.
+
+namespace {
+
+// The sum of the angle defects, compensated (Neumaier) so that it is exact
+// to a few ulps of 2 pi chi even for a million vertices.
+double total_defect_compensated(const Tri& t) {
+  double s = 0, c = 0;
+  const auto add = [&](double x) {
+    const double u = s + x;
+    c += std::abs(s) >= std::abs(x) ? (s - u) + x : (x - u) + s;
+    s = u;
+  };
+  for (const IT::Vertex_index v : t.vertices()) add(t.angle_defect(v));
+  return s + c;
+}
+
+std::string check_coarse(const Tri& t, long chi) {
+  if (std::string s = t.check_validity(); !s.empty()) return "invalid: " + s;
+  if (euler_characteristic(t) != chi) return "Euler characteristic changed";
+  const double gb = total_defect_compensated(t) - 2 * std::numbers::pi * double(chi);
+  if (!(std::abs(gb) <= 1e-9)) return "total curvature off by " + std::to_string(gb);
+  if (const std::size_t n = non_Delaunay_edges(t); n > 0) return std::to_string(n) + " non-Delaunay edges";
+  if (std::string s = check_points(t); !s.empty()) return s;
+  if (std::string s = check_prolongation(IT::prolongation_matrix(t)); !s.empty()) return "P: " + s;
+  return {};
+}
+
+} // namespace
+
+TEST(SimplificationCorpusSlow, EveryMeshTo1000VerticesAndTo10PercentIsValidDelaunayAndKeepsCurvature) {
+  if (!fs::is_directory(corpus_dir())) GTEST_SKIP() << "no corpus at " << corpus_dir();
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(corpus_dir())) {
+    std::string ext = entry.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (entry.is_regular_file() && (ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl"))
+      names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  const bool verbose = std::getenv("INTRINSIC_CORPUS_VERBOSE") != nullptr;
+  std::size_t runs = 0, passed = 0, unreadable = 0;
+  std::vector<std::string> failures;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const std::string& name : names) {
+    if (name == "b9.ply") continue;  // a point cloud
+    Mesh m;
+    try {
+      IT::read_surface_mesh((fs::path(corpus_dir()) / name).string(), m);
+    } catch (const std::exception&) {
+      ++unreadable;  // the corpus test covers reading; nothing to simplify
+      continue;
+    }
+    Tri base(m, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
+    if (!base.is_valid()) base.mollify();
+    const long chi = euler_characteristic(base);
+    const std::size_t n = base.number_of_vertices();
+    for (const bool to_1000 : {true, false}) {
+      Tri t = base;
+      const std::size_t target = to_1000 ? std::size_t(1000) : (std::max<std::size_t>)(1, n / 10);
+      ++runs;
+      std::string problem;
+      IT::Simplification_result res;
+      try {
+        res = IT::simplify(t, S::Stop_at_vertex_count(target));
+        problem = check_coarse(t, chi);
+        if (problem.empty() && n > target && t.number_of_vertices() > target &&
+            res.skipped_vertices() + t.number_of_vertices() - target == 0)
+          problem = "stopped early without skips";
+      } catch (const std::exception& e) {
+        problem = std::string("threw: ") + e.what();
+      }
+      if (problem.empty()) ++passed;
+      else failures.push_back(name + (to_1000 ? " (1000)" : " (10%)") + ": " + problem);
+      if (verbose)
+        std::cout << name << (to_1000 ? " 1000" : " 10%") << ": " << n << " -> " << t.number_of_vertices()
+                  << " removed " << res.removed_vertices << " skipped " << res.skipped_vertices() << " "
+                  << (problem.empty() ? "ok" : problem) << "\n";
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "[simplification corpus] " << passed << "/" << runs << " runs passed (" << unreadable
+            << " unreadable files skipped) in " << seconds << " s\n";
+  for (const std::string& f : failures) ADD_FAILURE() << f;
+}

@@ -124,6 +124,28 @@ inline Mesh make_loop_bunny(const Mesh& bunny) {
   return read_mesh_file(cached.string());
 }
 
+/// Corpus mesh `base` (file name without `.off`) after `steps` Loop
+/// subdivision steps (4^steps times the faces), generated on first use and
+/// cached as `<cache_dir>/<base>_loop<steps>.off` like the Loop bunny.
+inline Mesh make_loop_subdivided(const std::string& base, int steps) {
+  const Mesh input = read_mesh_file(meshes_dir() + "/" + base + ".off");
+  if (steps <= 0) return input;
+  const std::filesystem::path cached = cache_dir() / (base + "_loop" + std::to_string(steps) + ".off");
+  const std::size_t expected_faces = (std::size_t(1) << (2 * steps)) * std::size_t(num_faces(input));
+  if (std::filesystem::exists(cached)) {
+    try {
+      Mesh m = read_mesh_file(cached.string());
+      if (std::size_t(num_faces(m)) == expected_faces) return m;
+    } catch (const std::exception&) {
+    }
+  }
+  std::cerr << "[bench] generating " << cached << " (Loop subdivision x" << steps << " of " << base << ")...\n";
+  Mesh m = input;
+  CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(steps));
+  write_mesh_atomically(cached, m);
+  return read_mesh_file(cached.string());
+}
+
 /// The mesh called `name` (a corpus file name without `.off`, a path to a
 /// mesh file, or `bunny00_loop2`), loaded once per process.
 inline const Mesh& mesh(const std::string& name) {

@@ -55,6 +55,7 @@ constexpr const char* usage_text =
     "  delaunay IN [options]   build the intrinsic triangulation of the mesh IN\n"
     "                          (OFF, OBJ, PLY or STL), flip it to intrinsic Delaunay\n"
     "                          and print one JSON line of statistics on stdout\n"
+    "  simplify IN --target-vertices N [options]  intrinsic simplification of IN\n"
     "  help [COMMAND]          print this help (or the help of COMMAND)\n"
     "\n"
     "  --help, -h              print this help\n"
@@ -472,6 +473,10 @@ int command_delaunay(int argc, char** argv) {
   return std::cout ? 0 : 1;
 }
 
+} // namespace (subcommand headers include their library headers at file scope)
+#include "command_simplify.h"
+namespace {
+
 // One line: newlines and other control characters of a message become spaces.
 std::string one_line(std::string s) {
   for (char& c : s)
@@ -505,6 +510,7 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (cmd == "delaunay") return command_delaunay(argc, argv);
+  if (cmd == "simplify") return command_simplify(argc, argv);
   if (cmd.size() > 1 && cmd[0] == '-') throw Usage_error("unknown option '" + std::string(cmd) + "' (try 'intrinsic --help')");
   throw Usage_error("unknown command '" + std::string(cmd) + "' (expected delaunay or help)");
 }

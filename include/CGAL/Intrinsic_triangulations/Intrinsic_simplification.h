@@ -264,6 +264,7 @@ private:
     const bool boundary = t_.is_boundary(v);
     fan_.clear();
     ring_.clear();
+    sides_.clear();
     const Halfedge_index h0 = t_.halfedge(v);
     Halfedge_index h = h0;
     do {
@@ -272,6 +273,7 @@ private:
       if (!dc.is_border(h)) {
         const Halfedge_index n = t_.next(h);
         fan_.push_back({len(h), len(n), len(t_.next(n))});
+        sides_.push_back(t_.edge(t_.next(n)));  // the side of the link polygon opposite v
       }
       h = dc.next_around_target(h);
     } while (h != h0);
@@ -299,12 +301,22 @@ private:
     ++epoch_;
     dirty_.clear();
     reduce_degree(v, boundary);
-    if (!t_.remove_vertex(v)) {
+    // Inside, remove_vertex() must find degree three (its own greedy flips would
+    // not be seen by the Delaunay restoration); on the boundary it may still
+    // flip the last interior edge into an ear's side, which becomes a border edge.
+    if (dc.degree(v) > 3 || !t_.remove_vertex(v)) {
       // Leave the vertex with its curvature: undo the scaling on its current
       // edges if they allow it, and make the flipped neighbourhood Delaunay again.
       if (!dc.is_removed(v)) t_.scale_vertex(v, FT(Traits::from_double(1.0 / factor)));
       for (const auto& entry : ring_) mark_dirty(Vertex_index(entry.first));
-      ring_.push_back({v.idx(), 0.0});
+      if (!dc.is_removed(v)) {
+        const Halfedge_index g0 = t_.halfedge(v);
+        Halfedge_index g = g0;
+        do {
+          sides_.push_back(t_.edge(g));
+          g = dc.next_around_target(g);
+        } while (g != g0);
+      }
       last_flips_ = params.restore_Delaunay ? restore_Delaunay_around_ring() : 0;
       return int(Skip_reason::not_removable);
     }
@@ -346,23 +358,20 @@ private:
       } while (h != h0);
       if (!best.is_valid()) return;
       t_.flip_unchecked(best);
+      sides_.push_back(best);  // now a diagonal of the link polygon
     }
   }
 
-  // Lawson flips seeded with the edges at the former neighbours.
+  // Lawson flips seeded with the edges whose faces changed: the sides of the
+  // link polygon of the removed vertex and the diagonals flipped inside it
+  // (edges farther away kept both their faces, hence their Delaunay status).
   std::size_t restore_Delaunay_around_ring() {
     const Delta_complex& dc = t_.complex();
     stack_.clear();
-    for (const auto& entry : ring_) {
-      const Vertex_index u(entry.first);
-      if (dc.is_removed(u)) continue;
-      const Halfedge_index g0 = t_.halfedge(u);
-      Halfedge_index g = g0;
-      do {
-        const Edge_index e = t_.edge(g);
-        if (!queued_[e.idx()]) { queued_[e.idx()] = 1; stack_.push_back(e); }
-        g = dc.next_around_target(g);
-      } while (g != g0);
+    for (const Edge_index e : sides_) {
+      if (dc.is_removed(e) || queued_[e.idx()]) continue;
+      queued_[e.idx()] = 1;
+      stack_.push_back(e);
     }
     std::size_t flips = 0;
     const std::size_t bound = 1000 * (stack_.size() + 10);
@@ -399,7 +408,7 @@ private:
   std::vector<Entry> heap_;
   std::vector<Corner> fan_;
   std::vector<std::pair<size_type, double>> ring_;
-  std::vector<Edge_index> stack_;
+  std::vector<Edge_index> stack_, sides_;
   std::size_t last_flips_ = 0;
 };
 

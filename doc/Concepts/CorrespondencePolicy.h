@@ -10,8 +10,18 @@ resolved at compile time: a policy that does nothing costs nothing. The C++20
 concept `CGAL::Intrinsic_triangulations::CorrespondencePolicy` checks the
 syntax below. `Tri` is the triangulation type.
 
+Optional hooks, called only when the policy defines them (detected at compile
+time; the concept does not require them): `before_scale_vertex(t, v, factor)`
+and `after_scale_vertex(t, v, factor)` around
+`Intrinsic_triangulation::scale_vertex()`, `after_remove_vertex(t, v, f)` after
+a vertex removal (`f` the face now covering the removed vertex's place: the
+merged face, or for an ear the face across its inner side), and
+`after_make_flipped_edge_Delaunay(t, e)` at the end of
+`Intrinsic_triangulation::make_flipped_edge_Delaunay()`.
+
 \cgalHasModelsBegin
 \cgalHasModels{CGAL::Intrinsic_triangulations::No_correspondence}
+\cgalHasModels{CGAL::Intrinsic_triangulations::Tracked_points}
 \cgalHasModelsEnd
 */
 class CorrespondencePolicy {
@@ -28,7 +38,7 @@ public:
   /// Called after vertex `v` split an edge; `e` is the new edge continuing the
   /// split one, from `v` to the old edge's far end.
   void after_split_edge(const Tri& t, Vertex_index v, Edge_index e);
-  /// Called before vertex `v` is removed (it has degree three, or two on the
-  /// boundary).
+  /// Called before vertex `v` is removed (it has degree three, or two or
+  /// three on the boundary).
   void before_remove_vertex(const Tri& t, Vertex_index v);
 };

@@ -6,6 +6,7 @@
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Simplification_policies.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/Indexed_heap.h>
 #include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
 
 #include <algorithm>
@@ -71,8 +72,8 @@ struct Simplification_result {
 namespace internal {
 
 // The state of one simplification: measures, queue, scratch buffers. All
-// buffers are sized once, so the loop does not allocate (the queue grows by
-// amortized pushes and is compacted when stale entries dominate).
+// buffers are sized once, so the loop does not allocate; the queue holds each
+// candidate once and its keys are updated in place.
 template <class Tri>
 class Simplifier {
 public:
@@ -82,7 +83,7 @@ public:
   explicit Simplifier(Tri& t) : t_(t) {}
 
   // The cost's view.
-  const Simplification::Vertex_measures& measures(Vertex_index v) const { return measures_[v.idx()]; }
+  const Simplification::Vertex_measures& measures(Vertex_index v) const { return state_[v.idx()].measures; }
   double total_area() const { return total_area_; }
   const Tri& triangulation() const { return t_; }
   template <class Fn>
@@ -104,72 +105,63 @@ public:
       throw Invalid_argument("simplify: at least one Newton iteration is needed");
     const Delta_complex& dc = t_.complex();
     const size_type nv = dc.vertex_capacity();
-    constrained_.assign(nv, 0);
+    state_.assign(nv, {});
     for (const Vertex_index v : params.constrained_vertices) {
       if (!v.is_valid() || v.idx() >= nv || dc.is_removed(v))
         throw Invalid_argument("simplify: a constrained vertex is not a vertex of the triangulation");
-      constrained_[v.idx()] = 1;
+      state_[v.idx()].constrained = 1;
     }
     if (std::string msg = t_.check_validity(); !msg.empty())
       throw Invalid_argument("simplify: the triangulation is not valid: " + msg);
 
-    measures_.assign(nv, {});
     total_area_ = 0;
     for (const Face_index f : t_.faces()) {
       const double a = Traits::to_double(t_.face_area(f));
       total_area_ += a;
       const Halfedge_index h = t_.halfedge(f);
-      for (const Halfedge_index g : {h, t_.next(h), t_.prev(h)}) measures_[t_.target(g).idx()].area += a / 3;
+      for (const Halfedge_index g : {h, t_.next(h), t_.prev(h)}) state_[t_.target(g).idx()].measures.area += a / 3;
     }
     for (const Vertex_index v : t_.vertices()) {
       const double k = t_.angle_defect(v);
-      (k >= 0 ? measures_[v.idx()].positive_curvature : measures_[v.idx()].negative_curvature) += std::abs(k);
+      (k >= 0 ? state_[v.idx()].measures.positive_curvature : state_[v.idx()].measures.negative_curvature) += std::abs(k);
     }
-    stamp_.assign(nv, 0);
-    failed_.assign(nv, 0);
-    mark_.assign(nv, 0);
     epoch_ = 0;
     queued_.assign(dc.edge_capacity(), 0);
-    heap_.clear();
-    heap_.reserve(std::size_t(4) * nv + 16);
+    heap_.reset(nv);
 
     Simplification_result res;
     res.initial_vertices = t_.number_of_vertices();
     // Removals keep the Delaunay property locally: start from a Delaunay triangulation.
     if (params.restore_Delaunay) res.Delaunay_flips += t_.flip_to_Delaunay();
     for (const Vertex_index v : t_.vertices())
-      if (!constrained_[v.idx()]) heap_.push_back({params.cost(*this, v), v.idx(), 0});
-    std::make_heap(heap_.begin(), heap_.end(), Entry_greater{});
+      if (!state_[v.idx()].constrained) heap_.push_unordered(v.idx(), params.cost(*this, v));
+    heap_.make_heap();
     params.visitor.on_started(t_);
 
     while (!heap_.empty()) {
-      std::pop_heap(heap_.begin(), heap_.end(), Entry_greater{});
-      const Entry top = heap_.back();
-      heap_.pop_back();
-      const Vertex_index v(top.v);
-      if (dc.is_removed(v) || failed_[top.v] || stamp_[top.v] != top.stamp) continue;
-      if (stop(top.cost, std::size_t(t_.number_of_vertices()), res.initial_vertices)) break;
-      params.visitor.on_selected(t_, v, top.cost);
+      const Vertex_index v(heap_.top());
+      const double cost = heap_.top_key();
+      if (stop(cost, std::size_t(t_.number_of_vertices()), res.initial_vertices)) break;
+      heap_.pop();
+      params.visitor.on_selected(t_, v, cost);
       dirty_.clear();
       last_flips_ = 0;
       const int reason = try_remove(v, params);
       res.Delaunay_flips += last_flips_;
       if (reason >= 0) {
-        failed_[top.v] = 1;
+        state_[v.idx()].failed = 1;
         ++res.skipped[std::size_t(reason)];
         params.visitor.on_skipped(t_, v, Skip_reason(reason));
       } else {
         ++res.removed_vertices;
-        res.last_cost = top.cost;
+        res.last_cost = cost;
         params.visitor.on_removed(t_, v);
       }
       // New costs for the vertices whose one ring changed.
       for (const size_type u : dirty_) {
-        if (dc.is_removed(Vertex_index(u)) || constrained_[u] || failed_[u]) continue;
-        heap_.push_back({params.cost(*this, Vertex_index(u)), u, ++stamp_[u]});
-        std::push_heap(heap_.begin(), heap_.end(), Entry_greater{});
+        if (dc.is_removed(Vertex_index(u)) || state_[u].constrained || state_[u].failed) continue;
+        heap_.update(u, params.cost(*this, Vertex_index(u)));
       }
-      if (heap_.size() > 4 * std::size_t(t_.number_of_vertices()) + 64) compact_heap();
     }
     res.vertices = t_.number_of_vertices();
     params.visitor.on_finished(t_);
@@ -177,33 +169,15 @@ public:
   }
 
 private:
-  struct Entry {
-    double cost;
-    size_type v;
-    size_type stamp;
-  };
-  struct Entry_greater {
-    bool operator()(const Entry& a, const Entry& b) const {
-      return a.cost > b.cost || (a.cost == b.cost && a.v > b.v);
-    }
-  };
   struct Corner {
     double a, b, c;  // the two sides at the vertex and the opposite side
   };
 
   double len(Halfedge_index h) const { return Traits::to_double(t_.length(h)); }
 
-  void compact_heap() {
-    std::size_t k = 0;
-    for (const Entry& e : heap_)
-      if (!t_.complex().is_removed(Vertex_index(e.v)) && !failed_[e.v] && stamp_[e.v] == e.stamp) heap_[k++] = e;
-    heap_.resize(k);
-    std::make_heap(heap_.begin(), heap_.end(), Entry_greater{});
-  }
-
   void mark_dirty(Vertex_index u) {
-    if (mark_[u.idx()] != epoch_) {
-      mark_[u.idx()] = epoch_;
+    if (state_[u.idx()].mark != epoch_) {
+      state_[u.idx()].mark = epoch_;
       dirty_.push_back(u.idx());
     }
   }
@@ -321,10 +295,10 @@ private:
       return int(Skip_reason::not_removable);
     }
     // Hand the measures on to the neighbours.
-    const Simplification::Vertex_measures m = measures_[v.idx()];
+    const Simplification::Vertex_measures m = state_[v.idx()].measures;
     for (const auto& [u, w] : ring_) {
       const double f = w / inv_sum;
-      auto& mu = measures_[u];
+      auto& mu = state_[u].measures;
       mu.positive_curvature += f * m.positive_curvature;
       mu.negative_curvature += f * m.negative_curvature;
       mu.area += f * m.area;
@@ -400,12 +374,18 @@ private:
   }
 
   Tri& t_;
-  std::vector<Simplification::Vertex_measures> measures_;
+  // Everything the loop reads per vertex, together: one cache line per visit.
+  struct Vertex_state {
+    Simplification::Vertex_measures measures;
+    size_type mark = 0;
+    unsigned char constrained = 0, failed = 0;
+  };
+  std::vector<Vertex_state> state_;
   double total_area_ = 0;
-  std::vector<unsigned char> constrained_, failed_, queued_;
-  std::vector<size_type> stamp_, mark_, dirty_;
+  std::vector<unsigned char> queued_;
+  std::vector<size_type> dirty_;
   size_type epoch_ = 0;
-  std::vector<Entry> heap_;
+  Indexed_heap heap_;
   std::vector<Corner> fan_;
   std::vector<std::pair<size_type, double>> ring_;
   std::vector<Edge_index> stack_, sides_;
@@ -434,7 +414,8 @@ private:
 /// result, and never tried again; the triangulation stays valid (strict
 /// triangle inequality in every face). Constrained vertices and removed
 /// vertices are never removed. Each removal costs time proportional to the
-/// size of the neighbourhood (a binary heap with version stamps, buffers
+/// size of the neighbourhood plus a logarithmic queue update per changed
+/// neighbour (a 4-ary heap with positions, keys updated in place; buffers
 /// allocated once).
 ///
 /// With `Tracked_points` as the correspondence policy, every input vertex

@@ -17,7 +17,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 namespace IT = CGAL::Intrinsic_triangulations;
 
-struct Run {
+struct Cli_result {
   int status = -1;
   std::string out, err;
 };
@@ -53,13 +52,13 @@ std::string slurp(const fs::path& p) {
   return os.str();
 }
 
-Run run(const std::vector<std::string>& args) {
+Cli_result run_cli(const std::vector<std::string>& args) {
   const fs::path o = scratch("stdout.txt"), e = scratch("stderr.txt");
   std::string cmd = quote(INTRINSIC_CLI_PATH);
-  for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " </dev/null >" + quote(o.string()) + " 2>" + quote(e.string());
+  for (const auto& a : args) cmd.append(" ").append(quote(a));
+  cmd.append(" </dev/null >").append(quote(o.string())).append(" 2>").append(quote(e.string()));
   const int w = std::system(cmd.c_str());
-  Run r;
+  Cli_result r;
   r.status = (w != -1 && WIFEXITED(w)) ? WEXITSTATUS(w) : -1;
   r.out = slurp(o);
   r.err = slurp(e);
@@ -68,10 +67,15 @@ Run run(const std::vector<std::string>& args) {
 
 // The number after "key": in a one-line JSON object (the first occurrence).
 double json_number(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\":(-?[0-9.eE+-]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, re)) throw std::runtime_error("no numeric key " + key + " in " + json);
-  return std::stod(m[1].str());
+  std::string pattern = "\"";
+  pattern += key;
+  pattern += "\":";
+  const std::size_t at = json.find(pattern);
+  if (at == std::string::npos) throw std::runtime_error("no key " + key + " in " + json);
+  std::size_t used = 0;
+  const double x = std::stod(json.substr(at + pattern.size()), &used);
+  if (used == 0) throw std::runtime_error("key " + key + " is not a number");
+  return x;
 }
 
 std::size_t count_lines(const std::string& s) {
@@ -86,7 +90,7 @@ const std::string mesh = std::string(INTRINSIC_TEST_DATA_DIR) + "/cli/blob.off";
 
 TEST(CliSimplify, ReportsTheResultAndWritesItriAndProlongation) {
   const fs::path itri = scratch("coarse.itri"), mtx = scratch("P.mtx");
-  const Run r = run({"simplify", mesh, "--target-vertices", "50", "--out", itri.string(), "--prolongation",
+  const Cli_result r = run_cli({"simplify", mesh, "--target-vertices", "50", "--out", itri.string(), "--prolongation",
                      mtx.string(), "--check"});
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_EQ(count_lines(r.out), 1u);
@@ -135,9 +139,11 @@ TEST(CliSimplify, ReportsTheResultAndWritesItriAndProlongation) {
 
 TEST(CliSimplify, CostOptionsAreAccepted) {
   for (const char* cost : {"curvature", "area", "mixed:0.25"}) {
-    const Run r = run({"simplify", mesh, "--target-vertices", "30", "--cost", cost});
+    const Cli_result r = run_cli({"simplify", mesh, "--target-vertices", "30", "--cost", cost});
     EXPECT_EQ(r.status, 0) << cost << ": " << r.err;
-    if (r.status == 0) EXPECT_EQ(json_number(r.out, "vertices"), 30) << cost;
+    if (r.status == 0) {
+      EXPECT_EQ(json_number(r.out, "vertices"), 30) << cost;
+    }
   }
 }
 
@@ -151,18 +157,18 @@ TEST(CliSimplify, BadArgumentsAreUsageErrorsOnOneLine) {
       {"simplify", mesh, "--target-vertices", "10", "--bogus"},
       {"simplify", "--target-vertices", "10"}};
   for (const auto& args : bad) {
-    const Run r = run(args);
+    const Cli_result r = run_cli(args);
     EXPECT_EQ(r.status, 2) << args.back();
     EXPECT_EQ(count_lines(r.err), 1u) << r.err;
     EXPECT_TRUE(r.out.empty());
   }
-  const Run missing = run({"simplify", "/nonexistent/mesh.off", "--target-vertices", "10"});
+  const Cli_result missing = run_cli({"simplify", "/nonexistent/mesh.off", "--target-vertices", "10"});
   EXPECT_EQ(missing.status, 1);
   EXPECT_EQ(count_lines(missing.err), 1u);
 }
 
 TEST(CliSimplify, HelpPrintsTheUsage) {
-  const Run r = run({"simplify", "--help"});
+  const Cli_result r = run_cli({"simplify", "--help"});
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("--target-vertices"), std::string::npos);
 }

@@ -438,6 +438,35 @@ TEST(Simplification, PolygonMeshVerticesAreRemovedAtMostOnce) {
   EXPECT_EQ(check_points(t), "");
 }
 
+TEST(Simplification, WorksWithDoubleTraitsAndWithoutCorrespondence) {
+  const Mesh m = bumpy_sphere(1);  // 42 vertices
+  {
+    IT::Intrinsic_triangulation<IT::Filtered_intrinsic_traits, IT::No_correspondence> t(m);
+    const auto res = IT::simplify(t, S::Stop_at_vertex_count(12));
+    EXPECT_EQ(t.number_of_vertices(), 12u);
+    EXPECT_EQ(res.removed_vertices, 30u);
+    EXPECT_TRUE(t.is_valid());
+    EXPECT_TRUE(t.is_Delaunay());
+  }
+  {
+    IT::Intrinsic_triangulation<IT::Double_intrinsic_traits, IT::Tracked_points> t(m);
+    IT::simplify(t, S::Stop_at_vertex_count(12));
+    EXPECT_EQ(t.number_of_vertices(), 12u);
+    EXPECT_TRUE(t.is_valid());
+  }
+}
+
+TEST(Simplification, TrackedPointsRefuseSplittingAFaceHoldingPoints) {
+  Tri t(bumpy_sphere(1));
+  const IT::Face_index f(3);
+  t.correspondence().add_point(t, f, {1, 2, 3});
+  EXPECT_THROW(t.split_edge(t.halfedge(f), 0.5), IT::Invalid_argument);
+  // A face without points splits normally.
+  Tri u(bumpy_sphere(1));
+  EXPECT_NO_THROW(u.split_edge(u.halfedge(IT::Face_index(7)), 0.5));
+  EXPECT_EQ(check_points(u), "");
+}
+
 // ---------------------------------------------------------------------------
 // Corpus: every surface mesh of CGAL's data set, simplified to 1000 vertices
 // and to 10% of its vertices.

@@ -57,6 +57,7 @@ constexpr const char* usage_text =
     "                          (OFF, OBJ, PLY or STL), flip it to intrinsic Delaunay\n"
     "                          and print one JSON line of statistics on stdout\n"
     "  refine IN [options]     intrinsic Delaunay refinement (see 'intrinsic refine --help')\n"
+    "  simplify IN --target-vertices N [options]  intrinsic simplification of IN\n"
     "  help [COMMAND]          print this help (or the help of COMMAND)\n"
     "\n"
     "  --help, -h              print this help\n"
@@ -475,6 +476,9 @@ int command_delaunay(int argc, char** argv) {
 }
 
 #include "command_refine.h"
+} // namespace (subcommand headers include their library headers at file scope)
+#include "command_simplify.h"
+namespace {
 
 // One line: newlines and other control characters of a message become spaces.
 std::string one_line(std::string s) {
@@ -499,7 +503,16 @@ int run(int argc, char** argv) {
         std::cout << delaunay_usage_text;
         return 0;
       }
-      if (topic != "help") throw Usage_error("unknown command '" + std::string(topic) + "' (expected delaunay)");
+      if (topic == "refine") {
+        std::cout << refine_usage_text;
+        return 0;
+      }
+      if (topic == "simplify") {
+        std::cout << simplify_usage_text;
+        return 0;
+      }
+      if (topic != "help")
+        throw Usage_error("unknown command '" + std::string(topic) + "' (expected delaunay, refine or simplify)");
     }
     std::cout << usage_text;
     return 0;
@@ -510,8 +523,9 @@ int run(int argc, char** argv) {
   }
   if (cmd == "delaunay") return command_delaunay(argc, argv);
   if (cmd == "refine") return command_refine(argc, argv);
+  if (cmd == "simplify") return command_simplify(argc, argv);
   if (cmd.size() > 1 && cmd[0] == '-') throw Usage_error("unknown option '" + std::string(cmd) + "' (try 'intrinsic --help')");
-  throw Usage_error("unknown command '" + std::string(cmd) + "' (expected delaunay or help)");
+  throw Usage_error("unknown command '" + std::string(cmd) + "' (expected delaunay, refine, simplify or help)");
 }
 
 } // namespace

@@ -153,8 +153,8 @@ public:
     diamond_ = {internal::Point2{0, 0}, internal::Point2{l, 0}, c, internal::Point2{d.x, -d.y}};
     scratch_.clear();
     // Face of h: h (a->b), next (b->c), prev (c->a); face of o: o (b->a), next (a->d), prev (d->b).
-    take_points(t, h, diamond_[0], diamond_[1], diamond_[2]);
-    take_points(t, o, diamond_[1], diamond_[0], diamond_[3]);
+    take_face_points(t, h, diamond_[0], diamond_[1], diamond_[2]);
+    take_face_points(t, o, diamond_[1], diamond_[0], diamond_[3]);
   }
 
   /// Puts the points taken by `before_flip()` into the two new faces.
@@ -310,10 +310,6 @@ private:
   }
 
   // Takes the points of face(g), whose halfedge g runs from P to Q with apex A.
-  template <class Tri>
-  void take_points(const Tri& t, Halfedge_index g, internal::Point2 P, internal::Point2 Q, internal::Point2 A) {
-    take_face_points(t, g, P, Q, A);
-  }
   template <class Tri>
   void take_face_points(const Tri& t, Halfedge_index g, internal::Point2 P, internal::Point2 Q,
                         internal::Point2 A) {

@@ -12,6 +12,7 @@ syntax below. `Tri` is the triangulation type.
 
 \cgalHasModelsBegin
 \cgalHasModels{CGAL::Intrinsic_triangulations::No_correspondence}
+\cgalHasModels{CGAL::Intrinsic_triangulations::Integer_coordinates}
 \cgalHasModelsEnd
 */
 class CorrespondencePolicy {
@@ -31,4 +32,23 @@ public:
   /// Called before vertex `v` is removed (it has degree three, or two on the
   /// boundary).
   void before_remove_vertex(const Tri& t, Vertex_index v);
+
+  /// \name Optional hooks
+  /// Called only when the policy has them (checked at compile time).
+  /// @{
+
+  /// Called by `insert_in_face(f, b)` once its arguments are checked, before
+  /// the connectivity changes; `b` are the normalized barycentric coordinates
+  /// (with respect to `source(halfedge(f))`, `target(halfedge(f))` and the third corner).
+  void before_insert_in_face(const Tri& t, Face_index f, const std::array<FT, 3>& b);
+  /// Called by `split_edge(h, param)` once its arguments are checked, before
+  /// the connectivity changes; `param` runs from `source(h)`.
+  void before_split_edge(const Tri& t, Halfedge_index h, const FT& param);
+  /// Called when `remove_vertex(v)` starts, before any flip. May throw (for
+  /// instance `Invalid_argument` for a vertex the policy cannot remove), then
+  /// nothing has changed.
+  void before_remove_vertex_flips(const Tri& t, Vertex_index v);
+  /// Called after `mollify()` changed the lengths.
+  void after_mollify(const Tri& t);
+  /// @}
 };

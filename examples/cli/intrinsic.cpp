@@ -4,6 +4,7 @@
 // The `intrinsic` command-line tool.
 //
 //   intrinsic delaunay IN [--kernel filtered|double|exact] [--out OUT.itri] [--mollify]
+//                         [--common-subdivision OUT.{off,ply,obj}]
 //
 // reads a surface mesh (OFF, OBJ, PLY or STL), builds its intrinsic
 // triangulation, flips it to the intrinsic Delaunay triangulation and prints
@@ -11,13 +12,16 @@
 // stderr (`intrinsic: error: ...`), nothing on stdout, and exit non-zero:
 // 2 for a usage error, 1 for anything else.
 
+#include <CGAL/Intrinsic_triangulations/Common_subdivision.h>
 #include <CGAL/Intrinsic_triangulations/IO/itri.h>
+#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation_traits.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
@@ -33,6 +37,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -65,6 +70,7 @@ constexpr const char* usage_text =
 
 constexpr const char* delaunay_usage_text =
     "usage: intrinsic delaunay IN [--kernel filtered|double|exact] [--out OUT.itri] [--mollify]\n"
+    "                             [--common-subdivision OUT.{off,ply,obj}]\n"
     "\n"
     "Reads the surface mesh IN (OFF, OBJ, PLY or STL; repaired if needed, polygons\n"
     "triangulated), builds its intrinsic triangulation from the edge lengths, flips\n"
@@ -82,6 +88,11 @@ constexpr const char* delaunay_usage_text =
     "  --allow-non-manifold repair non-manifold edges and vertices by duplicating\n"
     "                       vertices (rejected by default)\n"
     "  --check              also run the (slow) full validity check\n"
+    "  --common-subdivision FILE\n"
+    "                       track integer coordinates and write the common\n"
+    "                       subdivision of the input and the Delaunay triangulation\n"
+    "                       to FILE (.off, .ply or .obj; polygons, 3D positions on\n"
+    "                       the input); --out then also stores the coordinates\n"
     "  --help, -h           print this help\n"
     "\n"
     "JSON keys: input, format, kernel, file_vertices, file_faces, input_vertices,\n"
@@ -90,7 +101,9 @@ constexpr const char* delaunay_usage_text =
     "non_delaunay_edges_rounded,\n"
     "input_min_angle_deg, min_angle_deg, max_angle_deg, mollify_epsilon (with\n"
     "--mollify), valid (with --check), out (with --out), repairs {...},\n"
-    "time_ms {load, build, mollify, flip, stats, write, total}.\n"
+    "common_subdivision_vertices, common_subdivision_edges, common_subdivision_faces\n"
+    "(with --common-subdivision),\n"
+    "time_ms {load, build, mollify, flip, stats, common_subdivision, write, total}.\n"
     "non_delaunay_edges is always counted with an exact predicate on the stored\n"
     "lengths: the filtered kernel's for double lengths (filtered, double), the exact\n"
     "kernel's on its exact lengths (exact); non_delaunay_edges_native with the\n"
@@ -111,6 +124,7 @@ struct Delaunay_options {
   bool repair = true;
   bool allow_non_manifold = false;
   bool check = false;
+  std::string common_subdivision;
 };
 
 double ms_since(Clock::time_point t0) {
@@ -172,6 +186,8 @@ public:
 private:
   std::string s_;
 };
+
+#include "common_subdivision_option.h"
 
 // ---------------------------------------------------------------------------
 // Statistics
@@ -261,10 +277,10 @@ Json_object repairs_json(const IT::Read_report& r) {
 // ---------------------------------------------------------------------------
 // The delaunay command, for one kernel.
 
-template <class Traits>
+template <class Traits, class Correspondence = IT::No_correspondence>
 std::string run_delaunay(const Delaunay_options& opt, const Mesh& mesh, const IT::Read_report& rep, double load_ms,
                          Clock::time_point t_start) {
-  using Tri = IT::Intrinsic_triangulation<Traits>;
+  using Tri = IT::Intrinsic_triangulation<Traits, Correspondence>;
   Json_object time;
   time.real("load", load_ms, 3);
 
@@ -312,6 +328,10 @@ std::string run_delaunay(const Delaunay_options& opt, const Mesh& mesh, const IT
   if (opt.check && !validity.empty())
     throw IT::Intrinsic_error("internal error: the triangulation is invalid after flipping: " + validity);
 
+  Common_subdivision_summary subdivision;
+  if constexpr (!std::is_same_v<Correspondence, IT::No_correspondence>)
+    subdivision = write_common_subdivision(tr, mesh, opt.common_subdivision, time);
+
   if (!opt.out.empty()) {
     t0 = Clock::now();
     IT::IO::Itri_write_options wo;
@@ -347,6 +367,10 @@ std::string run_delaunay(const Delaunay_options& opt, const Mesh& mesh, const IT
   if (opt.mollify) j.real("mollify_epsilon", epsilon).real("mollify_delta", opt.mollify_delta);
   if (opt.check) j.boolean("valid", validity.empty());
   if (!opt.out.empty()) j.str("out", opt.out);
+  if (!opt.common_subdivision.empty())
+    j.num("common_subdivision_vertices", subdivision.vertices)
+        .num("common_subdivision_edges", subdivision.edges)
+        .num("common_subdivision_faces", subdivision.faces);
   j.object("repairs", repairs_json(rep)).object("time_ms", time);
   return j.text();
 }
@@ -411,6 +435,9 @@ bool parse_delaunay(int argc, char** argv, Delaunay_options& opt) {
         opt.allow_non_manifold = true;
       } else if (a == "--check") {
         opt.check = true;
+      } else if (matches_option(a, "--common-subdivision")) {
+        opt.common_subdivision = option_value(a, "--common-subdivision", i, argc, argv);
+        common_subdivision_format(opt.common_subdivision);
       } else {
         throw Usage_error("unknown option '" + std::string(a) + "' for 'delaunay' (see 'intrinsic delaunay --help')");
       }
@@ -461,12 +488,16 @@ int command_delaunay(int argc, char** argv) {
     ro.allow_non_manifold_vertex_split = opt.allow_non_manifold;
     const IT::Read_report rep = IT::read_surface_mesh(opt.input, mesh, ro);
     const double load_ms = ms_since(t_start);
+    const bool coordinates = !opt.common_subdivision.empty();
     if (opt.kernel == "filtered")
-      line = run_delaunay<IT::Filtered_intrinsic_traits>(opt, mesh, rep, load_ms, t_start);
+      line = coordinates ? run_delaunay<IT::Filtered_intrinsic_traits, IT::Integer_coordinates<IT::Filtered_intrinsic_traits>>(opt, mesh, rep, load_ms, t_start)
+                         : run_delaunay<IT::Filtered_intrinsic_traits>(opt, mesh, rep, load_ms, t_start);
     else if (opt.kernel == "double")
-      line = run_delaunay<IT::Double_intrinsic_traits>(opt, mesh, rep, load_ms, t_start);
+      line = coordinates ? run_delaunay<IT::Double_intrinsic_traits, IT::Integer_coordinates<IT::Double_intrinsic_traits>>(opt, mesh, rep, load_ms, t_start)
+                         : run_delaunay<IT::Double_intrinsic_traits>(opt, mesh, rep, load_ms, t_start);
     else
-      line = run_delaunay<IT::Exact_intrinsic_traits<>>(opt, mesh, rep, load_ms, t_start);
+      line = coordinates ? run_delaunay<IT::Exact_intrinsic_traits<>, IT::Integer_coordinates<IT::Exact_intrinsic_traits<>>>(opt, mesh, rep, load_ms, t_start)
+                         : run_delaunay<IT::Exact_intrinsic_traits<>>(opt, mesh, rep, load_ms, t_start);
   }
   std::cout << line << '\n' << std::flush;
   return std::cout ? 0 : 1;

@@ -300,7 +300,7 @@ TEST(Itri, ReaderIsForwardCompatible) {
       "xyz\n"
       "n 1 2 3\n";
   const auto back = from_itri(text);
-  EXPECT_EQ(back.ignored_records, 3u);
+  EXPECT_EQ(back.ignored_records, 2u);  // "xyz" and "n"; "r" records are roundabouts (integer coordinates)
   ASSERT_EQ(back.vertices.size(), 3u);
   EXPECT_EQ(back.vertices[0], IO::Itri_vertex_record::input_vertex(7));
   EXPECT_EQ(back.vertices[1], IO::Itri_vertex_record::face_point(0, {0.25, 0.25, 0.5}));

@@ -407,6 +407,7 @@ public:
       if (!Traits::strict_triangle_inequality(d[k], d[(k + 1) % 3], std::array<FT, 3>{length(h0), length(h1),
                                                                                       length(h2)}[k]))
         throw Invalid_argument("the inserted point is too close to a side of the face");
+    if constexpr (requires { corr_.before_insert_in_face(*this, f, b); }) corr_.before_insert_in_face(*this, f, b);
     const Vertex_index v = dc_.insert_in_face(f);
     grow_edge_data();
     // New edges in creation order join v to source(h0), target(h0), target(h1).
@@ -442,6 +443,7 @@ public:
     // The kept halfedge is interior; orient the parameter along it.
     const Halfedge_index kept = h_interior ? h : g;
     const FT tk = h_interior ? t : FT(1) - t;
+    if constexpr (requires { corr_.before_split_edge(*this, h, t); }) corr_.before_split_edge(*this, h, t);
     const auto [v, cont] = dc_.split_edge(h);
     grow_edge_data();
     length_[edge(kept).idx()] = tk * l;
@@ -467,6 +469,7 @@ public:
   /// Returns false, with nothing removed but possibly some flips done, when
   /// no legal flip reduces the degree or the merged face would be degenerate.
   bool remove_vertex(Vertex_index v) {
+    if constexpr (requires { corr_.before_remove_vertex_flips(*this, v); }) corr_.before_remove_vertex_flips(*this, v);
     const bool boundary = is_boundary(v);
     const size_type target_degree = boundary ? 2 : 3;
     for (size_type guard = 0; degree(v) > target_degree; ++guard) {
@@ -610,6 +613,7 @@ public:
     }
     if (eps > FT(0))
       for (const Edge_index e : edges()) length_[e.idx()] = length_[e.idx()] + eps;
+    if constexpr (requires { corr_.after_mollify(*this); }) corr_.after_mollify(*this);
     return eps;
   }
 

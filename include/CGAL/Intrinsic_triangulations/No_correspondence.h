@@ -29,6 +29,15 @@ struct No_correspondence {
   template <class Tri, class V, class E> void after_split_edge(const Tri&, V, E) {}
   /// Called before vertex `v` is removed.
   template <class Tri, class V> void before_remove_vertex(const Tri&, V) {}
+  /// Called before a vertex is inserted in face `f` at the normalized
+  /// barycentric coordinates `b` (optional hook).
+  template <class Tri, class F, class B> void before_insert_in_face(const Tri&, F, const B&) {}
+  /// Called before the edge of `h` is split at parameter `t` from `source(h)` (optional hook).
+  template <class Tri, class H, class T> void before_split_edge(const Tri&, H, const T&) {}
+  /// Called when `remove_vertex(v)` starts, before any flip; may throw to refuse (optional hook).
+  template <class Tri, class V> void before_remove_vertex_flips(const Tri&, V) {}
+  /// Called after `mollify()` changed the lengths (optional hook).
+  template <class Tri> void after_mollify(const Tri&) {}
 };
 
 } // namespace Intrinsic_triangulations

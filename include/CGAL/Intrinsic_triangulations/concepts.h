@@ -41,6 +41,10 @@ concept IntrinsicTriangulationTraits = requires(const typename T::FT& x, double 
 /// triangulation `Tri`, through the hooks below, so that it can keep its own
 /// data (integer coordinates, signposts, an operation log) current. The hooks
 /// are static in the sense of compile-time dispatch: no virtual call.
+/// Optional hooks, called only when the policy has them:
+/// `before_insert_in_face(t, f, b)` (normalized barycentric coordinates `b`),
+/// `before_split_edge(t, h, param)`, `before_remove_vertex_flips(t, v)` and `after_mollify(t)`
+/// (see `doc/Concepts/CorrespondencePolicy.h`).
 template <class P, class Tri>
 concept CorrespondencePolicy =
     requires(P& p, const Tri& t, typename Tri::Edge_index e, typename Tri::Vertex_index v,

@@ -14,6 +14,7 @@
 /// information without breaking version-1 readers.
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
+#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 
@@ -50,6 +51,10 @@ struct Itri_vertex_record {
     /// barycentric coordinates `barycentric`, with respect to that face's
     /// vertices in their order.
     face_point,
+    /// `v E h t`: the vertex is the point of input halfedge `index` at
+    /// parameter `t` from the halfedge's source (written for vertices inserted
+    /// on input edges by `Integer_coordinates`).
+    edge_point,
     /// `v U`: the location is not known (no correspondence was tracked), or
     /// the record uses a location kind this reader does not know (then
     /// `kind_token` holds it).
@@ -61,6 +66,8 @@ struct Itri_vertex_record {
   std::size_t index = 0;
   /// Barycentric coordinates in the input face (`Kind::face_point` only).
   std::array<double, 3> barycentric{0, 0, 0};
+  /// The parameter along the input halfedge, from its source (`Kind::edge_point` only).
+  double t = 0;
   /// The location token as read (`"V"`, `"F"`, `"U"` or an unknown token); empty when built by hand.
   std::string kind_token;
 
@@ -79,6 +86,14 @@ struct Itri_vertex_record {
     r.barycentric = b;
     return r;
   }
+  /// A record `v E h t`.
+  static Itri_vertex_record edge_point(std::size_t h, double t) {
+    Itri_vertex_record r;
+    r.kind = Kind::edge_point;
+    r.index = h;
+    r.t = t;
+    return r;
+  }
   /// A record `v U`.
   static Itri_vertex_record unknown() { return Itri_vertex_record{}; }
 
@@ -87,6 +102,7 @@ struct Itri_vertex_record {
     if (a.kind != b.kind) return false;
     if (a.kind == Kind::input_vertex) return a.index == b.index;
     if (a.kind == Kind::face_point) return a.index == b.index && a.barycentric == b.barycentric;
+    if (a.kind == Kind::edge_point) return a.index == b.index && a.t == b.t;
     return true;
   }
 };
@@ -125,6 +141,12 @@ struct Itri_contents {
   std::vector<std::array<size_type, 3>> faces;             ///< `{v0, v1, v2}` per `f` record, in order.
   std::vector<std::array<size_type, 3>> face_edges;        ///< `{e0, e1, e2}` per `f` record, in order.
   std::vector<size_type> constrained_edges;                ///< Edge indices of the `c` records, in order.
+  /// The second field `N` of each `e` record (normal coordinate), 0 where absent.
+  std::vector<std::int64_t> normal_coordinates;
+  /// The number of `e` records that have a normal coordinate.
+  std::size_t edges_with_normal_coordinate = 0;
+  /// `{E, R0, R1}` per `r` record, in order.
+  std::vector<std::array<std::int64_t, 3>> roundabouts;
   std::size_t ignored_records = 0;  ///< Records of unknown types (skipped).
 };
 
@@ -215,6 +237,15 @@ public:
           fail("edge " + std::to_string(c.lengths.size()) + " has a non-positive or non-finite length '" +
                std::string(fields[1]) + "'");
         c.lengths.push_back(l);
+        // A second field that is an integer is the normal coordinate; anything
+        // else there is an extra field of some other writer, ignored.
+        std::int64_t n = 0;
+        if (fields.size() >= 3 && is_integer(fields[2])) {
+          n = parse_signed(fields[2], "normal coordinate");
+          if (n < -1) fail("normal coordinate '" + std::string(fields[2]) + "' is below -1");
+          ++c.edges_with_normal_coordinate;
+        }
+        c.normal_coordinates.push_back(n);
       } else if (type == "f") {
         need(fields, 7, "'f v0 v1 v2 e0 e1 e2'");
         std::array<size_type, 3> v{}, e{};
@@ -223,6 +254,12 @@ public:
         c.faces.push_back(v);
         c.face_edges.push_back(e);
         face_lines_.push_back(line_);
+      } else if (type == "r") {
+        need(fields, 4, "'r EDGE R0 R1'");
+        const std::int64_t e = parse_size(fields[1], "edge index");
+        const std::int64_t r0 = parse_signed(fields[2], "roundabout"), r1 = parse_signed(fields[3], "roundabout");
+        if (r0 < 0 || r1 < 0) fail("negative roundabout");
+        c.roundabouts.push_back({e, r0, r1});
       } else if (type == "c") {
         need(fields, 2, "'c EDGE'");
         c.constrained_edges.push_back(parse_size(fields[1], "edge index"));
@@ -278,6 +315,18 @@ private:
       fail("bad " + std::string(what) + " '" + std::string(s) + "' (expected a non-negative integer)");
     return x;
   }
+  static bool is_integer(std::string_view s) {
+    std::int64_t x = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+    return r.ec == std::errc() && r.ptr == s.data() + s.size();
+  }
+  std::int64_t parse_signed(std::string_view s, const char* what) const {
+    std::int64_t x = 0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), x);
+    if (r.ec != std::errc() || r.ptr != s.data() + s.size())
+      fail("bad " + std::string(what) + " '" + std::string(s) + "' (expected an integer)");
+    return x;
+  }
   size_type parse_size(std::string_view s, const char* what) const {
     const std::uint64_t x = parse_index(s, what);
     if (x >= null_index) fail(std::string(what) + " '" + std::string(s) + "' is too large");
@@ -297,7 +346,7 @@ private:
   }
 
   Itri_vertex_record parse_vertex(const std::vector<std::string_view>& fields) const {
-    need(fields, 2, "'v V i', 'v F f b0 b1 b2' or 'v U'");
+    need(fields, 2, "'v V i', 'v F f b0 b1 b2', 'v E h t' or 'v U'");
     Itri_vertex_record r;
     r.kind_token = std::string(fields[1]);
     if (fields[1] == "V") {
@@ -313,6 +362,12 @@ private:
         if (!std::isfinite(r.barycentric[k]))
           fail("barycentric coordinate '" + std::string(fields[3 + k]) + "' is not finite");
       }
+    } else if (fields[1] == "E") {
+      need(fields, 4, "'v E h t'");
+      r.kind = Itri_vertex_record::Kind::edge_point;
+      r.index = parse_index(fields[2], "input halfedge index");
+      r.t = parse_number(fields[3], "edge parameter");
+      if (!std::isfinite(r.t)) fail("edge parameter '" + std::string(fields[3]) + "' is not finite");
     } else {
       r.kind = Itri_vertex_record::Kind::unknown;  // "U", or a location kind of a later version
     }
@@ -375,6 +430,7 @@ template <class Traits, class Correspondence>
 void write_itri(std::ostream& os, const Intrinsic_triangulation<Traits, Correspondence>& tr,
                 const Itri_write_options& opts = {}) {
   using Kind = Itri_vertex_record::Kind;
+  constexpr bool with_coordinates = requires { tr.correspondence().normal_coordinate(Edge_index()); };
   const Delta_complex& dc = tr.complex();
   const size_type n_in = tr.number_of_input_vertices();
   if (!opts.input_vertex_to_file_vertex.empty() && opts.input_vertex_to_file_vertex.size() < n_in)
@@ -420,6 +476,16 @@ void write_itri(std::ostream& os, const Intrinsic_triangulation<Traits, Correspo
                                                : opts.input_vertex_to_file_vertex[v.idx()]);
     } else if (opts.inserted_vertex_location) {
       r = opts.inserted_vertex_location(v);
+    } else if constexpr (with_coordinates) {
+      const auto& l = tr.correspondence().vertex_location(v);
+      if (l.is_face())
+        r = Itri_vertex_record::face_point(l.face.idx(), {Traits::to_double(l.barycentric[0]),
+                                                           Traits::to_double(l.barycentric[1]),
+                                                           Traits::to_double(l.barycentric[2])});
+      else if (l.is_edge())
+        r = Itri_vertex_record::edge_point(l.halfedge.idx(), Traits::to_double(l.t));
+      else
+        r = Itri_vertex_record::input_vertex(l.vertex.idx());
     }
     switch (r.kind) {
     case Kind::input_vertex:
@@ -437,6 +503,14 @@ void write_itri(std::ostream& os, const Intrinsic_triangulation<Traits, Correspo
         internal::itri::append_double(buf, b);
       }
       break;
+    case Kind::edge_point:
+      buf += "v E ";
+      internal::itri::append_uint(buf, r.index);
+      if (!std::isfinite(r.t))
+        throw Invalid_argument("write_itri: vertex " + std::to_string(v.idx()) + " has a non-finite edge parameter");
+      buf += ' ';
+      internal::itri::append_double(buf, r.t);
+      break;
     case Kind::unknown:
       buf += "v U";
       break;
@@ -448,6 +522,11 @@ void write_itri(std::ostream& os, const Intrinsic_triangulation<Traits, Correspo
   for (const Edge_index e : tr.edges()) {
     buf += "e ";
     internal::itri::append_double(buf, Traits::to_double(tr.length(e)));
+    if constexpr (with_coordinates) {
+      const std::int64_t n = tr.correspondence().normal_coordinate(e);
+      buf += n < 0 ? " -" : " ";
+      internal::itri::append_uint(buf, std::uint64_t(n < 0 ? -n : n));
+    }
     buf += '\n';
     flush(false);
   }
@@ -465,6 +544,28 @@ void write_itri(std::ostream& os, const Intrinsic_triangulation<Traits, Correspo
     }
     buf += '\n';
     flush(false);
+  }
+
+  if constexpr (with_coordinates) {
+    // r E R0 R1: R0 is the roundabout of the halfedge of E that is the first side
+    // using E in the face records (the one a reader numbers 2E), R1 of its twin.
+    std::vector<size_type> first_side(dc.edge_capacity(), null_index);
+    for (const Face_index f : tr.faces()) {
+      const Halfedge_index h0 = tr.halfedge(f);
+      for (const Halfedge_index h : {h0, tr.next(h0), tr.next(tr.next(h0))})
+        if (first_side[h.idx() / 2] == null_index) first_side[h.idx() / 2] = h.idx();
+    }
+    for (const Edge_index e : tr.edges()) {
+      const Halfedge_index h(first_side[e.idx()]);
+      buf += "r ";
+      internal::itri::append_uint(buf, enew[e.idx()]);
+      buf += ' ';
+      internal::itri::append_uint(buf, std::uint64_t(tr.correspondence().roundabout(h)));
+      buf += ' ';
+      internal::itri::append_uint(buf, std::uint64_t(tr.correspondence().roundabout(tr.opposite(h))));
+      buf += '\n';
+      flush(false);
+    }
   }
 
   if (opts.constrained_edges) {
@@ -539,9 +640,126 @@ Itri_file<Traits> read_itri(const std::string& path, Geometry_check check = Geom
   return read_itri<Traits>(is, internal::itri::quoted_path(path), check);
 }
 
+/// \ingroup PkgIntrinsicTriangulationsIO
+/// An intrinsic triangulation with integer coordinates read from an `.itri`
+/// file (`read_itri_with_coordinates()`), with the vertex records as read.
+template <class Traits = Filtered_intrinsic_traits>
+struct Itri_file_with_coordinates {
+  /// The triangulation type.
+  using Triangulation = Integer_coordinates_triangulation<Traits>;
+  /// The triangulation, numbered as the records (see `Itri_file`), with its coordinates.
+  Triangulation triangulation;
+  /// `vertices[i]` is the record of vertex `i`.
+  std::vector<Itri_vertex_record> vertices;
+  /// The number of records of unknown types that were skipped.
+  std::size_t ignored_records = 0;
+};
+
+/// \ingroup PkgIntrinsicTriangulationsIO
+/// Reads an intrinsic triangulation with its integer coordinates from an
+/// `.itri` stream written by `write_itri()` for an
+/// `Integer_coordinates_triangulation`: every `e` record has its normal
+/// coordinate (`e LENGTH N`), every edge an `r` record, every vertex a `V`, `F`
+/// or `E` location. The coordinates refer to an input surface that the file
+/// does not contain: `input` gives it (typically
+/// `Integer_coordinates_triangulation<Traits>(mesh).correspondence()` for the
+/// mesh the file was computed from; its `input()` and input lengths are used).
+/// Written and read back, a triangulation without removed elements has the same
+/// vertex, edge and face indices, the same faces (corners and sides from
+/// `halfedge(f)`), lengths, normal coordinates, roundabouts of every face side
+/// and vertex locations; only the two halfedge indices of an edge may be
+/// swapped (the reader numbers `2E` the first side using `E` in the face records).
+/// \throws Input_error for malformed content (see `parse_itri()`), missing
+///         coordinates, indices outside the input, or coordinates that fail
+///         `Integer_coordinates::check_validity()`.
+/// \throws Invalid_connectivity, Invalid_geometry as `read_itri()`.
+template <class Traits = Filtered_intrinsic_traits>
+Itri_file_with_coordinates<Traits> read_itri_with_coordinates(std::istream& is,
+                                                              const Integer_coordinates<Traits>& input,
+                                                              const std::string& name = "<stream>",
+                                                              Geometry_check check = Geometry_check::strict) {
+  using FT = typename Traits::FT;
+  using Location = Input_location<FT>;
+  Itri_contents c = parse_itri(is, name);
+  const auto fail = [&](const std::string& what) { throw Input_error("read_itri: " + name + ": " + what); };
+  if (c.edges_with_normal_coordinate != c.lengths.size())
+    fail("not every 'e' record has a normal coordinate ('e LENGTH N'): the file has no integer coordinates");
+  const Delta_complex& in = input.input();
+  std::vector<Location> loc;
+  loc.reserve(c.vertices.size());
+  for (std::size_t v = 0; v < c.vertices.size(); ++v) {
+    const Itri_vertex_record& r = c.vertices[v];
+    switch (r.kind) {
+    case Itri_vertex_record::Kind::input_vertex:
+      if (r.index >= in.vertex_capacity()) fail("vertex " + std::to_string(v) + ": input vertex out of range");
+      loc.push_back(Location::at_vertex(Vertex_index(size_type(r.index))));
+      break;
+    case Itri_vertex_record::Kind::face_point:
+      if (r.index >= in.face_capacity()) fail("vertex " + std::to_string(v) + ": input face out of range");
+      loc.push_back(Location::in_face(Face_index(size_type(r.index)),
+                                      {Traits::from_double(r.barycentric[0]), Traits::from_double(r.barycentric[1]),
+                                       Traits::from_double(r.barycentric[2])}));
+      break;
+    case Itri_vertex_record::Kind::edge_point:
+      if (r.index >= in.halfedge_capacity()) fail("vertex " + std::to_string(v) + ": input halfedge out of range");
+      loc.push_back(Location::on_edge(Halfedge_index(size_type(r.index)), Traits::from_double(r.t)));
+      break;
+    case Itri_vertex_record::Kind::unknown:
+      fail("vertex " + std::to_string(v) + " has no location on the input");
+    }
+  }
+  std::vector<std::int64_t> rb(2 * c.lengths.size(), -1);
+  for (const auto& r : c.roundabouts) {
+    if (r[0] < 0 || std::size_t(r[0]) >= c.lengths.size()) fail("'r' record of a missing edge " + std::to_string(r[0]));
+    rb[2 * std::size_t(r[0])] = r[1];
+    rb[2 * std::size_t(r[0]) + 1] = r[2];
+  }
+  for (std::size_t h = 0; h < rb.size(); ++h)
+    if (rb[h] < 0) fail("edge " + std::to_string(h / 2) + " has no 'r' record");
+  std::vector<FT> input_lengths;
+  input_lengths.reserve(in.edge_capacity());
+  for (size_type e = 0; e < in.edge_capacity(); ++e) input_lengths.push_back(input.input_length(Edge_index(e)));
+  std::vector<std::int64_t> n = std::move(c.normal_coordinates);
+  std::vector<size_type> constrained = std::move(c.constrained_edges);
+  Itri_file<Traits> plain = internal::itri::build_itri<Traits>(std::move(c), name, check);
+  std::vector<FT> lengths(plain.triangulation.lengths().begin(), plain.triangulation.lengths().end());
+  const Delta_complex& dc = plain.triangulation.complex();
+  std::vector<std::array<size_type, 3>> fv, fe;
+  for (const Face_index f : dc.faces()) {
+    const Halfedge_index h0 = dc.halfedge(f), h1 = dc.next(h0), h2 = dc.next(h1);
+    fv.push_back({dc.source(h0).idx(), dc.source(h1).idx(), dc.source(h2).idx()});
+    fe.push_back({h0.idx() / 2, h1.idx() / 2, h2.idx() / 2});
+  }
+  Itri_file_with_coordinates<Traits> out{
+      Integer_coordinates_triangulation<Traits>(dc.vertex_capacity(), fv, fe, std::move(lengths), check),
+      std::move(plain.vertices), plain.ignored_records};
+  for (const size_type e : constrained) out.triangulation.set_constrained(Edge_index(e), true);
+  try {
+    out.triangulation.correspondence().set_state(out.triangulation, in, std::move(input_lengths), std::move(n),
+                                                 std::move(rb), {}, std::move(loc));
+  } catch (const Invalid_argument& ex) {
+    fail(ex.what());
+  }
+  const std::string v = out.triangulation.correspondence().check_validity(out.triangulation);
+  if (!v.empty()) fail("inconsistent integer coordinates: " + v);
+  return out;
+}
+
+/// \ingroup PkgIntrinsicTriangulationsIO
+/// Reads the `.itri` file `path` with integer coordinates; see the stream overload.
+template <class Traits = Filtered_intrinsic_traits>
+Itri_file_with_coordinates<Traits> read_itri_with_coordinates(const std::string& path,
+                                                              const Integer_coordinates<Traits>& input,
+                                                              Geometry_check check = Geometry_check::strict) {
+  std::ifstream is(path, std::ios::binary);
+  if (!is) throw Input_error("read_itri: cannot open " + internal::itri::quoted_path(path));
+  return read_itri_with_coordinates<Traits>(is, input, internal::itri::quoted_path(path), check);
+}
+
 } // namespace IO
 
 using IO::read_itri;
+using IO::read_itri_with_coordinates;
 using IO::write_itri;
 
 } // namespace Intrinsic_triangulations

@@ -50,6 +50,10 @@ concept IntrinsicTriangulationTraits = requires(const typename T::FT& x, double 
 /// covering the removed vertex's place), and
 /// `after_make_flipped_edge_Delaunay(t, e)` at the end of
 /// `Intrinsic_triangulation::make_flipped_edge_Delaunay()`.
+/// More optional hooks:
+/// `before_insert_in_face(t, f, b)` (normalized barycentric coordinates `b`),
+/// `before_split_edge(t, h, param)`, `before_remove_vertex_flips(t, v)` and `after_mollify(t)`
+/// (see `doc/Concepts/CorrespondencePolicy.h`).
 template <class P, class Tri>
 concept CorrespondencePolicy =
     requires(P& p, const Tri& t, typename Tri::Edge_index e, typename Tri::Vertex_index v,

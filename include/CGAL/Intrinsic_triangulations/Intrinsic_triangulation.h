@@ -514,19 +514,29 @@ public:
     const size_type target_degree = boundary ? 2 : 3;
     for (size_type guard = 0; degree(v) > target_degree; ++guard) {
       if (guard > 4 * number_of_edges()) return false;
-      bool flipped = false;
+      // Flip the spoke whose flip makes the best-shaped new faces (and, at
+      // degree four, the best last face), among those whose rounded new
+      // length keeps every new face strictly valid: flipping the first
+      // flippable spoke can make a face of nearly zero area that the lengths
+      // no longer resolve, or leave a straight corner of the link (which can
+      // never be cut off) in a flat last triangle.
+      Edge_index best;
+      double best_quality = 0;
       const Halfedge_index h0 = halfedge(v);
       Halfedge_index h = h0;
       do {
         const Edge_index e = edge(h);
-        if (!is_constrained(e) && can_flip(e) && source(h) != v) {
-          flip_unchecked(e);
-          flipped = true;
-          break;
+        if (!is_constrained(e) && source(h) != v && can_flip(e)) {
+          const double q = spoke_flip_quality(h, !boundary && degree(v) == 4);
+          if (q > best_quality) {
+            best = e;
+            best_quality = q;
+          }
         }
         h = dc_.next_around_target(h);
       } while (h != h0);
-      if (!flipped) return boundary && degree(v) == 3 && join_boundary_edges_at(v);
+      if (!best.is_valid()) return boundary && degree(v) == 3 && join_boundary_edges_at(v);
+      flip_unchecked(best);
     }
     if (target_degree == 3) {
       if (!dc_.is_removable_degree_3(v)) return false;
@@ -550,6 +560,38 @@ public:
   /// @}
 
 private:
+  // Shape quality in [0, 1] of a triangle of sides a, b, c (1: equilateral),
+  // 0 if it fails the strict triangle inequality.
+  static double triangle_quality(const FT& a, const FT& b, const FT& c) {
+    if (!Traits::strict_triangle_inequality(a, b, c)) return 0;
+    const double da = Traits::to_double(a), db = Traits::to_double(b), dc = Traits::to_double(c);
+    const double q = 4 * std::sqrt(3.0) * Traits::to_double(Traits::area(a, b, c)) / (da * da + db * db + dc * dc);
+    return q > 0 ? q : std::numeric_limits<double>::min();
+  }
+
+  // A score for flipping the spoke h (p -> v) of v, flippable: 0 when the ear
+  // (x, p, y) it cuts off (x, y: p's neighbours in the link) would be invalid,
+  // or when `last` (v interior of degree four) and the triangle (x, y, w) v's
+  // removal then leaves (w: the fourth link vertex) would be; otherwise the
+  // worst quality of the faces that outlive v (the ear, and the last
+  // triangle), plus 1 when the face (y, v, x) is valid too. Faces at v
+  // disappear with v, so a flat one is allowed (v may lie on the segment
+  // x y), but ranked after the flips that keep every face valid.
+  double spoke_flip_quality(Halfedge_index h, bool last) const {
+    const Halfedge_index t = opposite(h);
+    const FT l = Traits::flipped_length(length(h), length(next(h)), length(prev(h)), length(next(t)),
+                                        length(prev(t)));
+    double q = triangle_quality(l, length(prev(h)), length(next(t)));
+    if (q == 0) return 0;
+    if (last) {
+      const Halfedge_index wx = prev(opposite(next(h))), yw = next(opposite(prev(t)));
+      q = (std::min)(q, triangle_quality(l, length(wx), length(yw)));
+      if (q == 0) return 0;
+    }
+    const double at_v = triangle_quality(l, length(prev(t)), length(next(h)));
+    return at_v > 0 ? 1 + (std::min)(q, at_v) : q;
+  }
+
   // Removes the boundary vertex v of degree three (see remove_vertex()).
   bool join_boundary_edges_at(Vertex_index v) {
     if (!dc_.is_removable_boundary_degree_3(v)) return false;

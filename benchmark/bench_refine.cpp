@@ -8,10 +8,17 @@
 // prints a Markdown table: input vertices, milliseconds and result vertices
 // at each bound, the budget flag, and the medians over the meshes.
 //
-// Usage: bench_refine [--repeat N] [--min-vertices N] [--meshes-dir DIR] [mesh.off ...]
+// With --integer-coordinates, each refinement is also run on an
+// Integer_coordinates_triangulation (same traits) and the table adds its
+// milliseconds, the ratio to the plain refinement (the policy's overhead) and
+// the time of make_common_subdivision() on the refined mesh.
+//
+// Usage: bench_refine [--repeat N] [--min-vertices N] [--meshes-dir DIR] [--integer-coordinates] [mesh.off ...]
 // (with mesh names, only those, by file name in the meshes directory).
 
+#include <CGAL/Intrinsic_triangulations/Common_subdivision.h>
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
+#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/delaunay_refine.h>
 
@@ -26,6 +33,7 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #ifndef INTRINSIC_CGAL_MESHES_DIR
@@ -38,6 +46,7 @@ namespace IT = CGAL::Intrinsic_triangulations;
 namespace fs = std::filesystem;
 using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
 using Tri = IT::Intrinsic_triangulation<>;
+using Coordinates_tri = IT::Integer_coordinates_triangulation<IT::Filtered_intrinsic_traits>;
 
 // CPU time of this thread, in ms: robust on a shared machine.
 double thread_cpu_ms() {
@@ -60,7 +69,43 @@ struct Row {
   std::size_t vertices[2] = {0, 0};
   bool budget[2] = {false, false};
   double min_refinable[2] = {0, 0};
+  double coordinates_ms[2] = {0, 0};   // refinement with integer coordinates
+  double subdivision_ms[2] = {0, 0};   // make_common_subdivision() after it
 };
+
+struct Timing {
+  double refine_ms = 0, subdivision_ms = 0;
+  std::size_t vertices = 0;
+  bool budget = false;
+  double min_refinable = 0;
+};
+
+// One refinement of `m` at `angle` (mollified first if a face is degenerate);
+// with integer coordinates, also times the common subdivision.
+template <class Triangulation>
+Timing time_refinement(const Mesh& m, double angle) {
+  Triangulation t(m, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
+  bool degenerate = false;
+  for (const auto f : t.faces()) {
+    const auto s = t.side_lengths(f);
+    degenerate = degenerate || !IT::Filtered_intrinsic_traits::strict_triangle_inequality(s[0], s[1], s[2]);
+  }
+  if (degenerate) t.mollify();
+  Timing r;
+  const double t0 = thread_cpu_ms();
+  const auto st = IT::delaunay_refine(t, IT::refinement_parameters::min_angle(angle));
+  r.refine_ms = thread_cpu_ms() - t0;
+  r.vertices = t.number_of_vertices();
+  r.budget = st.max_insertions_reached;
+  r.min_refinable = st.min_angle_refinable_deg;
+  if constexpr (std::is_same_v<Triangulation, Coordinates_tri>) {
+    const double t1 = thread_cpu_ms();
+    const auto sub = IT::make_common_subdivision(t);
+    r.subdivision_ms = thread_cpu_ms() - t1;
+    if (sub.number_of_faces() == 0) std::cerr << "empty common subdivision\n";
+  }
+  return r;
+}
 
 } // namespace
 
@@ -70,11 +115,13 @@ int main(int argc, char** argv) {
   std::string dir = INTRINSIC_CGAL_MESHES_DIR;
   if (const char* env = std::getenv("INTRINSIC_CGAL_MESHES_DIR"); env && *env) dir = env;
   std::vector<std::string> names;
+  bool coordinates = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--repeat" && i + 1 < argc) repeat = std::max(1, std::atoi(argv[++i]));
     else if (a == "--min-vertices" && i + 1 < argc) min_vertices = std::size_t(std::atoll(argv[++i]));
     else if (a == "--meshes-dir" && i + 1 < argc) dir = argv[++i];
+    else if (a == "--integer-coordinates") coordinates = true;
     else names.push_back(a);
   }
   if (names.empty()) {
@@ -82,7 +129,7 @@ int main(int argc, char** argv) {
       if (e.is_regular_file()) names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
   }
-  const bool all = argc == 1 || names.size() > 20;
+  const bool all = argc == 1 + int(coordinates) || names.size() > 20;
   std::vector<Row> rows;
   for (const std::string& name : names) {
     Mesh m;
@@ -98,22 +145,22 @@ int main(int argc, char** argv) {
     try {
       for (int k = 0; k < 2; ++k) {
         const double angle = k == 0 ? 25 : 30;
-        std::vector<double> times;
+        std::vector<double> times, coordinate_times, subdivision_times;
         for (int rep = 0; rep < repeat; ++rep) {
-          Tri t(m, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
-          bool degenerate = false;
-          for (const auto f : t.faces()) {
-            const auto s = t.side_lengths(f);
-            degenerate = degenerate || !IT::Filtered_intrinsic_traits::strict_triangle_inequality(s[0], s[1], s[2]);
+          const Timing plain = time_refinement<Tri>(m, angle);
+          times.push_back(plain.refine_ms);
+          r.vertices[k] = plain.vertices;
+          r.budget[k] = plain.budget;
+          r.min_refinable[k] = plain.min_refinable;
+          if (coordinates) {
+            const Timing c = time_refinement<Coordinates_tri>(m, angle);
+            coordinate_times.push_back(c.refine_ms);
+            subdivision_times.push_back(c.subdivision_ms);
+            if (c.vertices != plain.vertices) std::cerr << name << ": integer coordinates change the refinement\n";
           }
-          if (degenerate) t.mollify();
-          const double t0 = thread_cpu_ms();
-          const auto st = IT::delaunay_refine(t, IT::refinement_parameters::min_angle(angle));
-          times.push_back(thread_cpu_ms() - t0);
-          r.vertices[k] = t.number_of_vertices();
-          r.budget[k] = st.max_insertions_reached;
-          r.min_refinable[k] = st.min_angle_refinable_deg;
         }
+        r.coordinates_ms[k] = median(coordinate_times);
+        r.subdivision_ms[k] = median(subdivision_times);
         r.ms[k] = median(times);
       }
     } catch (const std::exception& e) {
@@ -122,18 +169,39 @@ int main(int argc, char** argv) {
     }
     rows.push_back(r);
   }
-  std::printf("| mesh | input vertices | ms at 25 | vertices at 25 | ms at 30 | vertices at 30 | budget hit |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---|\n");
-  std::vector<double> med25, med30;
+  if (coordinates) {
+    std::printf("| mesh | input vertices | ms at 25 | with coordinates | ratio | subdivision ms | vertices at 25 "
+                "| ms at 30 | with coordinates | ratio | subdivision ms | vertices at 30 | budget hit |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+  } else {
+    std::printf("| mesh | input vertices | ms at 25 | vertices at 25 | ms at 30 | vertices at 30 | budget hit |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---|\n");
+  }
+  std::vector<double> med25, med30, ratio25, ratio30, sub25, sub30;
   for (const Row& r : rows) {
-    std::printf("| %s | %zu | %.1f | %zu | %.1f | %zu | %s |\n", r.name.c_str(), r.input_vertices, r.ms[0], r.vertices[0],
-                r.ms[1], r.vertices[1], (r.budget[0] || r.budget[1]) ? "yes" : "no");
+    const char* budget = (r.budget[0] || r.budget[1]) ? "yes" : "no";
+    if (coordinates)
+      std::printf("| %s | %zu | %.1f | %.1f | %.2f | %.1f | %zu | %.1f | %.1f | %.2f | %.1f | %zu | %s |\n",
+                  r.name.c_str(), r.input_vertices, r.ms[0], r.coordinates_ms[0], r.coordinates_ms[0] / r.ms[0],
+                  r.subdivision_ms[0], r.vertices[0], r.ms[1], r.coordinates_ms[1], r.coordinates_ms[1] / r.ms[1],
+                  r.subdivision_ms[1], r.vertices[1], budget);
+    else
+      std::printf("| %s | %zu | %.1f | %zu | %.1f | %zu | %s |\n", r.name.c_str(), r.input_vertices, r.ms[0],
+                  r.vertices[0], r.ms[1], r.vertices[1], budget);
     if (r.input_vertices >= min_vertices) {
       med25.push_back(r.ms[0]);
       med30.push_back(r.ms[1]);
+      ratio25.push_back(r.coordinates_ms[0] / r.ms[0]);
+      ratio30.push_back(r.coordinates_ms[1] / r.ms[1]);
+      sub25.push_back(r.subdivision_ms[0]);
+      sub30.push_back(r.subdivision_ms[1]);
     }
   }
   std::printf("\nmedian over %zu meshes of >= %zu vertices: %.1f ms at 25 degrees, %.1f ms at 30 degrees (%d repeats)\n",
               med25.size(), min_vertices, median(med25), median(med30), repeat);
+  if (coordinates)
+    std::printf("with integer coordinates: median ratio %.2f at 25 degrees, %.2f at 30 degrees; median common "
+                "subdivision %.1f ms at 25, %.1f ms at 30\n",
+                median(ratio25), median(ratio30), median(sub25), median(sub30));
   return 0;
 }

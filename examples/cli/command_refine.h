@@ -5,6 +5,7 @@
 //
 //   intrinsic refine IN [--min-angle DEG] [--max-circumradius R] [--max-insertions N]
 //                       [--odt ITERATIONS] [--kernel filtered|double|exact] [--out OUT.itri]
+//                       [--common-subdivision OUT.{off,ply,obj}]
 //
 // Included by intrinsic.cpp inside its anonymous namespace, after the shared
 // helpers (JSON writing, option parsing, Usage_error, statistics, reading).
@@ -17,6 +18,7 @@
 constexpr const char* refine_usage_text =
     "usage: intrinsic refine IN [--min-angle DEG] [--max-circumradius R] [--max-insertions N]\n"
     "                           [--odt ITERATIONS] [--kernel filtered|double|exact] [--out OUT.itri]\n"
+    "                           [--common-subdivision OUT.{off,ply,obj}]\n"
     "\n"
     "Reads the surface mesh IN, builds its intrinsic triangulation, refines it by\n"
     "intrinsic Delaunay refinement (Chew's second algorithm; boundary edges are\n"
@@ -29,7 +31,12 @@ constexpr const char* refine_usage_text =
     "  --max-insertions N      budget of vertex insertions (default 20 n + 100000)\n"
     "  --odt ITERATIONS        optimal Delaunay smoothing of the inserted vertices\n"
     "  --kernel K              'filtered' (default), 'double' or 'exact' (slow)\n"
-    "  --out FILE, -o FILE     also write the result in the .itri format\n"
+    "  --out FILE, -o FILE     also write the result in the .itri format (with the\n"
+    "                          integer coordinates when --common-subdivision is given)\n"
+    "  --common-subdivision FILE\n"
+    "                          refine while tracking integer coordinates and write the\n"
+    "                          common subdivision of the refined and the input mesh to\n"
+    "                          FILE (.off, .ply or .obj; 3D points on the input)\n"
     "  --mollify, --mollify-delta D, --no-repair, --allow-non-manifold, --check\n"
     "                          as for 'intrinsic delaunay'\n"
     "  --help, -h              print this help\n"
@@ -38,7 +45,9 @@ constexpr const char* refine_usage_text =
     "inserted_vertices, circumcenter_insertions, segment_splits, removed_vertices,\n"
     "rejected_circumcenters, skipped_faces, max_insertions_reached, bad_faces_left,\n"
     "min_angle_refinable_deg, exempt_faces, exempt_faces_by_reason {...}, odt {...}\n"
-    "(with --odt), time_ms.refine.\n";
+    "(with --odt), time_ms.refine; with --common-subdivision also\n"
+    "common_subdivision_vertices, common_subdivision_edges, common_subdivision_faces,\n"
+    "time_ms.common_subdivision.\n";
 
 struct Refine_options {
   Delaunay_options base;
@@ -99,6 +108,9 @@ inline bool parse_refine(int argc, char** argv, Refine_options& opt) {
         b.out = option_value(a, "--out", i, argc, argv);
       } else if (a == "-o") {
         b.out = option_value(a, "-o", i, argc, argv);
+      } else if (matches_option(a, "--common-subdivision")) {
+        b.common_subdivision = option_value(a, "--common-subdivision", i, argc, argv);
+        common_subdivision_format(b.common_subdivision);
       } else if (a == "--mollify") {
         b.mollify = true;
       } else if (matches_option(a, "--mollify-delta")) {
@@ -137,10 +149,10 @@ inline Json_object quality_json(const IT::Face_quality_summary& q) {
   return o;
 }
 
-template <class Traits>
+template <class Traits, class Correspondence = IT::No_correspondence>
 std::string run_refine(const Refine_options& opt, const Mesh& mesh, const IT::Read_report& rep, double load_ms,
                        Clock::time_point t_start) {
-  using Tri = IT::Intrinsic_triangulation<Traits>;
+  using Tri = IT::Intrinsic_triangulation<Traits, Correspondence>;
   const Delaunay_options& b = opt.base;
   Json_object time;
   time.real("load", load_ms, 3);
@@ -188,6 +200,10 @@ std::string run_refine(const Refine_options& opt, const Mesh& mesh, const IT::Re
   time.real("stats", ms_since(t0), 3);
   if (b.check && !validity.empty())
     throw IT::Intrinsic_error("internal error: the triangulation is invalid after refinement: " + validity);
+
+  Common_subdivision_summary subdivision;
+  if constexpr (!std::is_same_v<Correspondence, IT::No_correspondence>)
+    subdivision = write_common_subdivision(tr, mesh, b.common_subdivision, time);
 
   if (!b.out.empty()) {
     t0 = Clock::now();
@@ -249,6 +265,10 @@ std::string run_refine(const Refine_options& opt, const Mesh& mesh, const IT::Re
   if (b.mollify) j.real("mollify_epsilon", epsilon).real("mollify_delta", b.mollify_delta);
   if (b.check) j.boolean("valid", validity.empty());
   if (!b.out.empty()) j.str("out", b.out);
+  if (!b.common_subdivision.empty())
+    j.num("common_subdivision_vertices", subdivision.vertices)
+        .num("common_subdivision_edges", subdivision.edges)
+        .num("common_subdivision_faces", subdivision.faces);
   j.object("repairs", repairs_json(rep)).object("time_ms", time);
   return j.text();
 }
@@ -269,12 +289,22 @@ inline int command_refine(int argc, char** argv) {
     ro.allow_non_manifold_vertex_split = opt.base.allow_non_manifold;
     const IT::Read_report rep = IT::read_surface_mesh(opt.base.input, mesh, ro);
     const double load_ms = ms_since(t_start);
+    const bool coordinates = !opt.base.common_subdivision.empty();
     if (opt.base.kernel == "filtered")
-      line = run_refine<IT::Filtered_intrinsic_traits>(opt, mesh, rep, load_ms, t_start);
+      line = coordinates ? run_refine<IT::Filtered_intrinsic_traits,
+                                      IT::Integer_coordinates<IT::Filtered_intrinsic_traits>>(opt, mesh, rep, load_ms,
+                                                                                              t_start)
+                         : run_refine<IT::Filtered_intrinsic_traits>(opt, mesh, rep, load_ms, t_start);
     else if (opt.base.kernel == "double")
-      line = run_refine<IT::Double_intrinsic_traits>(opt, mesh, rep, load_ms, t_start);
+      line = coordinates
+                 ? run_refine<IT::Double_intrinsic_traits, IT::Integer_coordinates<IT::Double_intrinsic_traits>>(
+                       opt, mesh, rep, load_ms, t_start)
+                 : run_refine<IT::Double_intrinsic_traits>(opt, mesh, rep, load_ms, t_start);
     else
-      line = run_refine<IT::Exact_intrinsic_traits<>>(opt, mesh, rep, load_ms, t_start);
+      line = coordinates
+                 ? run_refine<IT::Exact_intrinsic_traits<>, IT::Integer_coordinates<IT::Exact_intrinsic_traits<>>>(
+                       opt, mesh, rep, load_ms, t_start)
+                 : run_refine<IT::Exact_intrinsic_traits<>>(opt, mesh, rep, load_ms, t_start);
   }
   std::cout << line << '\n' << std::flush;
   return std::cout ? 0 : 1;

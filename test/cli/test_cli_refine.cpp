@@ -3,10 +3,20 @@
 //
 // `intrinsic refine`, run as a subprocess: the JSON keys of the issue, the
 // .itri output read back and checked independently (angles, Delaunay test,
-// circumradii from the lengths), and the error contract for bad options.
+// circumradii from the lengths), --common-subdivision (the written polygon
+// mesh read back with CGAL's reader: counts, Euler characteristic and area of
+// the input; the .itri with integer coordinates read back and validated), and
+// the error contract for bad options.
 
 #include <CGAL/Intrinsic_triangulations/IO/itri.h>
+#include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
+#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <gtest/gtest.h>
 
@@ -177,7 +187,8 @@ TEST(CliRefine, BadOptionsAreUsageErrors) {
         {"refine", mesh, "--min-angle=-3"}, {"refine", mesh, "--max-circumradius", "-1"},
         {"refine", mesh, "--max-circumradius", "0"}, {"refine", mesh, "--max-insertions", "-3"},
         {"refine", mesh, "--odt", "x"}, {"refine", mesh, "--kernel", "foo"}, {"refine", mesh, "--frobnicate"},
-        {"refine", mesh, "--common-subdivision", "out.obj"}, {"refine"}, {"refine", mesh, mesh}})
+        {"refine", mesh, "--common-subdivision", "out.txt"}, {"refine", mesh, "--common-subdivision=out"},
+        {"refine", mesh, "--common-subdivision"}, {"refine"}, {"refine", mesh, mesh}})
     expect_usage_error(run(args));
   const Refine_run missing = run({"refine", (cli_data / "no_such_file.off").string()});
   EXPECT_EQ(missing.status, 1);
@@ -185,6 +196,98 @@ TEST(CliRefine, BadOptionsAreUsageErrors) {
   const Refine_run help = run({"refine", "--help"});
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("--min-angle"), std::string::npos);
+  EXPECT_NE(help.out.find("--common-subdivision"), std::string::npos);
+}
+
+using Mesh3 = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
+
+// Area of a mesh of convex planar polygons (a fan per face).
+double polygon_mesh_area(const Mesh3& m) {
+  double a = 0;
+  for (const auto f : faces(m)) {
+    const auto h0 = halfedge(f, m);
+    const auto& p0 = m.point(source(h0, m));
+    for (auto h = next(h0, m); target(h, m) != source(h0, m); h = next(h, m))
+      a += std::sqrt(CGAL::squared_area(p0, m.point(source(h, m)), m.point(target(h, m))));
+  }
+  return a;
+}
+
+TEST(CliRefine, CommonSubdivisionFileHasTheReportedCountsInputEulerAndAreaAndOutHasCoordinates) {
+  // Closed; with boundary (a circumradius bound makes it refine, with segment splits).
+  for (const std::string input : {"blob.off", "wavy.off"}) {
+    SCOPED_TRACE(input);
+    const std::string mesh = (cli_data / input).string();
+    const std::string radius = input == "wavy.off" ? "0.1" : "1e9";
+    const fs::path sub_path = scratch("subdivision", ".off"), itri = scratch("coordinates", ".itri");
+    const Refine_run r = run({"refine", mesh, "--min-angle", "30", "--max-circumradius", radius, "--common-subdivision",
+                              sub_path.string(), "--out", itri.string(), "--check"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(r.err.empty());
+    EXPECT_EQ(raw_value(r.out, "valid"), "true");
+    EXPECT_EQ(raw_value(r.out, "max_insertions_reached"), "false");
+    EXPECT_GT(number(r.out, "inserted_vertices"), 0);
+    EXPECT_GE(number(r.out, "common_subdivision"), 0);  // time_ms.common_subdivision
+    const std::size_t V = std::size_t(number(r.out, "common_subdivision_vertices"));
+    const std::size_t E = std::size_t(number(r.out, "common_subdivision_edges"));
+    const std::size_t F = std::size_t(number(r.out, "common_subdivision_faces"));
+    // Every refined vertex and every input vertex is a subdivision vertex.
+    EXPECT_GE(double(V), number(r.out, "vertices"));
+    EXPECT_GE(double(F), number(r.out, "faces"));
+    Mesh3 sub, in;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(sub_path.string(), sub));
+    EXPECT_EQ(sub.number_of_vertices(), V);
+    EXPECT_EQ(sub.number_of_edges(), E);
+    EXPECT_EQ(sub.number_of_faces(), F);
+    IT::read_surface_mesh(mesh, in);
+    EXPECT_EQ(long(V) - long(E) + long(F),
+              long(in.number_of_vertices()) - long(in.number_of_edges()) + long(in.number_of_faces()));
+    const double a0 = CGAL::Polygon_mesh_processing::area(in);
+    EXPECT_NEAR(polygon_mesh_area(sub), a0, 1e-9 * a0);
+
+    // The .itri has the refined mesh with its integer coordinates (validated by the reader).
+    const IT::Integer_coordinates_triangulation<IT::Filtered_intrinsic_traits> input_tri(in);
+    std::ifstream is(itri);
+    const auto file = IT::IO::read_itri_with_coordinates(is, input_tri.correspondence(), itri.string());
+    EXPECT_EQ(double(file.triangulation.number_of_vertices()), number(r.out, "vertices"));
+    EXPECT_EQ(IT::check_validity(file.triangulation), "");
+
+    // The policy does not change the refinement: the same counts without it.
+    const Refine_run plain = run({"refine", mesh, "--min-angle", "30", "--max-circumradius", radius});
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    EXPECT_EQ(raw_value(plain.out, "common_subdivision_vertices"), "");
+    for (const char* k : {"vertices", "faces", "inserted_vertices", "segment_splits", "removed_vertices"})
+      EXPECT_EQ(number(plain.out, k), number(r.out, k)) << k;
+    fs::remove(sub_path);
+    fs::remove(itri);
+  }
+}
+
+TEST(CliRefine, CommonSubdivisionInEveryFormatAndKernel) {
+  const std::string mesh = (cli_data / "wavy.off").string();
+  std::vector<std::size_t> faces_read;
+  for (const char* ext : {".off", ".ply", ".obj"}) {
+    const fs::path out = scratch("format", ext);
+    const Refine_run r = run({"refine", mesh, "--common-subdivision=" + out.string()});
+    ASSERT_EQ(r.status, 0) << r.err;
+    Mesh3 sub;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(out.string(), sub)) << ext;
+    EXPECT_EQ(double(sub.number_of_faces()), number(r.out, "common_subdivision_faces")) << ext;
+    faces_read.push_back(sub.number_of_faces());
+    fs::remove(out);
+  }
+  EXPECT_EQ(faces_read[0], faces_read[1]);
+  EXPECT_EQ(faces_read[0], faces_read[2]);
+  for (const char* kernel : {"double", "exact"}) {
+    const fs::path out = scratch(std::string("kernel_") + kernel, ".off");
+    const Refine_run r = run({"refine", (cli_data / "blob.off").string(), "--kernel", kernel, "--max-insertions", "20",
+                              "--common-subdivision", out.string()});
+    ASSERT_EQ(r.status, 0) << kernel << ": " << r.err;
+    Mesh3 sub;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(out.string(), sub)) << kernel;
+    EXPECT_EQ(double(sub.number_of_vertices()), number(r.out, "common_subdivision_vertices")) << kernel;
+    fs::remove(out);
+  }
 }
 
 } // namespace

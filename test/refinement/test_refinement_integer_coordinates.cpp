@@ -4,9 +4,9 @@
 // Intrinsic Delaunay refinement with the integer-coordinates correspondence.
 //
 // RefinementIntegerCoordinatesCorpusSlow (label refinement_slow): the corpus
-// surfaces that read_surface_mesh() accepts with the default options, with at
-// most `max_input_faces` faces (the larger ones are counted and reported, not
-// run: see the summary line), built as Integer_coordinates_triangulation<>
+// surfaces that read_surface_mesh() accepts with the default options (all of
+// them unless `max_input_faces()` is lowered; the larger ones are then
+// reported, not run: see the summary line), built as Integer_coordinates_triangulation<>
 // (mollified when a face is exactly degenerate) and refined at 25 and 30
 // degrees. Checked, by code independent of the refinement:
 //  * it terminates within the default budget and leaves no bad face;
@@ -54,6 +54,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string>
@@ -67,8 +68,12 @@ using Traits = IT::Filtered_intrinsic_traits;
 using Tri = IT::Integer_coordinates_triangulation<Traits>;
 using Clock = std::chrono::steady_clock;
 
-// Corpus meshes above this many faces are not run (time budget of the slow label).
-constexpr std::size_t max_input_faces = 20000;
+// Corpus meshes above this many faces are not run: all by default (about a
+// minute in Release on 2 cores); INTRINSIC_REFINE_IC_MAX_FACES lowers it.
+std::size_t max_input_faces() {
+  const char* v = std::getenv("INTRINSIC_REFINE_IC_MAX_FACES");
+  return v != nullptr && *v != '\0' ? std::size_t(std::strtoull(v, nullptr, 10)) : std::numeric_limits<std::size_t>::max();
+}
 
 // Meshes failing (at that angle) because of the location bug described above.
 const std::set<std::string> known_failures = {
@@ -146,7 +151,7 @@ TEST(RefinementIntegerCoordinatesCorpusSlow, RefinedCommonSubdivisionKeepsAreaLe
       continue;  // not a surface the reader accepts by default (counted by RefinementCorpusSlow)
     }
     ++loaded;
-    if (mesh.number_of_faces() > max_input_faces) {
+    if (mesh.number_of_faces() > max_input_faces()) {
       too_large.push_back(name + " (" + std::to_string(mesh.number_of_faces()) + " faces)");
       continue;
     }
@@ -179,8 +184,9 @@ TEST(RefinementIntegerCoordinatesCorpusSlow, RefinedCommonSubdivisionKeepsAreaLe
       if (verbose()) std::cout << "  " << text << (problems.empty() ? "" : " FAILED:" + problems) << std::endl;
     }
   }
-  std::cout << "[refinement, integer coordinates] " << run << " of " << loaded << " corpus meshes run (up to "
-            << max_input_faces << " faces; " << mollified_count << " mollified): " << passed[0] << " pass at 25, "
+  std::cout << "[refinement, integer coordinates] " << run << " of " << loaded << " corpus meshes run (";
+  if (max_input_faces() != std::numeric_limits<std::size_t>::max()) std::cout << "up to " << max_input_faces() << " faces; ";
+  std::cout << mollified_count << " mollified): " << passed[0] << " pass at 25, "
             << passed[1] << " pass at 30, " << std::fixed << std::setprecision(1)
             << std::chrono::duration<double>(Clock::now() - t_start).count() << " s" << std::endl;
   std::cout.unsetf(std::ios::fixed);
@@ -188,7 +194,7 @@ TEST(RefinementIntegerCoordinatesCorpusSlow, RefinedCommonSubdivisionKeepsAreaLe
   std::cout << "[refinement, integer coordinates] " << known.size() << " known failures still fail" << std::endl;
   for (const auto& n : fixed)
     std::cout << "[refinement, integer coordinates] known failure now passes (remove it from the list): " << n << "\n";
-  EXPECT_GE(run, 100u);
+  EXPECT_GE(run, max_input_faces() == std::numeric_limits<std::size_t>::max() ? 135u : 1u);
   if (!failures.empty() || !known.empty()) {
     const fs::path dir = fs::path(INTRINSIC_BINARY_DIR) / "test-logs";
     std::error_code ec;

@@ -13,7 +13,10 @@ syntax below. `Tri` is the triangulation type.
 Optional hooks, called only when the policy defines them (detected at compile
 time; the concept does not require them): `before_scale_vertex(t, v, factor)`
 and `after_scale_vertex(t, v, factor)` around
-`Intrinsic_triangulation::scale_vertex()`, `after_remove_vertex(t, v, f)` after
+`Intrinsic_triangulation::scale_vertex()`, `before_split_edge(t, h, s)` before
+`Intrinsic_triangulation::split_edge(h, s)` (`h` the halfedge given to it,
+`s` the parameter along `h` from its source; called after the arguments were
+checked, so the split does happen), `after_remove_vertex(t, v, f)` after
 a vertex removal (`f` the face now covering the removed vertex's place: the
 merged face, or for an ear the face across its inner side), and
 `after_make_flipped_edge_Delaunay(t, e)` at the end of

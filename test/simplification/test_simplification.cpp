@@ -18,6 +18,7 @@
 #include <CGAL/Intrinsic_triangulations/Laplacian.h>
 #include <CGAL/Intrinsic_triangulations/Prolongation.h>
 #include <CGAL/Intrinsic_triangulations/Tracked_points.h>
+#include <CGAL/Intrinsic_triangulations/delaunay_refine.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -456,15 +457,190 @@ TEST(Simplification, WorksWithDoubleTraitsAndWithoutCorrespondence) {
   }
 }
 
-TEST(Simplification, TrackedPointsRefuseSplittingAFaceHoldingPoints) {
-  Tri t(bumpy_sphere(1));
-  const IT::Face_index f(3);
-  t.correspondence().add_point(t, f, {1, 2, 3});
-  EXPECT_THROW(t.split_edge(t.halfedge(f), 0.5), IT::Invalid_argument);
-  // A face without points splits normally.
-  Tri u(bumpy_sphere(1));
-  EXPECT_NO_THROW(u.split_edge(u.halfedge(IT::Face_index(7)), 0.5));
-  EXPECT_EQ(check_points(u), "");
+namespace {
+
+// Planar positions of every vertex of a triangulation of a flat planar mesh,
+// the oracle: the faces are unfolded into the plane from the edge lengths
+// alone (from one face, across faces with two placed corners, the apex left
+// of the placed side), then the rigid motion taking two far apart input
+// vertices to their mesh coordinates is applied. The other input vertices'
+// positions check the unfolding (they are part of worst_planar_error()).
+std::vector<std::array<double, 2>> planar_positions(const Tri& t, const Mesh& m) {
+  const std::size_t cap = t.complex().vertex_capacity();
+  std::vector<std::array<double, 2>> pos(cap, {0, 0});
+  std::vector<unsigned char> known(cap, 0);
+  {
+    const IT::Halfedge_index h = t.halfedge(*t.faces().begin());
+    const double c = t.length(h), a = t.length(t.prev(h)), b = t.length(t.next(h));
+    const double x = (a * a - b * b + c * c) / (2 * c);
+    pos[t.source(h).idx()] = {0, 0};
+    pos[t.target(h).idx()] = {c, 0};
+    pos[t.target(t.next(h)).idx()] = {x, std::sqrt((std::max)(0.0, a * a - x * x))};
+    known[t.source(h).idx()] = known[t.target(h).idx()] = known[t.target(t.next(h)).idx()] = 1;
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const IT::Face_index f : t.faces()) {
+      IT::Halfedge_index h = t.halfedge(f);
+      for (int k = 0; k < 3; ++k, h = t.next(h)) {
+        const IT::Vertex_index p = t.source(h), q = t.target(h), r = t.target(t.next(h));
+        if (!known[p.idx()] || !known[q.idx()] || known[r.idx()]) continue;
+        const double ux = pos[q.idx()][0] - pos[p.idx()][0], uy = pos[q.idx()][1] - pos[p.idx()][1];
+        const double d = std::hypot(ux, uy), a = t.length(t.prev(h)), b = t.length(t.next(h));
+        const double x = (a * a - b * b + d * d) / (2 * d), y = std::sqrt((std::max)(0.0, a * a - x * x));
+        pos[r.idx()] = {pos[p.idx()][0] + (x * ux - y * uy) / d, pos[p.idx()][1] + (x * uy + y * ux) / d};
+        known[r.idx()] = 1;
+        changed = true;
+      }
+    }
+  }
+  // The rigid motion from the unfolding to the mesh's plane, from two far apart input vertices.
+  std::vector<IT::Vertex_index> inputs;
+  for (const IT::Vertex_index v : t.vertices())
+    if (t.is_input_vertex(v)) inputs.push_back(v);
+  const auto xy = [&](IT::Vertex_index v) {
+    const auto p = m.point(Mesh::Vertex_index(v.idx()));
+    return std::array<double, 2>{p.x(), p.y()};
+  };
+  const IT::Vertex_index a = inputs.front();
+  IT::Vertex_index b = a;
+  double far = -1;
+  for (const IT::Vertex_index v : inputs) {
+    const auto pa = xy(a), pv = xy(v);
+    if (std::hypot(pv[0] - pa[0], pv[1] - pa[1]) > far) { far = std::hypot(pv[0] - pa[0], pv[1] - pa[1]); b = v; }
+  }
+  const auto ta = xy(a), tb = xy(b), ua = pos[a.idx()], ub = pos[b.idx()];
+  const double rot = std::atan2(tb[1] - ta[1], tb[0] - ta[0]) - std::atan2(ub[1] - ua[1], ub[0] - ua[0]);
+  const double cr = std::cos(rot), sr = std::sin(rot);
+  for (auto& p : pos) {
+    const double dx = p[0] - ua[0], dy = p[1] - ua[1];
+    p = {ta[0] + cr * dx - sr * dy, ta[1] + sr * dx + cr * dy};
+  }
+  return pos;
+}
+
+// The largest distance between a tracked input vertex's position (from its
+// face, coordinates and the unfolded corners) and its true planar position.
+double worst_planar_error(const Tri& t, const Mesh& m) {
+  const auto pos = planar_positions(t, m);
+  double worst = 0;
+  for (std::size_t i = 0; i < t.correspondence().number_of_input_vertices(); ++i) {
+    const IT::Surface_location l = t.correspondence().location(i);
+    std::array<double, 2> q{0, 0};
+    if (l.vertex.is_valid()) {
+      q = pos[l.vertex.idx()];
+    } else {
+      const IT::Halfedge_index h = t.halfedge(l.face);
+      const IT::Vertex_index c[3] = {t.source(h), t.target(h), t.target(t.next(h))};
+      for (int k = 0; k < 3; ++k)
+        for (int d = 0; d < 2; ++d) q[d] += l.bary[k] * pos[c[k].idx()][d];
+    }
+    const auto r = m.point(Mesh::Vertex_index(IT::size_type(i)));
+    worst = (std::max)(worst, std::hypot(q[0] - r.x(), q[1] - r.y()));
+  }
+  return worst;
+}
+
+// The flat grid simplified with its boundary kept (a triangulation of the
+// square): every boundary vertex constrained, or only the four corners (the
+// others are straight: removing them keeps the square).
+Tri simplified_flat_grid(const Mesh& m, std::size_t keep, bool corners_only = false) {
+  Tri t(m);
+  IT::Simplification_parameters<> params;
+  for (const IT::Vertex_index v : t.vertices())
+    if (t.is_boundary(v) && (!corners_only || t.angle_sum(v) < 2.0))
+      params.constrained_vertices.push_back(v);
+  IT::simplify(t, S::Stop_at_vertex_count(keep), params);
+  return t;
+}
+
+} // namespace
+
+TEST(Simplification, FlatGridWithStraightBoundaryVerticesRemovedKeepsPlanarPositionsThroughRefinement) {
+  // Removing straight boundary vertices flips sliver ears (area zero up to
+  // rounding) into existence; points must not be expressed in them.
+  const Mesh m = planar_grid(16);
+  Tri t = simplified_flat_grid(m, 12, true);
+  ASSERT_EQ(t.number_of_vertices(), 12u);
+  EXPECT_EQ(check_points(t), "");
+  EXPECT_LT(worst_planar_error(t, m), 1e-6);
+  const auto st = IT::delaunay_refine(t, IT::refinement_parameters::min_angle(25));
+  EXPECT_GT(st.segment_splits, 0u);
+  EXPECT_EQ(t.check_validity(), "");
+  EXPECT_EQ(check_points(t), "");
+  EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t)), "");
+  EXPECT_LT(worst_planar_error(t, m), 1e-6);
+}
+
+TEST(Simplification, SplitEdgeReexpressesTrackedPointsOnInteriorAndBoundaryEdges) {
+  const Mesh m = planar_grid(12);
+  Tri t = simplified_flat_grid(m, 4 * 11 + 6);
+  ASSERT_LT(worst_planar_error(t, m), 1e-11);
+  // Split interior edges (from either side) and boundary edges (given by
+  // their interior or their border halfedge) at various parameters.
+  std::vector<IT::Edge_index> interior, boundary;
+  for (const IT::Edge_index e : t.edges()) (t.is_boundary(e) ? boundary : interior).push_back(e);
+  std::size_t splits = 0;
+  for (std::size_t k = 0; k < 12 && k < interior.size(); ++k, ++splits) {
+    const IT::Halfedge_index h = t.halfedge(interior[k]);
+    t.split_edge(k % 2 ? t.opposite(h) : h, 0.2 + 0.05 * double(k));
+  }
+  for (std::size_t k = 0; k < 8 && k < boundary.size(); ++k, ++splits) {
+    const IT::Halfedge_index h = t.halfedge(boundary[k]);
+    t.split_edge(k % 2 ? t.opposite(h) : h, 0.3 + 0.05 * double(k));
+  }
+  EXPECT_EQ(splits, 20u);
+  EXPECT_EQ(t.check_validity(), "");
+  EXPECT_EQ(check_points(t), "");
+  EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t)), "");
+  EXPECT_LT(worst_planar_error(t, m), 1e-9);
+  // The points of the split faces really moved to the new faces: some lie in faces at split vertices.
+  std::size_t near_new = 0;
+  for (std::size_t i = 0; i < t.correspondence().number_of_input_vertices(); ++i) {
+    const IT::Surface_location l = t.correspondence().location(i);
+    if (l.vertex.is_valid()) continue;
+    IT::Halfedge_index h = t.halfedge(l.face);
+    for (int k = 0; k < 3; ++k, h = t.next(h))
+      if (!t.is_input_vertex(t.target(h))) { ++near_new; break; }
+  }
+  EXPECT_GT(near_new, 0u);
+}
+
+TEST(Simplification, FlatGridTrackedPointsKeepTheirPlanarPositionsThroughRefinement) {
+  const Mesh m = planar_grid(16);
+  Tri t = simplified_flat_grid(m, 4 * 15 + 4);
+  ASSERT_LT(worst_planar_error(t, m), 1e-11);
+  // A circumradius bound small enough that boundary segments get encroached and split.
+  const auto st = IT::delaunay_refine(t, IT::refinement_parameters::min_angle(25).max_circumradius(0.45));
+  EXPECT_GT(st.circumcenter_insertions, 0u);
+  EXPECT_GT(st.segment_splits, 0u);
+  EXPECT_GE(st.min_angle_deg, 25 - 1e-9);
+  EXPECT_EQ(t.check_validity(), "");
+  EXPECT_EQ(check_points(t), "");
+  EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t)), "");
+  EXPECT_LT(worst_planar_error(t, m), 1e-9);
+}
+
+TEST(Simplification, CorpusCoarseTriangulationsKeepValidTrackedPointsThroughRefinement) {
+  for (const char* name : {"head.off", "eight.off"}) {
+    const fs::path path = fs::path(corpus_dir()) / name;
+    if (!fs::exists(path)) GTEST_SKIP() << "no corpus";
+    Mesh m;
+    IT::read_surface_mesh(path.string(), m);
+    Tri t(m, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
+    if (!t.is_valid()) t.mollify();
+    const bool has_boundary = std::any_of(t.edges().begin(), t.edges().end(),
+                                          [&](IT::Edge_index e) { return t.is_boundary(e); });
+    EXPECT_EQ(has_boundary, std::string(name) == "head.off") << name;
+    IT::simplify(t, S::Stop_at_vertex_count(t.number_of_vertices() / 10));
+    ASSERT_EQ(check_points(t), "") << name;
+    const auto st = IT::delaunay_refine(t, IT::refinement_parameters::min_angle(25));
+    EXPECT_GT(st.inserted_vertices, 0u) << name;
+    EXPECT_EQ(t.check_validity(), "") << name;
+    EXPECT_EQ(check_points(t), "") << name;
+    EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t)), "") << name;
+    EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t, IT::Prolongation_columns::vertex_indices)), "") << name;
+  }
 }
 
 // ---------------------------------------------------------------------------

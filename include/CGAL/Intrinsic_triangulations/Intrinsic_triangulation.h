@@ -421,7 +421,10 @@ public:
 
   /// Splits the edge of `h` at parameter `t` in (0,1) from `source(h)` to
   /// `target(h)`. Returns the new vertex. A constrained edge stays
-  /// constrained in both halves.
+  /// constrained in both halves. Correspondence policies that define
+  /// `before_split_edge(tri, h, t)` are told before the split (optional hook).
+  /// \throws Invalid_argument if `t` is not in (0,1) or both sides of the
+  ///         edge are in one face.
   Vertex_index split_edge(Halfedge_index h, const FT& t) {
     if (!(t > FT(0) && t < FT(1))) throw Invalid_argument("split_edge needs a parameter strictly between 0 and 1");
     const Halfedge_index g = opposite(h);
@@ -442,6 +445,8 @@ public:
     // The kept halfedge is interior; orient the parameter along it.
     const Halfedge_index kept = h_interior ? h : g;
     const FT tk = h_interior ? t : FT(1) - t;
+    // Optional hook: a policy that must lay out the old face(s) needs the halfedge and parameter before the split.
+    if constexpr (requires { corr_.before_split_edge(*this, h, t); }) corr_.before_split_edge(*this, h, t);
     const auto [v, cont] = dc_.split_edge(h);
     grow_edge_data();
     length_[edge(kept).idx()] = tk * l;

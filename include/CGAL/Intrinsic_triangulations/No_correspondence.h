@@ -25,6 +25,9 @@ struct No_correspondence {
   template <class Tri, class E> void after_flip(const Tri&, E) {}
   /// Called after vertex `v` was inserted in face `f`.
   template <class Tri, class V, class F> void after_insert_in_face(const Tri&, V, F) {}
+  /// Optional hook: called before the edge of `h` is split at parameter `t`
+  /// along `h` from its source (`split_edge()`).
+  template <class Tri, class H, class FT> void before_split_edge(const Tri&, H, const FT&) {}
   /// Called after vertex `v` split an edge; `e` is the new edge along the old one.
   template <class Tri, class V, class E> void after_split_edge(const Tri&, V, E) {}
   /// Called before vertex `v` is removed.

@@ -8,6 +8,7 @@
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/point_layout.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -18,8 +19,8 @@
 /// \file Tracked_points.h
 /// The correspondence policy that keeps the location of points of the input
 /// surface (every input vertex, and points registered by the user) in the
-/// current triangulation, through flips, vertex scalings, insertions in faces
-/// and vertex removals; optionally it records the operation history.
+/// current triangulation, through flips, vertex scalings, insertions in faces,
+/// edge splits and vertex removals; optionally it records the operation history.
 
 namespace CGAL {
 namespace Intrinsic_triangulations {
@@ -56,9 +57,9 @@ struct Surface_location {
 /// onto its border). Points are stored per face in intrusive lists, so each
 /// operation costs time proportional to the points of the faces it touches.
 ///
-/// `split_edge()` is not supported on faces holding tracked points: the
-/// split is done, then `Invalid_argument` is thrown (the points of those faces
-/// are then stale).
+/// `split_edge()` (of an interior or a boundary edge) lays out the one or two
+/// faces of the edge with the split point on it, before the split, and
+/// re-expresses their points in the new faces.
 ///
 /// When `record_history(true)` was called, the flips, scalings and removals
 /// are also appended to `history()`, which `Operation_log::replay()` applies
@@ -202,18 +203,46 @@ public:
                  std::array{std::array{a, b, pv}, std::array{b, c, pv}, std::array{c, a, pv}}, 3);
   }
 
-  /// Points in the two faces of a split edge cannot be re-expressed (the
-  /// hook runs after the split, when the old corner order is lost).
-  /// \throws Invalid_argument if one of them holds a tracked point.
-  template <class Tri> void after_split_edge(const Tri& t, Vertex_index v, Edge_index) {
+  /// Lays out the one or two faces of the edge of `h` (split at parameter
+  /// `param` along `h` from its source) and takes their points out of them.
+  template <class Tri, class FT> void before_split_edge(const Tri& t, Halfedge_index h, const FT& param) {
     grow_faces(t);
-    const Halfedge_index h0 = t.halfedge(v);
-    Halfedge_index h = h0;
-    do {
-      if (!t.complex().is_border(h) && head_[t.face(h).idx()] != null_index)
-        throw Invalid_argument("Tracked_points does not support split_edge on a face holding tracked points");
-      h = t.complex().next_around_target(h);
-    } while (h != h0);
+    // The triangulation keeps the interior side: orient the layout along it.
+    const bool h_border = t.complex().is_border(h);
+    const Halfedge_index kept = h_border ? t.opposite(h) : h, o = t.opposite(kept);
+    const double s = Tri::Traits_type::to_double(param), tk = h_border ? 1 - s : s;
+    const double l = len(t, kept);
+    // kept runs a -> b with apex c; o runs b -> a with apex d (below the x axis).
+    const internal::Point2 a{0, 0}, b{l, 0}, n{tk * l, 0};
+    const internal::Point2 c = internal::apex_in_frame(l, len(t, t.prev(kept)), len(t, t.next(kept)));
+    split_other_interior_ = !t.complex().is_border(o);
+    internal::Point2 d{0, 0};
+    if (split_other_interior_) {
+      const internal::Point2 up = internal::apex_in_frame(l, len(t, t.next(o)), len(t, t.prev(o)));
+      d = {up.x, -up.y};
+    }
+    split_sides_ = {kept, t.next(kept), o, split_other_interior_ ? t.next(o) : o,
+                    split_other_interior_ ? t.prev(o) : o};
+    split_corners_ = {std::array{a, n, c}, std::array{b, c, n}, std::array{a, d, n}, std::array{d, b, n}};
+    scratch_.clear();
+    take_face_points(t, kept, a, b, c);
+    if (split_other_interior_) take_face_points(t, o, b, a, d);
+  }
+
+  /// Puts the points taken by `before_split_edge()` into the two or four
+  /// faces around the new vertex `v`.
+  template <class Tri> void after_split_edge(const Tri& t, Vertex_index, Edge_index) {
+    grow_faces(t);
+    if (scratch_.empty()) return;
+    // The sides kept their roles: kept (a -> v), next(kept) (b -> c), next(o) (a -> d), prev(o) (d -> b).
+    const auto& [kept, h1, o, t1, t2] = split_sides_;
+    (void)o;
+    if (split_other_interior_)
+      place_points(t, std::array{t.face(kept), t.face(h1), t.face(t1), t.face(t2)}, std::array{kept, h1, t1, t2},
+                   split_corners_, 4);
+    else
+      place_points(t, std::array{t.face(kept), t.face(h1)}, std::array{kept, h1},
+                   std::array{split_corners_[0], split_corners_[1]}, 2);
   }
 
   /// Lays out the faces around `v` and takes their points (and `v` itself,
@@ -355,11 +384,27 @@ private:
       if (hf == t.next(sides[k])) corners[k] = {corners[k][1], corners[k][2], corners[k][0]};
       else if (hf != sides[k]) corners[k] = {corners[k][2], corners[k][0], corners[k][1]};
     }
+    // A candidate whose layout is degenerate to rounding (a flip at a
+    // straight boundary vertex can make a sliver ear of nearly zero area) gives
+    // meaningless coordinates: use it only when every candidate is one.
+    std::array<bool, N> usable{};
+    bool any_usable = false;
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& [p, q, r] = corners[k];
+      const double d = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+      const auto sq = [](internal::Point2 u, internal::Point2 w) {
+        return (u.x - w.x) * (u.x - w.x) + (u.y - w.y) * (u.y - w.y);
+      };
+      const double longest = (std::max)({sq(p, q), sq(q, r), sq(r, p)});
+      usable[k] = std::abs(d) > 1e-10 * longest;
+      any_usable = any_usable || usable[k];
+    }
     for (const Taken& tk : scratch_) {
       std::size_t best = 0;
       std::array<double, 3> best_b{1.0 / 3, 1.0 / 3, 1.0 / 3};
       double best_min = -std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < n; ++k) {
+        if (any_usable && !usable[k]) continue;
         const auto b = internal::barycentric(tk.pos, corners[k][0], corners[k][1], corners[k][2]);
         const double m = (std::min)({b[0], b[1], b[2]});
         if (m > best_min) { best_min = m; best = k; best_b = b; }
@@ -377,6 +422,9 @@ private:
   std::vector<size_type> head_;                 // per face: first point
   std::size_t input_vertices_ = 0;
   std::array<internal::Point2, 4> diamond_{};
+  std::array<Halfedge_index, 5> split_sides_{};
+  std::array<std::array<internal::Point2, 3>, 4> split_corners_{};
+  bool split_other_interior_ = false;
   std::vector<Taken> scratch_;
   std::vector<Corner> corners_;
   bool recording_ = false;

@@ -46,6 +46,8 @@ concept IntrinsicTriangulationTraits = requires(const typename T::FT& x, double 
 /// compile time, so that older policies stay models):
 /// `before_scale_vertex(t, v, factor)` and `after_scale_vertex(t, v, factor)`
 /// around `Intrinsic_triangulation::scale_vertex()`,
+/// `before_split_edge(t, h, s)` before `Intrinsic_triangulation::split_edge(h, s)`
+/// (`h` the halfedge given to it, `s` the parameter along `h` from its source),
 /// `after_remove_vertex(t, v, f)` after a vertex removal (`f`: the face now
 /// covering the removed vertex's place), and
 /// `after_make_flipped_edge_Delaunay(t, e)` at the end of

@@ -569,7 +569,10 @@ TEST(Simplification, FlatGridWithStraightBoundaryVerticesRemovedKeepsPlanarPosit
   EXPECT_EQ(t.check_validity(), "");
   EXPECT_EQ(check_points(t), "");
   EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t)), "");
-  EXPECT_LT(worst_planar_error(t, m), 1e-6);
+  const double err = worst_planar_error(t, m);
+  EXPECT_LT(err, 1e-6);
+  std::cout << "[refined flat grid, straight boundary vertices removed] " << st.inserted_vertices
+            << " inserted, worst planar error " << err << "\n";
 }
 
 TEST(Simplification, SplitEdgeReexpressesTrackedPointsOnInteriorAndBoundaryEdges) {
@@ -618,7 +621,10 @@ TEST(Simplification, FlatGridTrackedPointsKeepTheirPlanarPositionsThroughRefinem
   EXPECT_EQ(t.check_validity(), "");
   EXPECT_EQ(check_points(t), "");
   EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t)), "");
-  EXPECT_LT(worst_planar_error(t, m), 1e-9);
+  const double err = worst_planar_error(t, m);
+  EXPECT_LT(err, 1e-9);
+  std::cout << "[refined flat grid] " << st.circumcenter_insertions << " circumcenters, " << st.segment_splits
+            << " segment splits, worst planar error " << err << "\n";
 }
 
 TEST(Simplification, CorpusCoarseTriangulationsKeepValidTrackedPointsThroughRefinement) {

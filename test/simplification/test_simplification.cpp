@@ -17,6 +17,7 @@
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Laplacian.h>
 #include <CGAL/Intrinsic_triangulations/Prolongation.h>
+#include <CGAL/Intrinsic_triangulations/Tangent_prolongation.h>
 #include <CGAL/Intrinsic_triangulations/Tracked_points.h>
 #include <CGAL/Intrinsic_triangulations/delaunay_refine.h>
 
@@ -27,6 +28,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <complex>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -627,6 +629,78 @@ TEST(Simplification, FlatGridTrackedPointsKeepTheirPlanarPositionsThroughRefinem
             << " segment splits, worst planar error " << err << "\n";
 }
 
+namespace {
+
+// Checks the tangent prolongation of t against the plane: a constant global
+// field (angle alpha) at the coarse vertices, in their frames, must prolong to
+// the same field in the input frames. The rescaled frames of the square's
+// corners (angle sum pi / 2) are not planar: rows touching them are skipped.
+// Returns the worst error; `checked` counts the rows compared.
+double worst_tangent_error(const Tri& t, const Tri& input, const Mesh& m, const IT::Tangent_reference_points& refs,
+                           std::size_t& checked, double& worst_modulus_sum) {
+  const auto pos = planar_positions(t, m);
+  const double alpha = 0.7;
+  const auto P = IT::tangent_prolongation_matrix(t, refs, IT::Prolongation_columns::vertex_indices);
+  Eigen::VectorXcd z = Eigen::VectorXcd::Zero(P.cols());
+  std::vector<unsigned char> corner(P.cols(), 0);
+  for (const IT::Vertex_index c : t.vertices()) {
+    const IT::Vertex_index r = t.target(t.opposite(t.halfedge(c)));
+    const double theta = std::atan2(pos[r.idx()][1] - pos[c.idx()][1], pos[r.idx()][0] - pos[c.idx()][0]);
+    z[c.idx()] = std::polar(1.0, alpha - theta);
+    corner[c.idx()] = t.angle_sum(c) < 2.0;
+  }
+  const Eigen::VectorXcd w = P * z;
+  Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor> R = P;
+  double worst = 0;
+  worst_modulus_sum = 0;
+  checked = 0;
+  for (Eigen::Index i = 0; i < R.rows(); ++i) {
+    bool skip = false;
+    double moduli = 0;
+    for (Eigen::SparseMatrix<std::complex<double>, Eigen::RowMajor>::InnerIterator it(R, i); it; ++it) {
+      moduli += std::abs(it.value());
+      skip = skip || corner[it.col()];
+    }
+    worst_modulus_sum = (std::max)(worst_modulus_sum, std::abs(moduli - 1));
+    if (skip) continue;
+    const IT::Vertex_index v(static_cast<IT::size_type>(i));
+    const auto a = m.point(Mesh::Vertex_index(v.idx()));
+    const auto b = m.point(Mesh::Vertex_index(input.target(input.opposite(input.halfedge(v))).idx()));
+    const double theta = std::atan2(b.y() - a.y(), b.x() - a.x());
+    worst = (std::max)(worst, std::abs(w[i] - std::polar(1.0, alpha - theta)));
+    ++checked;
+  }
+  return worst;
+}
+
+} // namespace
+
+TEST(Simplification, TangentProlongationOfAConstantPlanarFieldIsConstant) {
+  const Mesh m = planar_grid(16);
+  const Tri input(m);
+  Tri t(m);
+  const IT::Tangent_reference_points refs = IT::add_tangent_reference_points(t);
+  EXPECT_THROW(IT::add_tangent_reference_points(t), IT::Invalid_argument);  // not as built any more
+  IT::Simplification_parameters<> params;
+  for (const IT::Vertex_index v : t.vertices())
+    if (t.is_boundary(v)) params.constrained_vertices.push_back(v);
+  IT::simplify(t, S::Stop_at_vertex_count(4 * 15 + 8), params);
+  std::size_t checked = 0;
+  double moduli = 0;
+  const double err = worst_tangent_error(t, input, m, refs, checked, moduli);
+  EXPECT_GT(checked, 150u);
+  EXPECT_LT(moduli, 1e-12);
+  EXPECT_LT(err, 1e-9);
+  IT::delaunay_refine(t, IT::refinement_parameters::min_angle(25).max_circumradius(0.45));
+  std::size_t checked_refined = 0;
+  const double err_refined = worst_tangent_error(t, input, m, refs, checked_refined, moduli);
+  EXPECT_GT(checked_refined, 150u);
+  EXPECT_LT(moduli, 1e-12);
+  EXPECT_LT(err_refined, 1e-9);
+  std::cout << "[tangent prolongation, flat grid] worst error " << err << " (" << checked << " rows), after refinement "
+            << err_refined << " (" << checked_refined << " rows)\n";
+}
+
 TEST(Simplification, CorpusCoarseTriangulationsKeepValidTrackedPointsThroughRefinement) {
   for (const char* name : {"head.off", "eight.off"}) {
     const fs::path path = fs::path(corpus_dir()) / name;
@@ -638,6 +712,7 @@ TEST(Simplification, CorpusCoarseTriangulationsKeepValidTrackedPointsThroughRefi
     const bool has_boundary = std::any_of(t.edges().begin(), t.edges().end(),
                                           [&](IT::Edge_index e) { return t.is_boundary(e); });
     EXPECT_EQ(has_boundary, std::string(name) == "head.off") << name;
+    const IT::Tangent_reference_points refs = IT::add_tangent_reference_points(t);
     IT::simplify(t, S::Stop_at_vertex_count(t.number_of_vertices() / 10));
     ASSERT_EQ(check_points(t), "") << name;
     const auto st = IT::delaunay_refine(t, IT::refinement_parameters::min_angle(25));
@@ -646,6 +721,13 @@ TEST(Simplification, CorpusCoarseTriangulationsKeepValidTrackedPointsThroughRefi
     EXPECT_EQ(check_points(t), "") << name;
     EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t)), "") << name;
     EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t, IT::Prolongation_columns::vertex_indices)), "") << name;
+    // Tangent prolongation: rows of unit modulus sum, entries of the moduli of P.
+    const auto Pc = IT::tangent_prolongation_matrix(t, refs);
+    const Eigen::SparseMatrix<double> P = IT::prolongation_matrix(t);
+    ASSERT_EQ(Pc.rows(), P.rows());
+    ASSERT_EQ(Pc.cols(), P.cols());
+    Eigen::SparseMatrix<double> moduli = Pc.cwiseAbs();
+    EXPECT_LT((Eigen::SparseMatrix<double>(moduli - P)).norm(), 1e-12) << name;
   }
 }
 

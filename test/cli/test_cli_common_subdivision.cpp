@@ -19,7 +19,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
@@ -70,10 +69,11 @@ Cli_result run_intrinsic(const std::vector<std::string>& args, const std::string
 
 // The value of a numeric JSON key (the CLI writes one flat line; nested keys are unique here).
 double json_number(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\":(-?[0-9.eE+-]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, re)) throw std::runtime_error("no key " + key + " in " + json);
-  return std::stod(m[1].str());
+  // Plain string search: std::regex trips a GCC 12 -Wmaybe-uninitialized false positive under sanitizers.
+  const std::string needle = "\"" + key + "\":";
+  const std::size_t at = json.find(needle);
+  if (at == std::string::npos) throw std::runtime_error("no key " + key + " in " + json);
+  return std::stod(json.substr(at + needle.size()));
 }
 
 double area(const Mesh& m) {

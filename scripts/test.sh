@@ -30,6 +30,10 @@ if ((sanitize)); then
     # -O1 -g without -DNDEBUG: assertions (assert, CGAL_assertion) stay on.
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
     -DINTRINSIC_SANITIZE=ON
+    # GCC 12 with -fsanitize gives false -Wmaybe-uninitialized warnings inside
+    # CGAL's and libstdc++'s headers (Constant_property_map, std::regex); the
+    # Release build keeps -Werror for our code.
+    -DINTRINSIC_WERROR=OFF
     -DINTRINSIC_BUILD_TESTS=ON
     -DINTRINSIC_BUILD_EXAMPLES=ON
     -DINTRINSIC_BUILD_BENCHMARKS=OFF

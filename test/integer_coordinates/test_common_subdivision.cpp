@@ -393,4 +393,83 @@ TEST(CommonSubdivision, BadFunctionTransferSizesThrow) {
   EXPECT_THROW(IT::to_intrinsic(sub, IT::Face_index(1000), {1.0, 1.0, 1.0}), IT::Invalid_argument);
 }
 
+// A flat grid of unit squares, each cut by the diagonal from its lower left corner.
+Mesh3 diagonal_grid(int n) {
+  Mesh3 m;
+  std::vector<Mesh3::Vertex_index> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) v.push_back(m.add_vertex(Point3(i, j, 0)));
+  const auto at = [&](int i, int j) { return v[std::size_t(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+
+// Points exactly on input edges: the midpoint of a flipped square diagonal (a
+// split where the intrinsic edge crosses the other diagonal) and a point of the
+// median from a corner of a half square (an insertion on the fan arc of the
+// input diagonal). Each new vertex must be located on the input edge, else the
+// subdivision has several crossings at one point; the exact overlay of both
+// edge sets is the oracle.
+TEST(CommonSubdivision, PointsOnInputEdgesAreLocatedOnThemAndKeepTheExactOverlay) {
+  const Mesh3 m = diagonal_grid(4);
+  Tri tri(m);
+  const auto& corr = tri.correspondence();
+  std::vector<IT::Edge_index> diagonals;
+  for (const auto e : tri.edges())
+    if (!tri.is_boundary(e) && tri.can_flip(e)) {
+      const auto p = m.point(Mesh3::Vertex_index(tri.source(tri.halfedge(e)).idx()));
+      const auto q = m.point(Mesh3::Vertex_index(tri.target(tri.halfedge(e)).idx()));
+      if (p.x() != q.x() && p.y() != q.y()) diagonals.push_back(e);
+    }
+  ASSERT_EQ(diagonals.size(), 16u);
+  for (const auto e : diagonals) tri.flip(e);
+  std::size_t on_edges = 0;
+  // Split every other flipped diagonal at its midpoint: the input diagonal's crossing.
+  for (std::size_t k = 0; k < diagonals.size(); k += 2) {
+    ASSERT_EQ(corr.normal_coordinate(diagonals[k]), 1);
+    const auto v = tri.split_edge(tri.halfedge(diagonals[k]), 0.5);
+    EXPECT_TRUE(corr.vertex_location(v).is_edge()) << "split " << k;
+    on_edges += corr.vertex_location(v).is_edge();
+  }
+  // In the other squares, a point of the input diagonal inside each half square:
+  // the corner opposite the flipped diagonal weighted 1/2, the others 1/4.
+  std::vector<std::pair<IT::Face_index, int>> targets;
+  for (const auto f : tri.faces()) {
+    const auto h0 = tri.halfedge(f);
+    const std::array<IT::Halfedge_index, 3> hs{h0, tri.next(h0), tri.prev(h0)};
+    int crossed = -1, shared = 0;
+    for (int k = 0; k < 3; ++k) {
+      const auto n = corr.normal_coordinate(tri.edge(hs[k]));
+      if (n == 1) crossed = k;
+      shared += n < 0;
+    }
+    if (crossed >= 0 && shared == 2) targets.emplace_back(f, (crossed + 2) % 3);  // corner opposite side `crossed`
+  }
+  ASSERT_EQ(targets.size(), 16u);
+  for (const auto& [f, corner] : targets) {
+    std::array<double, 3> b{0.25, 0.25, 0.25};
+    b[std::size_t(corner)] = 0.5;
+    const auto v = tri.insert_in_face(f, b);
+    EXPECT_TRUE(corr.vertex_location(v).is_edge()) << "insertion in face " << f.idx();
+    on_edges += corr.vertex_location(v).is_edge();
+  }
+  EXPECT_EQ(on_edges, 24u);
+  const auto check = [&](const char* when) {
+    EXPECT_EQ(IT::check_validity(tri), "") << when;
+    const auto r = check_common_subdivision(tri, m);
+    EXPECT_TRUE(r.problems.empty()) << when << ":" << r.problems;
+    const Overlay_counts o = arrangement_overlay(tri, m);
+    EXPECT_EQ(r.counts.vertices, o.vertices) << when;
+    EXPECT_EQ(r.counts.edges, o.edges) << when;
+    EXPECT_EQ(r.counts.faces, o.bounded_faces) << when;
+  };
+  check("after the insertions");
+  tri.flip_to_Delaunay();
+  check("after flipping to Delaunay");
+}
+
 } // namespace

@@ -268,7 +268,7 @@ TEST(IntegerCoordinates, FlatRandomFlipsInsertionsSplitsAndRemovalsKeepEveryInva
     std::vector<Vertex_index> inserted;
     int inserts = 0, splits = 0, boundary_splits = 0, shared_splits = 0, removals = 0;
     for (int step = 0; step < 250; ++step) {
-      const int op = int(rng() % 10);
+      const int op = step % 50 == 25 ? 6 : int(rng() % 10);  // a forced boundary split, below
       std::string what = "seed " + std::to_string(seed) + " step " + std::to_string(step);
       if (op < 4) {
         const size_type e = size_type(rng() % tri.complex().edge_capacity());
@@ -295,7 +295,13 @@ TEST(IntegerCoordinates, FlatRandomFlipsInsertionsSplitsAndRemovalsKeepEveryInva
         } catch (const IT::Invalid_argument&) { continue; }
         what += " insert";
       } else if (op < 8) {
-        const size_type h = size_type(rng() % tri.complex().halfedge_capacity());
+        size_type h = size_type(rng() % tri.complex().halfedge_capacity());
+        // Every 50 steps, the first live boundary halfedge from there on, so that
+        // each sequence splits boundary edges too.
+        for (size_type k = 0; step % 50 == 25 && k < tri.complex().halfedge_capacity(); ++k) {
+          const size_type x = (h + k) % tri.complex().halfedge_capacity();
+          if (!tri.complex().is_removed(Halfedge_index(x)) && tri.is_boundary(tri.edge(Halfedge_index(x)))) { h = x; break; }
+        }
         if (tri.complex().is_removed(Halfedge_index(h))) continue;
         const bool border = tri.is_boundary(tri.edge(Halfedge_index(h)));
         const bool shared = tri.correspondence().is_shared(tri.edge(Halfedge_index(h)));

@@ -24,14 +24,14 @@
 // INTRINSIC_CORPUS_VERBOSE=1 prints every mesh.
 //
 // Known failures (`known_failures`, not counted as failures but run, printed
-// and reported when they start to pass): the policy's point location of an
-// inserted circumcenter (Integer_coordinates::locate_in_face, with the clamp
-// of locate_near_side) sometimes picks the wrong region of the intrinsic face,
-// so the new vertex is recorded in the wrong input face (e.g. joint.off at 25:
-// insertion 156 lands at barycentric (0, 0.399, 0.601) of input face 140 and
-// its edges' traced lengths are 10-60% off). The same location, applied by
-// the check to subdivision corners, misplaces some of them too. Only
-// circumcenter insertions are involved (no segment split or removal there).
+// and reported when they start to pass): precision, not combinatorics. On
+// three runs a few traced edges (2 to 8 of 10^4 to 10^5) differ from their
+// stored length by 1.2e-9 to 9e-9 relative (blade.off at 25, boeing.off at 30,
+// mpi_triang.off at 30): apex edges of segment splits and insertions inside
+// input needles, whose lengths come from the stored (rounded) lengths of
+// nearly flat faces, which fix the apex only to about eps (L / h)^2. Every
+// other check passes on them (counts, Euler characteristic, area within 1e-13,
+// corners, traces).
 //
 // RefinementIntegerCoordinates (fast label): two small corpus meshes, one with
 // boundary (segment splits, Chew's removals), one closed, with the same checks.
@@ -75,13 +75,8 @@ std::size_t max_input_faces() {
   return v != nullptr && *v != '\0' ? std::size_t(std::strtoull(v, nullptr, 10)) : std::numeric_limits<std::size_t>::max();
 }
 
-// Meshes failing (at that angle) because of the location bug described above.
-const std::set<std::string> known_failures = {
-    "blade.off@25",    "blade.off@30",          "boeing.off@25",          "boeing.off@30",   "cheese.off@25",
-    "cheese.off@30",   "joint.off@25",          "joint.off@30",           "mpi_triang.off@30", "oblong-shuffled.off@25",
-    "oblong-shuffled.off@30", "oblong.off@25", "oblong.off@30",           "pipe.off@25",     "pipe.off@30",
-    "rotor.off@30",    "rotor_small.off@25",    "rotor_small.off@30",     "sphere966.off@30", "spool.off@25",
-    "torus_quad.off@25", "torus_quad.off@30",   "triceratops.off@30",     "turbine.off@25",  "turbine.off@30"};
+// Meshes failing (at that angle) on the precision of a few traced lengths, described above.
+const std::set<std::string> known_failures = {"blade.off@25", "boeing.off@30", "mpi_triang.off@30"};
 
 bool verbose() {
   const char* v = std::getenv("INTRINSIC_CORPUS_VERBOSE");

@@ -408,6 +408,15 @@ private:
     Halfedge_index shared_along{};              // split of a shared edge: input halfedge along h
     std::int64_t dir_to_target = 0;             // split of a shared edge: direction of v towards target(h)
     bool h_interior = true, twin_interior = true;
+    // split of an edge that is not shared at one of its crossings: that crossing
+    // (v then lies on its input edge, `location.halfedge` entering the face of h),
+    // and the roundabouts of v -> apex of each face.
+    std::int64_t on_crossing = -1;
+    std::array<std::int64_t, 2> r_v_apex{};
+    // insertion in a face at a point of an input edge (v then lies on it): the
+    // roundabouts of v -> corners 0, 1, 2.
+    bool on_arc = false;
+    std::array<std::int64_t, 3> r_v_corner{};
   };
 
   std::int64_t npos(Edge_index e) const { const std::int64_t x = n_[e.idx()]; return x < 0 ? 0 : x; }
@@ -693,6 +702,9 @@ private:
   }
 
   template <class Tri> void prepare_insert_in_face(const Tri& t, Face_index f, const std::array<FT, 3>& b);
+
+  template <class Tri>
+  void prepare_insert_on_arc(const Tri& t, const std::array<Halfedge_index, 3>& hs, const Face_point_data& d);
 
   template <class Tri> void finish_insert_in_face(const Tri& t, Vertex_index v, Face_index f);
 

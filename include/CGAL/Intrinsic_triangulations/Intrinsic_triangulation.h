@@ -399,10 +399,10 @@ public:
       throw Invalid_argument("insert_in_face needs positive barycentric coordinates");
     const std::array<FT, 3> b{bary[0] / s, bary[1] / s, bary[2] / s};
     const Halfedge_index h0 = halfedge(f), h1 = next(h0), h2 = next(h1);
-    const std::array<FT, 3> sq{length(h0) * length(h0), length(h1) * length(h1), length(h2) * length(h2)};
+    const std::array<FT, 3> sides{length(h0), length(h1), length(h2)};
     // Distances to the corners source(h0), target(h0), target(h1).
-    const std::array<FT, 3> d{distance_from_point(b, 0, sq), distance_from_point(b, 1, sq),
-                              distance_from_point(b, 2, sq)};
+    const std::array<FT, 3> d{distance_from_point(b, 0, sides), distance_from_point(b, 1, sides),
+                              distance_from_point(b, 2, sides)};
     for (int k = 0; k < 3; ++k)
       if (!Traits::strict_triangle_inequality(d[k], d[(k + 1) % 3], std::array<FT, 3>{length(h0), length(h1),
                                                                                       length(h2)}[k]))
@@ -435,9 +435,8 @@ public:
     // Distances from the split point to the apices, in each face.
     const auto apex_distance = [&](Halfedge_index side, const FT& s) -> FT {
       // side runs P -> Q with the point at P + s (Q - P); apex R = target(next(side)).
-      const FT pq2 = length(side) * length(side), qr2 = length(next(side)) * length(next(side)),
-               rp2 = length(prev(side)) * length(prev(side));
-      return distance_from_point(std::array<FT, 3>{FT(1) - s, s, FT(0)}, 2, {pq2, qr2, rp2});
+      return distance_from_point(std::array<FT, 3>{FT(1) - s, s, FT(0)}, 2,
+                                 {length(side), length(next(side)), length(prev(side))});
     };
     const bool h_interior = !dc_.is_border(h), g_interior = !dc_.is_border(g);
     const FT dh = h_interior ? apex_distance(h, t) : FT(0);
@@ -756,12 +755,24 @@ private:
   }
 
   // Distance from the point of normalized barycentric coordinates b to corner k of a face
-  // whose squared sides are sq = {|c0c1|^2, |c1c2|^2, |c2c0|^2}.
-  static FT distance_from_point(const std::array<FT, 3>& b, int k, const std::array<FT, 3>& sq) {
-    std::array<FT, 3> u = b;  // displacement from corner k, components sum to zero
-    u[k] = u[k] - FT(1);
-    const FT d2 = -(sq[0] * u[0] * u[1] + sq[1] * u[1] * u[2] + sq[2] * u[2] * u[0]);
-    return Traits::sqrt(d2 > FT(0) ? d2 : FT(0));
+  // whose sides are l = {|c0c1|, |c1c2|, |c2c0|}. In floating point, from a layout of
+  // the face (its height from the stable area formula): the barycentric form of the
+  // squared distance cancels catastrophically in flat faces (a point on a long side
+  // near a low apex), the layout loses only about eps * (longest side). Exact number
+  // types keep the barycentric form, whose expression has no nested square root.
+  static FT distance_from_point(const std::array<FT, 3>& b, int k, const std::array<FT, 3>& l) {
+    if constexpr (std::is_floating_point_v<FT>) {
+      const std::pair<FT, FT> c2 = internal::apex_position(l[0], l[2], l[1], true);
+      const FT x = b[1] * l[0] + b[2] * c2.first, y = b[2] * c2.second;
+      const FT cx = k == 0 ? FT(0) : (k == 1 ? l[0] : c2.first), cy = k == 2 ? c2.second : FT(0);
+      const FT dx = x - cx, dy = y - cy;
+      return Traits::sqrt(dx * dx + dy * dy);
+    } else {
+      std::array<FT, 3> u = b;  // displacement from corner k, components sum to zero
+      u[k] = u[k] - FT(1);
+      const FT d2 = -(l[0] * l[0] * u[0] * u[1] + l[1] * l[1] * u[1] * u[2] + l[2] * l[2] * u[2] * u[0]);
+      return Traits::sqrt(d2 > FT(0) ? d2 : FT(0));
+    }
   }
 
   void grow_edge_data() {

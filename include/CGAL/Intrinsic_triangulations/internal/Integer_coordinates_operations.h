@@ -23,6 +23,90 @@ void Integer_coordinates<Traits>::prepare_insert_in_face(const Tri& t, Face_inde
     pending_.r_at_corner[q] = wrap(r_[hs[q]] + shared01(hs[q]) + internal::fans_before(d.counts, d.region, q),
                                    dc.source(hs[q]));
   }
+  if (d.location.is_face()) prepare_insert_on_arc(t, hs, d);
+}
+
+// A point of an intrinsic face that lies (up to rounding) on an input edge goes
+// on that input edge: left in the input face, the new edges would all cross
+// the input edge at the same point, a degenerate common subdivision.
+template <class Traits>
+template <class Tri>
+void Integer_coordinates<Traits>::prepare_insert_on_arc(const Tri& t, const std::array<Halfedge_index, 3>& hs,
+                                                        const Face_point_data& d) {
+  const Location& l = d.location;
+  const FT snap(1e-10);
+  int j = 0;
+  for (int k = 1; k < 3; ++k)
+    if (l.barycentric[k] < l.barycentric[j]) j = k;
+  if (!(l.barycentric[j] < snap) || !(l.barycentric[(j + 1) % 3] > snap) || !(l.barycentric[(j + 2) % 3] > snap))
+    return;
+  // The input halfedge of the located input face opposite corner j: the
+  // region of the point is on its left.
+  const Halfedge_index g0 = input_.halfedge(l.face);
+  const std::array<Halfedge_index, 3> sides{g0, input_.next(g0), input_.next(input_.next(g0))};
+  const Halfedge_index near = sides[(j + 1) % 3];
+  const Counts& F = d.counts;
+  const Region& r = d.region;
+  // The arcs bounding the region, each with the region across it, the input
+  // halfedge entering the face at its end on a side and, for a fan arc, its corner.
+  struct Arc {
+    Region across;
+    Halfedge_index entering;
+    int fan_corner;
+  };
+  std::vector<Arc> arcs;
+  const auto corner_arc = [&](int k, std::int64_t level, const Region& across) {
+    arcs.push_back(Arc{across, crossing_input_halfedge(t, hs[k], level), -1});
+  };
+  const auto centre = [&](std::int64_t sub) { Region c; c.sub = sub; return c; };
+  const auto strip = [&](int k, std::int64_t level) { Region c; c.corner = k; c.level = level; return c; };
+  if (r.corner >= 0) {
+    const int k = r.corner;
+    if (r.level > 0) corner_arc(k, r.level - 1, strip(k, r.level - 1));
+    if (r.level + 1 < F.c[k]) corner_arc(k, r.level, strip(k, r.level + 1));
+    else corner_arc(k, r.level, centre(F.fan < 0 ? 0 : (k == (F.fan + 1) % 3 ? 0 : F.e[F.fan])));
+  } else {
+    for (int k = 0; k < 3; ++k) {
+      if (F.c[k] == 0) continue;
+      if (F.fan >= 0 && k == (F.fan + 1) % 3 && r.sub != 0) continue;
+      if (F.fan >= 0 && k == (F.fan + 2) % 3 && r.sub != F.e[F.fan]) continue;
+      corner_arc(k, F.c[k] - 1, strip(k, F.c[k] - 1));
+    }
+    if (F.fan >= 0) {
+      const int k1 = (F.fan + 1) % 3;
+      if (r.sub > 0)
+        arcs.push_back(Arc{centre(r.sub - 1), crossing_input_halfedge(t, hs[k1], F.c[k1] + r.sub - 1), F.fan});
+      if (r.sub < F.e[F.fan])
+        arcs.push_back(Arc{centre(r.sub + 1), crossing_input_halfedge(t, hs[k1], F.c[k1] + r.sub), F.fan});
+    }
+  }
+  const Arc* on = nullptr;
+  for (const Arc& a : arcs) {
+    if (Delta_complex::edge(a.entering) != Delta_complex::edge(near)) continue;
+    if (on != nullptr) return;  // the same input edge twice: keep the point in its face
+    on = &a;
+  }
+  if (on == nullptr) return;
+  const FT b1 = l.barycentric[(j + 1) % 3], b2 = l.barycentric[(j + 2) % 3];
+  pending_.location = Location::on_edge(near, b2 / (b1 + b2));
+  pending_.on_arc = true;
+  for (int q = 0; q < 3; ++q) {
+    const std::int64_t here = internal::crossings_to_corner(F, r, q), there = internal::crossings_to_corner(F, on->across, q);
+    pending_.r_at_corner[q] =
+        wrap(r_[hs[q]] + shared01(hs[q]) +
+                 (std::min)(internal::fans_before(F, r, q), internal::fans_before(F, on->across, q)),
+             t.complex().source(hs[q]));
+    if (on->fan_corner == q) {
+      // v -> corner q runs along the input edge, the way it enters the face.
+      pending_.n_to_corner[q] = -1;
+      pending_.r_v_corner[q] = on->entering == near ? 0 : 1;
+    } else {
+      // Input direction 0 at v runs along `near`, its left (the region's side)
+      // counterclockwise next: a corner across the arc sees direction 0 first.
+      pending_.n_to_corner[q] = (std::min)(here, there);
+      pending_.r_v_corner[q] = here > there ? 0 : 1;
+    }
+  }
 }
 
 template <class Traits>
@@ -38,9 +122,9 @@ void Integer_coordinates<Traits>::finish_insert_in_face(const Tri& t, Vertex_ind
   for (int q = 0; q < 3; ++q) {
     const size_type e = first + q;
     n_[e] = pending_.n_to_corner[q];
-    shared_[e] = null_index;
-    r_[2 * e] = 0;
+    r_[2 * e] = pending_.on_arc ? pending_.r_v_corner[q] : 0;
     r_[2 * e + 1] = pending_.r_at_corner[q];
+    shared_[e] = n_[e] < 0 ? input_direction(v, r_[2 * e]).idx() : null_index;
   }
 }
 
@@ -71,27 +155,58 @@ void Integer_coordinates<Traits>::prepare_split(const Tri& t, Halfedge_index h, 
     internal::Trace_geometry<FT> geo;
     trace_with_layout(t, h, tr, geo);
     while (m < n && tr.crossings[std::size_t(m)].t_intrinsic < param) ++m;
-    const Vec X = geo.S + param * (geo.T - geo.S);
-    const Face_layout& L = geo.faces[std::size_t(m)];
-    std::array<FT, 3> b = L.barycentric(X);
-    FT s(0);
-    for (FT& x : b) { if (x < FT(0)) x = FT(0); s = s + x; }
-    for (FT& x : b) x = x / s;
-    pending_.location = Location::in_face(L.face, b);
-    pending_.n_first = m;
-    pending_.n_second = n - m;
+    // A split point where h crosses an input edge (up to rounding) goes on that
+    // input edge: left in a face, it would make every new edge at it cross the
+    // input edge at the same point, a degenerate subdivision.
+    const FT snap(1e-10);
+    for (const std::int64_t q : {m - 1, m}) {
+      if (q < 0 || q >= n) continue;
+      const Crossing& c = tr.crossings[std::size_t(q)];
+      const FT dq = c.t_intrinsic - param;
+      if (dq <= snap && -dq <= snap) {
+        pending_.on_crossing = q;
+        pending_.location = Location::on_edge(c.input_halfedge, c.t_input);
+        break;
+      }
+    }
+    if (pending_.on_crossing >= 0) {
+      m = pending_.on_crossing;
+      pending_.n_first = m;
+      pending_.n_second = n - m - 1;
+    } else {
+      const Vec X = geo.S + param * (geo.T - geo.S);
+      const Face_layout& L = geo.faces[std::size_t(m)];
+      std::array<FT, 3> b = L.barycentric(X);
+      FT s(0);
+      for (FT& x : b) { if (x < FT(0)) x = FT(0); s = s + x; }
+      for (FT& x : b) x = x / s;
+      pending_.location = Location::in_face(L.face, b);
+      pending_.n_first = m;
+      pending_.n_second = n - m;
+    }
   }
   // The apex edges, in each face, as side 0 of that face starting at h (resp. its twin).
   const std::array<Halfedge_index, 2> sides{h, Delta_complex::opposite(h)};
   for (int s = 0; s < 2; ++s) {
     const Halfedge_index x = sides[s];
     if (dc.is_border(x)) continue;
-    const std::int64_t mx = (s == 0) ? m : (n < 0 ? 0 : n - m);
+    const std::int64_t mx = (s == 0) ? m : (n < 0 ? 0 : n - m - (pending_.on_crossing >= 0 ? 1 : 0));
     const Counts F = counts(dc, x);
     const Region r = internal::region_on_side0(F, mx);
     const Halfedge_index x2 = dc.next(dc.next(x));
     pending_.n_apex[s] = internal::crossings_to_corner(F, r, 2);
     pending_.r_apex[s] = wrap(r_[x2] + shared01(x2) + internal::fans_before(F, r, 2), dc.source(x2));
+    if (pending_.on_crossing >= 0) {
+      // The input edge through v: along side 0 from corner 0 its arc is a
+      // corner-0 arc (to side 2), a fan arc of the apex (v -> apex runs along
+      // it) or a corner-1 arc (to side 1). The apex edge does not cross it.
+      const bool fan_of_apex = F.fan == 2 && mx >= F.c[0] && mx < F.c[0] + F.e[2];
+      const std::int64_t beyond = internal::crossings_to_corner(F, internal::region_on_side0(F, mx + 1), 2);
+      pending_.n_apex[s] = fan_of_apex ? -1 : (std::min)(pending_.n_apex[s], beyond);
+      // Input direction 0 at v enters the face of h, direction 1 the twin's:
+      // the first of them counterclockwise from v -> apex (inclusive).
+      pending_.r_v_apex[s] = (fan_of_apex || mx < F.c[0]) ? s : 1 - s;
+    }
   }
 }
 
@@ -140,6 +255,19 @@ void Integer_coordinates<Traits>::finish_split(const Tri& t, Vertex_index v, Edg
     r_[nc] = 1 - to_b;  // next counterclockwise after v -> c is v -> a
     if (other_face) r_[Delta_complex::halfedge(Edge_index(cont.idx() + 2))] = to_b;
     shared_[cont.idx()] = g_kept.idx();  // 2e' runs v -> b, like kept
+  } else if (P.on_crossing >= 0) {
+    // v on the input edge it was split at (an edge not shared, so both faces
+    // interior and kept = source(h) -> v): direction 0 enters the face of h.
+    const Halfedge_index g = P.location.halfedge;
+    r_[bn] = old_twin_r;
+    r_[nb] = 0;  // v -> target(h): the next direction counterclockwise is 0
+    r_[kt] = 1;  // v -> source(h): then comes direction 1
+    shared_[cont.idx()] = null_index;
+    r_[nc] = P.r_v_apex[0];
+    if (P.n_apex[0] < 0) shared_[nc.idx() / 2] = g.idx();
+    const Halfedge_index nd_h = Delta_complex::halfedge(Edge_index(cont.idx() + 2));
+    r_[nd_h] = P.r_v_apex[1];
+    if (P.n_apex[1] < 0) shared_[nd_h.idx() / 2] = Delta_complex::opposite(g).idx();
   } else {
     r_[bn] = old_twin_r;
     r_[nb] = 0;

@@ -27,9 +27,9 @@
 // and reported when they start to pass): precision, not combinatorics. On
 // three runs a few traced edges (2 to 8 of 10^4 to 10^5) differ from their
 // stored length by 1.2e-9 to 9e-9 relative (blade.off at 25, boeing.off at 30,
-// mpi_triang.off at 30): apex edges of segment splits and insertions inside
-// input needles, whose lengths come from the stored (rounded) lengths of
-// nearly flat faces, which fix the apex only to about eps (L / h)^2. Every
+// mpi_triang.off at 30): lengths recomputed by flips of nearly degenerate
+// diamonds (blade.off: while Chew's deletion removes a vertex next to a
+// segment), which rounded lengths fix only to about eps (L / h)^2. Every
 // other check passes on them (counts, Euler characteristic, area within 1e-13,
 // corners, traces).
 //

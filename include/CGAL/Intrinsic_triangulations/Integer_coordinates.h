@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <string>
 #include <utility>
+#include <limits>
 #include <vector>
 
 /// \file Integer_coordinates.h
@@ -114,6 +115,7 @@ public:
     const size_type nv = input_.vertex_capacity();
     dir_offset_.assign(nv + 1, 0);
     dir_.clear();
+    dir_.reserve(input_.halfedge_capacity());
     dir_index_.assign(input_.halfedge_capacity(), -1);
     for (size_type v = 0; v < nv; ++v) {
       dir_offset_[v] = static_cast<size_type>(dir_.size());
@@ -121,7 +123,7 @@ public:
       const Halfedge_index first = Delta_complex::opposite(input_.halfedge(Vertex_index(v)));
       Halfedge_index g = first;
       do {
-        dir_index_[g] = static_cast<std::int64_t>(dir_.size() - dir_offset_[v]);
+        dir_index_[g] = static_cast<std::int32_t>(dir_.size() - dir_offset_[v]);
         dir_.push_back(g);
         if (input_.is_border(g)) break;
         g = Delta_complex::opposite(input_.prev(g));
@@ -364,8 +366,14 @@ public:
       const std::vector<FT>& lengths() const { return *l; }
     };
     fresh.on_build(Input_view{&input, &input_lengths});
-    fresh.n_ = std::move(n);
-    fresh.r_ = std::move(r);
+    for (const std::int64_t x : n)
+      if (x < -1 || x > std::numeric_limits<std::int32_t>::max())
+        throw Invalid_argument("Integer_coordinates: a normal coordinate is out of range");
+    for (const std::int64_t x : r)
+      if (x < 0 || x > std::numeric_limits<std::int32_t>::max())
+        throw Invalid_argument("Integer_coordinates: a roundabout is out of range");
+    fresh.n_.assign(n.begin(), n.end());
+    fresh.r_.assign(r.begin(), r.end());
     fresh.shared_ = std::move(shared_along);
     fresh.loc_ = std::move(locations);
     for (const Location& l : fresh.loc_) {
@@ -478,11 +486,13 @@ private:
     // l -> k: after l -> j (t2), the l-fans reaching ij beyond the k-part (positions >= a1 + ek).
     const std::int64_t r_lk =
         advance(r_[t2], shared01(t2) + (std::max)(std::int64_t(0), a2 + el - (std::max)(a2, a1 + ek)), l);
-    n_[e.idx()] = nkl;
+    if (nkl > std::numeric_limits<std::int32_t>::max())
+      throw Intrinsic_error("Integer_coordinates: a normal coordinate exceeds 2^31 - 1");
+    n_[e.idx()] = static_cast<std::int32_t>(nkl);
     crossing_total_ = -1;
     // After the flip, halfedge h runs l -> k and t runs k -> l.
-    r_[h] = r_lk;
-    r_[t] = r_kl;
+    r_[h] = static_cast<std::int32_t>(r_lk);
+    r_[t] = static_cast<std::int32_t>(r_kl);
     shared_[e.idx()] = nkl < 0 ? (input_direction(k, r_kl) ^ 1u) : null_index;
   }
 
@@ -716,9 +726,11 @@ private:
   std::vector<FT> input_length_;
   std::vector<size_type> dir_offset_;
   std::vector<Halfedge_index> dir_;
-  std::vector<std::int64_t> dir_index_;
-  std::vector<std::int64_t> n_;
-  std::vector<std::int64_t> r_;
+  // Stored in 32 bits (values are computed in 64): half the memory traffic of
+  // building and flipping; update_flip() refuses a normal coordinate beyond 2^31 - 1.
+  std::vector<std::int32_t> dir_index_;
+  std::vector<std::int32_t> n_;
+  std::vector<std::int32_t> r_;
   std::vector<size_type> shared_;
   std::vector<Location> loc_;
   std::vector<std::int64_t> ndir_;  // number_of_input_directions per intrinsic vertex

@@ -1,34 +1,28 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// `intrinsic delaunay IN --common-subdivision OUT.{off,ply,obj}`: with this
-// option the triangulation tracks integer coordinates and, after flipping,
-// its common subdivision with the input is written to OUT as a polygon mesh
-// (3D positions on the input). Included by intrinsic.cpp after its shared
-// helpers (Usage_error, Json_object, Clock, ms_since), inside its anonymous
-// namespace; the library headers below are included at its top.
+// `--common-subdivision OUT.{off,ply,obj}` (of `delaunay` and `refine`): with
+// this option the triangulation tracks integer coordinates and, after its
+// command's work, its common subdivision with the input is written to OUT as
+// a polygon mesh (3D positions on the input). The option itself is parsed in
+// cli_common.h (parse_common_option, common_subdivision_format).
 
 #ifndef INTRINSIC_CLI_COMMON_SUBDIVISION_OPTION_H
 #define INTRINSIC_CLI_COMMON_SUBDIVISION_OPTION_H
 
+#include "cli_common.h"
+
 #include <CGAL/Intrinsic_triangulations/Common_subdivision.h>
 #include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/No_correspondence.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
-#include <algorithm>
-#include <cctype>
-#include <filesystem>
+#include <exception>
 #include <string>
+#include <type_traits>
 
-// The lower-case extension of a --common-subdivision path; a usage error unless off, ply or obj.
-inline std::string common_subdivision_format(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if (ext != ".off" && ext != ".ply" && ext != ".obj")
-    throw Usage_error("bad extension for '--common-subdivision' output '" + path + "' (expected .off, .ply or .obj)");
-  return ext.substr(1);
-}
+namespace {
 
 struct Common_subdivision_summary {
   std::size_t vertices = 0, edges = 0, faces = 0;
@@ -36,16 +30,15 @@ struct Common_subdivision_summary {
 
 // Builds the common subdivision of `tr` (built from `mesh`), writes it to
 // `path` and adds its time to `time`.
-template <class Tri, class Mesh>
-Common_subdivision_summary write_common_subdivision(const Tri& tr, const Mesh& mesh, const std::string& path,
-                                                    Json_object& time) {
-  namespace IT = CGAL::Intrinsic_triangulations;
+template <class Tri, class Input_mesh>
+Common_subdivision_summary write_common_subdivision(const Tri& tr, const Input_mesh& mesh, const std::string& path,
+                                                    Step_times& time) {
   const auto t0 = Clock::now();
   const IT::Common_subdivision<Tri> sub = IT::make_common_subdivision(tr);
   const auto points = IT::common_subdivision_points(sub, mesh);
-  Mesh out;
+  Input_mesh out;
   IT::copy_common_subdivision(sub, points, out);
-  time.real("common_subdivision", ms_since(t0), 3);
+  time.add("common_subdivision", t0);
   const auto t1 = Clock::now();
   bool ok = false;
   try {
@@ -54,8 +47,29 @@ Common_subdivision_summary write_common_subdivision(const Tri& tr, const Mesh& m
     ok = false;
   }
   if (!ok) throw IT::Intrinsic_error("cannot write the common subdivision to '" + path + "'");
-  time.real("write_common_subdivision", ms_since(t1), 3);
+  time.add("write_common_subdivision", t1);
   return {sub.number_of_vertices(), sub.number_of_edges(), sub.number_of_faces()};
 }
 
-#endif
+// With integer coordinates and --common-subdivision: writes the subdivision;
+// without (the policy has nothing to build it from), reports nothing.
+template <class Tri, class Input_mesh>
+Common_subdivision_summary write_common_subdivision_if_tracked(const Tri& tr, const Input_mesh& mesh,
+                                                               const std::string& path, Step_times& time) {
+  if constexpr (!std::is_same_v<typename Tri::Correspondence_type, IT::No_correspondence>)
+    return write_common_subdivision(tr, mesh, path, time);
+  else
+    return {};
+}
+
+// common_subdivision_vertices, _edges, _faces (with --common-subdivision).
+inline void add_common_subdivision_keys(Json_object& j, const std::string& path, const Common_subdivision_summary& s) {
+  if (!path.empty())
+    j.num("common_subdivision_vertices", s.vertices)
+        .num("common_subdivision_edges", s.edges)
+        .num("common_subdivision_faces", s.faces);
+}
+
+} // namespace
+
+#endif // INTRINSIC_CLI_COMMON_SUBDIVISION_OPTION_H

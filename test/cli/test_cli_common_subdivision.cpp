@@ -21,78 +21,26 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 #ifndef INTRINSIC_CLI_PATH
 TEST(CliCommonSubdivision, Unavailable) { GTEST_SKIP() << "the intrinsic CLI target is not built"; }
 #else
 
+#include "cli_test_helpers.h"
+
 namespace {
 
+using namespace cli_test;
 namespace fs = std::filesystem;
 namespace IT = CGAL::Intrinsic_triangulations;
 using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
 
-const fs::path cli_data = fs::path(INTRINSIC_TEST_DATA_DIR) / "cli";
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(INTRINSIC_BINARY_DIR) / "test-scratch" / "cli_common_subdivision";
-  fs::create_directories(dir);
-  return dir / name;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream is(p);
-  std::stringstream ss;
-  ss << is.rdbuf();
-  return ss.str();
-}
-
-struct Cli_result {
-  int status = -1;
-  std::string out, err;
-};
-
-Cli_result run_intrinsic(const std::vector<std::string>& args, const std::string& tag) {
-  std::string cmd = "'" + std::string(INTRINSIC_CLI_PATH) + "'";
-  for (const auto& a : args) cmd += " '" + a + "'";
-  const fs::path o = scratch(tag + ".stdout"), e = scratch(tag + ".stderr");
-  cmd += " >'" + o.string() + "' 2>'" + e.string() + "'";
-  const int s = std::system(cmd.c_str());
-  Cli_result r;
-  r.status = WIFEXITED(s) ? WEXITSTATUS(s) : -1;
-  r.out = slurp(o);
-  r.err = slurp(e);
-  return r;
-}
-
-// The value of a numeric JSON key (the CLI writes one flat line; nested keys are unique here).
-double json_number(const std::string& json, const std::string& key) {
-  // Plain string search: std::regex trips a GCC 12 -Wmaybe-uninitialized false positive under sanitizers.
-  const std::string needle = "\"" + key + "\":";
-  const std::size_t at = json.find(needle);
-  if (at == std::string::npos) throw std::runtime_error("no key " + key + " in " + json);
-  return std::stod(json.substr(at + needle.size()));
-}
-
-double area(const Mesh& m) {
-  double a = 0;
-  for (const auto f : faces(m)) {
-    // Polygon faces: a fan (the faces are convex).
-    const auto h0 = halfedge(f, m);
-    const auto& p0 = m.point(source(h0, m));
-    for (auto h = next(h0, m); target(h, m) != source(h0, m); h = next(h, m))
-      a += std::sqrt(CGAL::squared_area(p0, m.point(source(h, m)), m.point(target(h, m))));
-  }
-  return a;
-}
-
 TEST(CliCommonSubdivision, WrittenMeshHasTheReportedCountsEulerCharacteristicAndArea) {
   for (const char* input : {"wavy.off", "blob.off"}) {
     SCOPED_TRACE(input);
-    const fs::path out = scratch(std::string(input) + ".subdivision.off");
-    const Cli_result r = run_intrinsic({"delaunay", (cli_data / input).string(), "--common-subdivision", out.string()}, "counts");
+    const fs::path out = scratch_file(std::string(input) + ".subdivision", ".off");
+    const Cli_run r = run_cli({"delaunay", (cli_data / input).string(), "--common-subdivision", out.string()});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(r.err.empty());
     const std::size_t V = std::size_t(json_number(r.out, "common_subdivision_vertices"));
@@ -109,15 +57,15 @@ TEST(CliCommonSubdivision, WrittenMeshHasTheReportedCountsEulerCharacteristicAnd
     EXPECT_EQ(long(V) - long(E) + long(F),
               long(in.number_of_vertices()) - long(in.number_of_edges()) + long(in.number_of_faces()));
     const double a0 = CGAL::Polygon_mesh_processing::area(in);
-    EXPECT_NEAR(area(sub), a0, 1e-9 * a0);
+    EXPECT_NEAR(polygon_mesh_area(sub), a0, 1e-9 * a0);
   }
 }
 
 TEST(CliCommonSubdivision, EveryFormatWritesTheSameMesh) {
   std::vector<std::size_t> counts;
   for (const char* ext : {"off", "ply", "obj"}) {
-    const fs::path out = scratch(std::string("wavy.subdivision.") + ext);
-    const Cli_result r = run_intrinsic({"delaunay", (cli_data / "wavy.off").string(), "--common-subdivision=" + out.string()}, ext);
+    const fs::path out = scratch_file("wavy.subdivision", std::string(".") + ext);
+    const Cli_run r = run_cli({"delaunay", (cli_data / "wavy.off").string(), "--common-subdivision=" + out.string()});
     ASSERT_EQ(r.status, 0) << r.err;
     Mesh sub;
     ASSERT_TRUE(CGAL::IO::read_polygon_mesh(out.string(), sub)) << ext;
@@ -133,10 +81,10 @@ TEST(CliCommonSubdivision, EveryFormatWritesTheSameMesh) {
 TEST(CliCommonSubdivision, WithOutAndEveryKernel) {
   for (const char* kernel : {"filtered", "double", "exact"}) {
     SCOPED_TRACE(kernel);
-    const fs::path out = scratch(std::string("blob.") + kernel + ".off"), itri = scratch(std::string("blob.") + kernel + ".itri");
-    const Cli_result r = run_intrinsic({"delaunay", (cli_data / "blob.off").string(), "--kernel", kernel, "--common-subdivision",
-                       out.string(), "--out", itri.string()},
-                      kernel);
+    const fs::path out = scratch_file(std::string("blob.") + kernel, ".off"),
+               itri = scratch_file(std::string("blob.") + kernel, ".itri");
+    const Cli_run r = run_cli({"delaunay", (cli_data / "blob.off").string(), "--kernel", kernel, "--common-subdivision",
+                       out.string(), "--out", itri.string()});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(fs::exists(itri));
     EXPECT_GT(json_number(r.out, "common_subdivision_faces"), 0);
@@ -144,23 +92,22 @@ TEST(CliCommonSubdivision, WithOutAndEveryKernel) {
 }
 
 TEST(CliCommonSubdivision, WithoutTheOptionNoSubdivisionKeys) {
-  const Cli_result r = run_intrinsic({"delaunay", (cli_data / "wavy.off").string()}, "plain");
+  const Cli_run r = run_cli({"delaunay", (cli_data / "wavy.off").string()});
   ASSERT_EQ(r.status, 0);
   EXPECT_EQ(r.out.find("common_subdivision"), std::string::npos);
 }
 
 TEST(CliCommonSubdivision, BadExtensionIsAUsageError) {
   for (const std::string& path : {std::string("x.stl"), std::string("x"), std::string("x.itri")}) {
-    const Cli_result r = run_intrinsic({"delaunay", (cli_data / "wavy.off").string(), "--common-subdivision", path}, "bad");
-    EXPECT_EQ(r.status, 2) << path;
-    EXPECT_TRUE(r.out.empty());
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    const Cli_run r = run_cli({"delaunay", (cli_data / "wavy.off").string(), "--common-subdivision", path});
+    SCOPED_TRACE(path);
+    expect_usage_error(r);
     EXPECT_NE(r.err.find("common-subdivision"), std::string::npos) << r.err;
   }
-  const Cli_result missing = run_intrinsic({"delaunay", (cli_data / "wavy.off").string(), "--common-subdivision"}, "missing");
+  const Cli_run missing = run_cli({"delaunay", (cli_data / "wavy.off").string(), "--common-subdivision"});
   EXPECT_EQ(missing.status, 2);
-  const Cli_result unwritable = run_intrinsic({"delaunay", (cli_data / "wavy.off").string(), "--common-subdivision",
-                              "/nonexistent-dir/x.off"}, "unwritable");
+  const Cli_run unwritable = run_cli({"delaunay", (cli_data / "wavy.off").string(), "--common-subdivision",
+                              "/nonexistent-dir/x.off"});
   EXPECT_EQ(unwritable.status, 1);
   EXPECT_TRUE(unwritable.out.empty());
   EXPECT_EQ(std::count(unwritable.err.begin(), unwritable.err.end(), '\n'), 1) << unwritable.err;

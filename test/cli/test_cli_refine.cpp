@@ -20,9 +20,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -37,114 +34,43 @@
 TEST(CliRefine, Unavailable) { GTEST_SKIP() << "the intrinsic CLI target is not built"; }
 #else
 
+#include "cli_test_helpers.h"
+
 namespace {
 
+using namespace cli_test;
 namespace fs = std::filesystem;
 namespace IT = CGAL::Intrinsic_triangulations;
 
-const fs::path cli_data = fs::path(INTRINSIC_TEST_DATA_DIR) / "cli";
-
-struct Refine_run {
-  int status = -1;
-  std::string out, err, command;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream is(p, std::ios::binary);
-  std::ostringstream os;
-  os << is.rdbuf();
-  return os.str();
-}
-
-fs::path scratch(const std::string& stem, const std::string& ext) {
-  const fs::path dir = fs::path(INTRINSIC_BINARY_DIR) / "test-scratch";
-  fs::create_directories(dir);
-  return dir / ("cli_refine_" + stem + "_" + std::to_string(::getpid()) + ext);
-}
-
-Refine_run run(const std::vector<std::string>& args) {
-  const fs::path out = scratch("stdout", ".txt"), err = scratch("stderr", ".txt");
-  Refine_run r;
-  r.command = quote(INTRINSIC_CLI_PATH);
-  for (const auto& a : args) {
-    r.command += ' ';
-    r.command += quote(a);
-  }
-  const int w = std::system((r.command + " </dev/null >" + quote(out.string()) + " 2>" + quote(err.string())).c_str());
-  r.status = (w != -1 && WIFEXITED(w)) ? WEXITSTATUS(w) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
-
-// The raw text of the value of the first `"key":` in a one-line JSON object
-// (numbers, booleans, strings; objects up to their closing brace).
-std::string raw_value(const std::string& json, const std::string& key) {
-  const std::string k = "\"" + key + "\":";
-  const auto p = json.find(k);
-  if (p == std::string::npos) return {};
-  std::size_t i = p + k.size(), depth = 0;
-  std::string v;
-  for (; i < json.size(); ++i) {
-    const char c = json[i];
-    if (c == '{') ++depth;
-    if (c == '}' && depth == 0) break;
-    if (c == '}') --depth;
-    if (c == ',' && depth == 0) break;
-    v += c;
-  }
-  return v;
-}
-double number(const std::string& json, const std::string& key) {
-  const std::string v = raw_value(json, key);
-  if (v.empty()) throw std::runtime_error("missing JSON key " + key);
-  return std::stod(v);
-}
-
-void expect_usage_error(const Refine_run& r) {
-  EXPECT_EQ(r.status, 2) << r.command;
-  EXPECT_TRUE(r.out.empty()) << r.command;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("intrinsic: error: ", 0), 0u) << r.err;
-}
-
 TEST(CliRefine, JsonHasTheIssueKeysAndDescribesTheResult) {
-  const Refine_run r = run({"refine", (cli_data / "blob.off").string(), "--min-angle", "30"});
+  const Cli_run r = run_cli({"refine", (cli_data / "blob.off").string(), "--min-angle", "30"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty());
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
   for (const char* k : {"inserted_vertices", "min_angle_refinable_deg", "exempt_faces", "vertices", "min_angle_deg",
                         "non_delaunay_edges", "refine", "input_vertices", "segment_splits", "removed_vertices", "flips"})
-    EXPECT_FALSE(raw_value(r.out, k).empty()) << "missing key " << k << " in " << r.out;
-  EXPECT_EQ(raw_value(r.out, "command"), "\"refine\"");
-  EXPECT_GT(number(r.out, "inserted_vertices"), 0);
-  EXPECT_EQ(number(r.out, "vertices"),
-            number(r.out, "input_vertices") + number(r.out, "inserted_vertices") - number(r.out, "removed_vertices"));
-  EXPECT_GE(number(r.out, "min_angle_refinable_deg"), 30 - 1e-9);
-  EXPECT_EQ(number(r.out, "non_delaunay_edges"), 0);
-  EXPECT_GE(number(r.out, "refine"), 0);
-  EXPECT_EQ(raw_value(r.out, "max_insertions_reached"), "false");
+    EXPECT_FALSE(json_raw_value(r.out, k).empty()) << "missing key " << k << " in " << r.out;
+  EXPECT_EQ(json_raw_value(r.out, "command"), "\"refine\"");
+  EXPECT_GT(json_number(r.out, "inserted_vertices"), 0);
+  EXPECT_EQ(json_number(r.out, "vertices"),
+            json_number(r.out, "input_vertices") + json_number(r.out, "inserted_vertices") - json_number(r.out, "removed_vertices"));
+  EXPECT_GE(json_number(r.out, "min_angle_refinable_deg"), 30 - 1e-9);
+  EXPECT_EQ(json_number(r.out, "non_delaunay_edges"), 0);
+  EXPECT_GE(json_number(r.out, "refine"), 0);
+  EXPECT_EQ(json_raw_value(r.out, "max_insertions_reached"), "false");
 }
 
 TEST(CliRefine, OutputFileIsTheRefinedDelaunayTriangulation) {
-  const fs::path itri = scratch("out", ".itri");
+  const fs::path itri = scratch_file("out", ".itri");
   const double radius = 0.15;
-  const Refine_run r = run({"refine", (cli_data / "blob.off").string(), "--min-angle=30", "--max-circumradius",
+  const Cli_run r = run_cli({"refine", (cli_data / "blob.off").string(), "--min-angle=30", "--max-circumradius",
                      std::to_string(radius), "--out", itri.string(), "--check"});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(raw_value(r.out, "valid"), "true");
+  EXPECT_EQ(json_raw_value(r.out, "valid"), "true");
   const auto file = IT::IO::read_itri(itri.string());
   const auto& t = file.triangulation;
   fs::remove(itri);
-  EXPECT_EQ(double(t.number_of_vertices()), number(r.out, "vertices"));
+  EXPECT_EQ(double(t.number_of_vertices()), json_number(r.out, "vertices"));
   double min_angle = 180;
   for (const auto f : t.faces()) {
     const auto s = t.side_lengths(f);
@@ -157,26 +83,26 @@ TEST(CliRefine, OutputFileIsTheRefinedDelaunayTriangulation) {
     const double area = std::sqrt(p * (p - s[0]) * (p - s[1]) * (p - s[2]));
     EXPECT_LE(s[0] * s[1] * s[2] / (4 * area), radius * (1 + 1e-9));
   }
-  if (number(r.out, "exempt_faces") == 0) {
+  if (json_number(r.out, "exempt_faces") == 0) {
     EXPECT_GE(min_angle, 30 - 1e-9);
   }
-  EXPECT_NEAR(min_angle, number(r.out, "min_angle_deg"), 1e-6);
+  EXPECT_NEAR(min_angle, json_number(r.out, "min_angle_deg"), 1e-6);
   EXPECT_TRUE(t.is_Delaunay());
 }
 
 TEST(CliRefine, OdtAndKernelsAndBudgetAreAccepted) {
   const std::string mesh = (cli_data / "blob.off").string();
-  const Refine_run o = run({"refine", mesh, "--odt", "3", "--min-angle", "30"});
+  const Cli_run o = run_cli({"refine", mesh, "--odt", "3", "--min-angle", "30"});
   ASSERT_EQ(o.status, 0) << o.err;
-  EXPECT_FALSE(raw_value(o.out, "odt").empty());
-  EXPECT_FALSE(raw_value(o.out, "mean_min_angle_deg").empty());
-  const Refine_run d = run({"refine", mesh, "--kernel", "double"});
+  EXPECT_FALSE(json_raw_value(o.out, "odt").empty());
+  EXPECT_FALSE(json_raw_value(o.out, "mean_min_angle_deg").empty());
+  const Cli_run d = run_cli({"refine", mesh, "--kernel", "double"});
   ASSERT_EQ(d.status, 0) << d.err;
-  EXPECT_EQ(raw_value(d.out, "kernel"), "\"double\"");
-  const Refine_run z = run({"refine", mesh, "--min-angle", "30", "--max-insertions", "0"});
+  EXPECT_EQ(json_raw_value(d.out, "kernel"), "\"double\"");
+  const Cli_run z = run_cli({"refine", mesh, "--min-angle", "30", "--max-insertions", "0"});
   ASSERT_EQ(z.status, 0) << z.err;
-  EXPECT_EQ(number(z.out, "inserted_vertices"), 0);
-  EXPECT_EQ(raw_value(z.out, "max_insertions_reached"), "true");
+  EXPECT_EQ(json_number(z.out, "inserted_vertices"), 0);
+  EXPECT_EQ(json_raw_value(z.out, "max_insertions_reached"), "true");
 }
 
 TEST(CliRefine, BadOptionsAreUsageErrors) {
@@ -189,11 +115,11 @@ TEST(CliRefine, BadOptionsAreUsageErrors) {
         {"refine", mesh, "--odt", "x"}, {"refine", mesh, "--kernel", "foo"}, {"refine", mesh, "--frobnicate"},
         {"refine", mesh, "--common-subdivision", "out.txt"}, {"refine", mesh, "--common-subdivision=out"},
         {"refine", mesh, "--common-subdivision"}, {"refine"}, {"refine", mesh, mesh}})
-    expect_usage_error(run(args));
-  const Refine_run missing = run({"refine", (cli_data / "no_such_file.off").string()});
+    expect_usage_error(run_cli(args));
+  const Cli_run missing = run_cli({"refine", (cli_data / "no_such_file.off").string()});
   EXPECT_EQ(missing.status, 1);
   EXPECT_TRUE(missing.out.empty());
-  const Refine_run help = run({"refine", "--help"});
+  const Cli_run help = run_cli({"refine", "--help"});
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("--min-angle"), std::string::npos);
   EXPECT_NE(help.out.find("--common-subdivision"), std::string::npos);
@@ -201,39 +127,27 @@ TEST(CliRefine, BadOptionsAreUsageErrors) {
 
 using Mesh3 = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
 
-// Area of a mesh of convex planar polygons (a fan per face).
-double polygon_mesh_area(const Mesh3& m) {
-  double a = 0;
-  for (const auto f : faces(m)) {
-    const auto h0 = halfedge(f, m);
-    const auto& p0 = m.point(source(h0, m));
-    for (auto h = next(h0, m); target(h, m) != source(h0, m); h = next(h, m))
-      a += std::sqrt(CGAL::squared_area(p0, m.point(source(h, m)), m.point(target(h, m))));
-  }
-  return a;
-}
-
 TEST(CliRefine, CommonSubdivisionFileHasTheReportedCountsInputEulerAndAreaAndOutHasCoordinates) {
   // Closed; with boundary (a circumradius bound makes it refine, with segment splits).
   for (const std::string input : {"blob.off", "wavy.off"}) {
     SCOPED_TRACE(input);
     const std::string mesh = (cli_data / input).string();
     const std::string radius = input == "wavy.off" ? "0.1" : "1e9";
-    const fs::path sub_path = scratch("subdivision", ".off"), itri = scratch("coordinates", ".itri");
-    const Refine_run r = run({"refine", mesh, "--min-angle", "30", "--max-circumradius", radius, "--common-subdivision",
+    const fs::path sub_path = scratch_file("subdivision", ".off"), itri = scratch_file("coordinates", ".itri");
+    const Cli_run r = run_cli({"refine", mesh, "--min-angle", "30", "--max-circumradius", radius, "--common-subdivision",
                               sub_path.string(), "--out", itri.string(), "--check"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(r.err.empty());
-    EXPECT_EQ(raw_value(r.out, "valid"), "true");
-    EXPECT_EQ(raw_value(r.out, "max_insertions_reached"), "false");
-    EXPECT_GT(number(r.out, "inserted_vertices"), 0);
-    EXPECT_GE(number(r.out, "common_subdivision"), 0);  // time_ms.common_subdivision
-    const std::size_t V = std::size_t(number(r.out, "common_subdivision_vertices"));
-    const std::size_t E = std::size_t(number(r.out, "common_subdivision_edges"));
-    const std::size_t F = std::size_t(number(r.out, "common_subdivision_faces"));
+    EXPECT_EQ(json_raw_value(r.out, "valid"), "true");
+    EXPECT_EQ(json_raw_value(r.out, "max_insertions_reached"), "false");
+    EXPECT_GT(json_number(r.out, "inserted_vertices"), 0);
+    EXPECT_GE(json_number(r.out, "common_subdivision"), 0);  // time_ms.common_subdivision
+    const std::size_t V = std::size_t(json_number(r.out, "common_subdivision_vertices"));
+    const std::size_t E = std::size_t(json_number(r.out, "common_subdivision_edges"));
+    const std::size_t F = std::size_t(json_number(r.out, "common_subdivision_faces"));
     // Every refined vertex and every input vertex is a subdivision vertex.
-    EXPECT_GE(double(V), number(r.out, "vertices"));
-    EXPECT_GE(double(F), number(r.out, "faces"));
+    EXPECT_GE(double(V), json_number(r.out, "vertices"));
+    EXPECT_GE(double(F), json_number(r.out, "faces"));
     Mesh3 sub, in;
     ASSERT_TRUE(CGAL::IO::read_polygon_mesh(sub_path.string(), sub));
     EXPECT_EQ(sub.number_of_vertices(), V);
@@ -249,15 +163,15 @@ TEST(CliRefine, CommonSubdivisionFileHasTheReportedCountsInputEulerAndAreaAndOut
     const IT::Integer_coordinates_triangulation<IT::Filtered_intrinsic_traits> input_tri(in);
     std::ifstream is(itri);
     const auto file = IT::IO::read_itri_with_coordinates(is, input_tri.correspondence(), itri.string());
-    EXPECT_EQ(double(file.triangulation.number_of_vertices()), number(r.out, "vertices"));
+    EXPECT_EQ(double(file.triangulation.number_of_vertices()), json_number(r.out, "vertices"));
     EXPECT_EQ(IT::check_validity(file.triangulation), "");
 
     // The policy does not change the refinement: the same counts without it.
-    const Refine_run plain = run({"refine", mesh, "--min-angle", "30", "--max-circumradius", radius});
+    const Cli_run plain = run_cli({"refine", mesh, "--min-angle", "30", "--max-circumradius", radius});
     ASSERT_EQ(plain.status, 0) << plain.err;
-    EXPECT_EQ(raw_value(plain.out, "common_subdivision_vertices"), "");
+    EXPECT_EQ(json_raw_value(plain.out, "common_subdivision_vertices"), "");
     for (const char* k : {"vertices", "faces", "inserted_vertices", "segment_splits", "removed_vertices"})
-      EXPECT_EQ(number(plain.out, k), number(r.out, k)) << k;
+      EXPECT_EQ(json_number(plain.out, k), json_number(r.out, k)) << k;
     fs::remove(sub_path);
     fs::remove(itri);
   }
@@ -267,25 +181,25 @@ TEST(CliRefine, CommonSubdivisionInEveryFormatAndKernel) {
   const std::string mesh = (cli_data / "wavy.off").string();
   std::vector<std::size_t> faces_read;
   for (const char* ext : {".off", ".ply", ".obj"}) {
-    const fs::path out = scratch("format", ext);
-    const Refine_run r = run({"refine", mesh, "--common-subdivision=" + out.string()});
+    const fs::path out = scratch_file("format", ext);
+    const Cli_run r = run_cli({"refine", mesh, "--common-subdivision=" + out.string()});
     ASSERT_EQ(r.status, 0) << r.err;
     Mesh3 sub;
     ASSERT_TRUE(CGAL::IO::read_polygon_mesh(out.string(), sub)) << ext;
-    EXPECT_EQ(double(sub.number_of_faces()), number(r.out, "common_subdivision_faces")) << ext;
+    EXPECT_EQ(double(sub.number_of_faces()), json_number(r.out, "common_subdivision_faces")) << ext;
     faces_read.push_back(sub.number_of_faces());
     fs::remove(out);
   }
   EXPECT_EQ(faces_read[0], faces_read[1]);
   EXPECT_EQ(faces_read[0], faces_read[2]);
   for (const char* kernel : {"double", "exact"}) {
-    const fs::path out = scratch(std::string("kernel_") + kernel, ".off");
-    const Refine_run r = run({"refine", (cli_data / "blob.off").string(), "--kernel", kernel, "--max-insertions", "20",
+    const fs::path out = scratch_file(std::string("kernel_") + kernel, ".off");
+    const Cli_run r = run_cli({"refine", (cli_data / "blob.off").string(), "--kernel", kernel, "--max-insertions", "20",
                               "--common-subdivision", out.string()});
     ASSERT_EQ(r.status, 0) << kernel << ": " << r.err;
     Mesh3 sub;
     ASSERT_TRUE(CGAL::IO::read_polygon_mesh(out.string(), sub)) << kernel;
-    EXPECT_EQ(double(sub.number_of_vertices()), number(r.out, "common_subdivision_vertices")) << kernel;
+    EXPECT_EQ(double(sub.number_of_vertices()), json_number(r.out, "common_subdivision_vertices")) << kernel;
     fs::remove(out);
   }
 }

@@ -9,9 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -23,74 +20,21 @@
 
 #ifdef INTRINSIC_CLI_PATH
 
+#include "cli_test_helpers.h"
+
 namespace {
 
+using namespace cli_test;
 namespace fs = std::filesystem;
 namespace IT = CGAL::Intrinsic_triangulations;
-
-struct Cli_result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::path(INTRINSIC_BINARY_DIR) / "test_scratch" / "cli_simplify";
-  fs::create_directories(d);
-  return d / (std::to_string(::getpid()) + "_" + name);
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream is(p, std::ios::binary);
-  std::ostringstream os;
-  os << is.rdbuf();
-  return os.str();
-}
-
-Cli_result run_cli(const std::vector<std::string>& args) {
-  const fs::path o = scratch("stdout.txt"), e = scratch("stderr.txt");
-  std::string cmd = quote(INTRINSIC_CLI_PATH);
-  for (const auto& a : args) cmd.append(" ").append(quote(a));
-  cmd.append(" </dev/null >").append(quote(o.string())).append(" 2>").append(quote(e.string()));
-  const int w = std::system(cmd.c_str());
-  Cli_result r;
-  r.status = (w != -1 && WIFEXITED(w)) ? WEXITSTATUS(w) : -1;
-  r.out = slurp(o);
-  r.err = slurp(e);
-  return r;
-}
-
-// The number after "key": in a one-line JSON object (the first occurrence).
-double json_number(const std::string& json, const std::string& key) {
-  std::string pattern = "\"";
-  pattern += key;
-  pattern += "\":";
-  const std::size_t at = json.find(pattern);
-  if (at == std::string::npos) throw std::runtime_error("no key " + key + " in " + json);
-  std::size_t used = 0;
-  const double x = std::stod(json.substr(at + pattern.size()), &used);
-  if (used == 0) throw std::runtime_error("key " + key + " is not a number");
-  return x;
-}
-
-std::size_t count_lines(const std::string& s) {
-  std::size_t n = 0;
-  for (const char c : s) n += c == '\n';
-  return n;
-}
 
 const std::string mesh = std::string(INTRINSIC_TEST_DATA_DIR) + "/cli/blob.off";
 
 } // namespace
 
 TEST(CliSimplify, ReportsTheResultAndWritesItriAndProlongation) {
-  const fs::path itri = scratch("coarse.itri"), mtx = scratch("P.mtx");
-  const Cli_result r = run_cli({"simplify", mesh, "--target-vertices", "50", "--out", itri.string(), "--prolongation",
+  const fs::path itri = scratch_file("coarse", ".itri"), mtx = scratch_file("P", ".mtx");
+  const Cli_run r = run_cli({"simplify", mesh, "--target-vertices", "50", "--out", itri.string(), "--prolongation",
                      mtx.string(), "--check"});
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_EQ(count_lines(r.out), 1u);
@@ -139,7 +83,7 @@ TEST(CliSimplify, ReportsTheResultAndWritesItriAndProlongation) {
 
 TEST(CliSimplify, CostOptionsAreAccepted) {
   for (const char* cost : {"curvature", "area", "mixed:0.25"}) {
-    const Cli_result r = run_cli({"simplify", mesh, "--target-vertices", "30", "--cost", cost});
+    const Cli_run r = run_cli({"simplify", mesh, "--target-vertices", "30", "--cost", cost});
     EXPECT_EQ(r.status, 0) << cost << ": " << r.err;
     if (r.status == 0) {
       EXPECT_EQ(json_number(r.out, "vertices"), 30) << cost;
@@ -157,18 +101,17 @@ TEST(CliSimplify, BadArgumentsAreUsageErrorsOnOneLine) {
       {"simplify", mesh, "--target-vertices", "10", "--bogus"},
       {"simplify", "--target-vertices", "10"}};
   for (const auto& args : bad) {
-    const Cli_result r = run_cli(args);
-    EXPECT_EQ(r.status, 2) << args.back();
-    EXPECT_EQ(count_lines(r.err), 1u) << r.err;
-    EXPECT_TRUE(r.out.empty());
+    const Cli_run r = run_cli(args);
+    SCOPED_TRACE(args.back());
+    expect_usage_error(r);
   }
-  const Cli_result missing = run_cli({"simplify", "/nonexistent/mesh.off", "--target-vertices", "10"});
+  const Cli_run missing = run_cli({"simplify", "/nonexistent/mesh.off", "--target-vertices", "10"});
   EXPECT_EQ(missing.status, 1);
   EXPECT_EQ(count_lines(missing.err), 1u);
 }
 
 TEST(CliSimplify, HelpPrintsTheUsage) {
-  const Cli_result r = run_cli({"simplify", "--help"});
+  const Cli_run r = run_cli({"simplify", "--help"});
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("--target-vertices"), std::string::npos);
 }

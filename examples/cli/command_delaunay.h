@@ -1,0 +1,131 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The `delaunay` subcommand of the `intrinsic` tool:
+//
+//   intrinsic delaunay IN [--kernel filtered|double|exact] [--out OUT.itri] [--mollify]
+//                         [--common-subdivision OUT.{off,ply,obj}]
+//
+// reads a surface mesh, builds its intrinsic triangulation, flips it to the
+// intrinsic Delaunay triangulation and prints one JSON line of statistics.
+
+#ifndef INTRINSIC_CLI_COMMAND_DELAUNAY_H
+#define INTRINSIC_CLI_COMMAND_DELAUNAY_H
+
+#include "cli_common.h"
+#include "common_subdivision_option.h"
+
+#include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
+
+#include <string>
+
+namespace {
+
+constexpr const char* delaunay_usage_text =
+    "usage: intrinsic delaunay IN [--kernel filtered|double|exact] [--out OUT.itri] [--mollify]\n"
+    "                             [--common-subdivision OUT.{off,ply,obj}]\n"
+    "\n"
+    "Reads the surface mesh IN (OFF, OBJ, PLY or STL; repaired if needed, polygons\n"
+    "triangulated), builds its intrinsic triangulation from the edge lengths, flips\n"
+    "it to the intrinsic Delaunay triangulation and prints one JSON line on stdout.\n"
+    "\n"
+    "options:\n"
+    "  --kernel K           number traits: 'filtered' (default; double lengths,\n"
+    "                       exact predicates), 'double' (double lengths and\n"
+    "                       predicates) or 'exact' (exact algebraic lengths; slow)\n"
+    "  --out FILE, -o FILE  also write the triangulation to FILE in the .itri format\n"
+    "  --mollify            accept degenerate faces and mollify the lengths first\n"
+    "                       (intrinsic mollification, relative delta 1e-5)\n"
+    "  --mollify-delta D    like --mollify with relative delta D > 0\n"
+    "  --no-repair          reject a file that needs connectivity repair\n"
+    "  --allow-non-manifold repair non-manifold edges and vertices by duplicating\n"
+    "                       vertices (rejected by default)\n"
+    "  --check              also run the (slow) full validity check\n"
+    "  --common-subdivision FILE\n"
+    "                       track integer coordinates and write the common\n"
+    "                       subdivision of the input and the Delaunay triangulation\n"
+    "                       to FILE (.off, .ply or .obj; polygons, 3D positions on\n"
+    "                       the input); --out then also stores the coordinates\n"
+    "  --help, -h           print this help\n"
+    "\n"
+    "JSON keys: input, format, kernel, file_vertices, file_faces, input_vertices,\n"
+    "input_faces, input_edges, vertices, edges, faces, boundary_edges, degenerate_faces,\n"
+    "input_non_delaunay_edges, flips, non_delaunay_edges, non_delaunay_edges_native,\n"
+    "non_delaunay_edges_rounded,\n"
+    "input_min_angle_deg, min_angle_deg, max_angle_deg, mollify_epsilon (with\n"
+    "--mollify), valid (with --check), out (with --out), repairs {...},\n"
+    "common_subdivision_vertices, common_subdivision_edges, common_subdivision_faces\n"
+    "(with --common-subdivision),\n"
+    "time_ms {load, build, mollify, flip, stats, common_subdivision, write, total}.\n"
+    "non_delaunay_edges is always counted with an exact predicate on the stored\n"
+    "lengths: the filtered kernel's for double lengths (filtered, double), the exact\n"
+    "kernel's on its exact lengths (exact); non_delaunay_edges_native with the\n"
+    "predicate of the chosen kernel; non_delaunay_edges_rounded with the filtered\n"
+    "predicate on the lengths rounded to double.\n";
+
+// Parses the arguments of `delaunay`; returns false if help was asked for.
+inline bool parse_delaunay(int argc, char** argv, Common_options& opt) {
+  return parse_arguments(argc, argv, "delaunay", "intrinsic delaunay IN [options]", opt.input,
+                         [&](std::string_view a, int& i) {
+                           if (parse_common_option(a, i, argc, argv, opt, Kernel_options::accepted)) return true;
+                           if (!matches_option(a, "--mollify-delta")) return false;
+                           const std::string v = option_value(a, "--mollify-delta", i, argc, argv);
+                           double d = 0;
+                           const auto r = std::from_chars(v.data(), v.data() + v.size(), d);
+                           if (r.ec != std::errc() || r.ptr != v.data() + v.size() || !(d > 0) || !std::isfinite(d))
+                             throw Usage_error("bad value '" + v +
+                                               "' for '--mollify-delta' (expected a positive number)");
+                           opt.mollify = true;
+                           opt.mollify_delta = d;
+                           return true;
+                         });
+}
+
+// The delaunay command, for one kernel and correspondence.
+template <class Traits, class Correspondence>
+std::string run_delaunay(const Common_options& opt, const Loaded_input& in) {
+  using Tri = IT::Intrinsic_triangulation<Traits, Correspondence>;
+  Step_times time(in.load_ms);
+
+  auto t0 = Clock::now();
+  Tri tr(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
+  const std::size_t degenerate = count_degenerate_faces(tr);
+  time.add("build", t0);
+  check_degenerate_faces(tr, opt.input, opt.mollify);
+  const double epsilon = opt.mollify ? mollify_nondegenerate(tr, opt.mollify_delta, opt.input, time) : 0.0;
+  const Input_statistics before = input_statistics(tr);
+
+  t0 = Clock::now();
+  const std::size_t flips = tr.flip_to_Delaunay();
+  time.add("flip", t0);
+
+  const Result_statistics after = result_statistics(tr, opt.check, "flipping", time);
+  const Common_subdivision_summary subdivision =
+      write_common_subdivision_if_tracked(tr, in.mesh, opt.common_subdivision, time);
+  if (!opt.out.empty()) write_itri_output(tr, opt.out, in.report, time);
+
+  Json_object j;
+  add_input_keys(j, "delaunay", opt, Traits::name(), in, before);
+  add_result_counts(j, tr, after, degenerate, before);
+  add_delaunay_keys(j, flips, after, before);
+  add_option_keys(j, opt, epsilon, after);
+  add_common_subdivision_keys(j, opt.common_subdivision, subdivision);
+  return finish_json(j, in, time);
+}
+
+inline int command_delaunay(int argc, char** argv) {
+  Common_options opt;
+  if (!parse_delaunay(argc, argv, opt)) {
+    std::cout << delaunay_usage_text;
+    return 0;
+  }
+  return run_on_input(opt, [&](const Loaded_input& in) {
+    return dispatch_kernel(opt, [&]<class Traits, class Correspondence>() {
+      return run_delaunay<Traits, Correspondence>(opt, in);
+    });
+  });
+}
+
+} // namespace
+
+#endif // INTRINSIC_CLI_COMMAND_DELAUNAY_H

@@ -382,32 +382,6 @@ std::string describe_first_degenerate_face(const Tri& tr) {
   return "a face";
 }
 
-// Counts the degenerate faces of the triangulation just built (with
-// Geometry_check::allow_degenerate_faces, so that this message can name the
-// face and suggest --mollify); they are an error unless `mollify`.
-template <class Tri>
-std::size_t check_degenerate_faces(const Tri& tr, const std::string& input, bool mollify) {
-  const std::size_t degenerate = count_degenerate_faces(tr);
-  if (degenerate > 0 && !mollify)
-    throw IT::Invalid_geometry("'" + input + "': " + std::to_string(degenerate) + " degenerate face(s), e.g. " +
-                               describe_first_degenerate_face(tr) +
-                               ", violate the strict triangle inequality; rerun with --mollify");
-  return degenerate;
-}
-
-// Mollifies with relative `delta` (timed as `mollify`); an error if a face is
-// still degenerate. Returns the length added to every edge.
-template <class Tri>
-double mollify_nondegenerate(Tri& tr, double delta, const std::string& input, Step_times& time) {
-  const auto t0 = Clock::now();
-  const double epsilon = Tri::Traits_type::to_double(tr.mollify(delta));
-  time.add("mollify", t0);
-  if (count_degenerate_faces(tr) > 0)
-    throw IT::Invalid_geometry("'" + input + "': " + describe_first_degenerate_face(tr) +
-                               " is still degenerate after mollification");
-  return epsilon;
-}
-
 // What every command reports of the triangulation before it works on it.
 struct Input_statistics {
   std::size_t edges = 0;
@@ -422,6 +396,43 @@ Input_statistics input_statistics(const Tri& tr) {
   s.angles = corner_angles(tr);
   s.edges = tr.number_of_edges();
   return s;
+}
+
+// Whether faces still degenerate after --mollify are an error (`delaunay`,
+// `refine`) or left to the command (`simplify` has never rejected them).
+enum class After_mollify { require_nondegenerate, accept_degenerate };
+
+// The triangulation as built from the input, before the command works on it.
+struct Prepared_input {
+  std::size_t degenerate_faces = 0;  // before mollification
+  double mollify_epsilon = 0;        // the length --mollify added to every edge
+  Input_statistics before;
+};
+
+// Finishes building `tr` (constructed since `t_build` with
+// Geometry_check::allow_degenerate_faces, so that the message below can name
+// a degenerate face and suggest --mollify): degenerate faces are an error
+// unless --mollify, which then mollifies (timed as `mollify`).
+template <class Tri>
+Prepared_input prepare_input(Tri& tr, const Common_options& o, Clock::time_point t_build, Step_times& time,
+                             After_mollify after_mollify) {
+  Prepared_input p;
+  p.degenerate_faces = count_degenerate_faces(tr);
+  time.add("build", t_build);
+  if (p.degenerate_faces > 0 && !o.mollify)
+    throw IT::Invalid_geometry("'" + o.input + "': " + std::to_string(p.degenerate_faces) +
+                               " degenerate face(s), e.g. " + describe_first_degenerate_face(tr) +
+                               ", violate the strict triangle inequality; rerun with --mollify");
+  if (o.mollify) {
+    const auto t0 = Clock::now();
+    p.mollify_epsilon = Tri::Traits_type::to_double(tr.mollify(o.mollify_delta));
+    time.add("mollify", t0);
+    if (after_mollify == After_mollify::require_nondegenerate && count_degenerate_faces(tr) > 0)
+      throw IT::Invalid_geometry("'" + o.input + "': " + describe_first_degenerate_face(tr) +
+                                 " is still degenerate after mollification");
+  }
+  p.before = input_statistics(tr);
+  return p;
 }
 
 // What every command reports of its result (timed as `stats`).
@@ -491,7 +502,7 @@ inline Json_object repairs_json(const IT::Read_report& r) {
 
 // command, input, format, kernel, file_vertices, file_faces, input_vertices, input_faces, input_edges.
 inline void add_input_keys(Json_object& j, std::string_view command, const Common_options& o,
-                           std::string_view kernel, const Loaded_input& in, const Input_statistics& before) {
+                           std::string_view kernel, const Loaded_input& in, const Prepared_input& prepared) {
   j.str("command", command)
       .str("input", o.input)
       .str("format", in.report.format)
@@ -500,41 +511,42 @@ inline void add_input_keys(Json_object& j, std::string_view command, const Commo
       .num("file_faces", in.report.file_faces)
       .num("input_vertices", in.mesh.number_of_vertices())
       .num("input_faces", in.mesh.number_of_faces())
-      .num("input_edges", before.edges);
+      .num("input_edges", prepared.before.edges);
 }
 
 // vertices, edges, faces, boundary_edges, degenerate_faces, input_non_delaunay_edges.
 template <class Tri>
-void add_result_counts(Json_object& j, const Tri& tr, const Result_statistics& after, std::size_t degenerate,
-                       const Input_statistics& before) {
+void add_result_counts(Json_object& j, const Tri& tr, const Result_statistics& after,
+                       const Prepared_input& prepared) {
   j.num("vertices", tr.number_of_vertices())
       .num("edges", tr.number_of_edges())
       .num("faces", tr.number_of_faces())
       .num("boundary_edges", after.boundary_edges)
-      .num("degenerate_faces", degenerate)
-      .num("input_non_delaunay_edges", before.non_delaunay_edges);
+      .num("degenerate_faces", prepared.degenerate_faces)
+      .num("input_non_delaunay_edges", prepared.before.non_delaunay_edges);
 }
 
 // input_min_angle_deg, min_angle_deg, max_angle_deg.
-inline void add_angle_keys(Json_object& j, const Result_statistics& after, const Input_statistics& before) {
-  j.real("input_min_angle_deg", before.angles.min_deg)
+inline void add_angle_keys(Json_object& j, const Result_statistics& after, const Prepared_input& prepared) {
+  j.real("input_min_angle_deg", prepared.before.angles.min_deg)
       .real("min_angle_deg", after.angles.min_deg)
       .real("max_angle_deg", after.angles.max_deg);
 }
 
 // flips, non_delaunay_edges{,_native,_rounded}, input_min_angle_deg, min_angle_deg, max_angle_deg.
 inline void add_delaunay_keys(Json_object& j, std::size_t flips, const Result_statistics& after,
-                              const Input_statistics& before) {
+                              const Prepared_input& prepared) {
   j.num("flips", flips)
       .num("non_delaunay_edges", after.non_delaunay)
       .num("non_delaunay_edges_native", after.non_delaunay_native)
       .num("non_delaunay_edges_rounded", after.non_delaunay_rounded);
-  add_angle_keys(j, after, before);
+  add_angle_keys(j, after, prepared);
 }
 
 // mollify_epsilon and mollify_delta (with --mollify), valid (with --check), out (with --out).
-inline void add_option_keys(Json_object& j, const Common_options& o, double epsilon, const Result_statistics& after) {
-  if (o.mollify) j.real("mollify_epsilon", epsilon).real("mollify_delta", o.mollify_delta);
+inline void add_option_keys(Json_object& j, const Common_options& o, const Prepared_input& prepared,
+                            const Result_statistics& after) {
+  if (o.mollify) j.real("mollify_epsilon", prepared.mollify_epsilon).real("mollify_delta", o.mollify_delta);
   if (o.check) j.boolean("valid", after.validity.empty());
   if (!o.out.empty()) j.str("out", o.out);
 }

@@ -89,11 +89,7 @@ std::string run_delaunay(const Common_options& opt, const Loaded_input& in) {
 
   auto t0 = Clock::now();
   Tri tr(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
-  const std::size_t degenerate = count_degenerate_faces(tr);
-  time.add("build", t0);
-  check_degenerate_faces(tr, opt.input, opt.mollify);
-  const double epsilon = opt.mollify ? mollify_nondegenerate(tr, opt.mollify_delta, opt.input, time) : 0.0;
-  const Input_statistics before = input_statistics(tr);
+  const Prepared_input prepared = prepare_input(tr, opt, t0, time, After_mollify::require_nondegenerate);
 
   t0 = Clock::now();
   const std::size_t flips = tr.flip_to_Delaunay();
@@ -105,10 +101,10 @@ std::string run_delaunay(const Common_options& opt, const Loaded_input& in) {
   if (!opt.out.empty()) write_itri_output(tr, opt.out, in.report, time);
 
   Json_object j;
-  add_input_keys(j, "delaunay", opt, Traits::name(), in, before);
-  add_result_counts(j, tr, after, degenerate, before);
-  add_delaunay_keys(j, flips, after, before);
-  add_option_keys(j, opt, epsilon, after);
+  add_input_keys(j, "delaunay", opt, Traits::name(), in, prepared);
+  add_result_counts(j, tr, after, prepared);
+  add_delaunay_keys(j, flips, after, prepared);
+  add_option_keys(j, opt, prepared, after);
   add_common_subdivision_keys(j, opt.common_subdivision, subdivision);
   return finish_json(j, in, time);
 }

@@ -146,11 +146,7 @@ std::string run_refine(const Refine_options& opt, const Loaded_input& in) {
 
   auto t0 = Clock::now();
   Tri tr(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
-  const std::size_t degenerate = count_degenerate_faces(tr);
-  time.add("build", t0);
-  check_degenerate_faces(tr, b.input, b.mollify);
-  const double epsilon = b.mollify ? mollify_nondegenerate(tr, b.mollify_delta, b.input, time) : 0.0;
-  const Input_statistics before = input_statistics(tr);
+  const Prepared_input prepared = prepare_input(tr, b, t0, time, After_mollify::require_nondegenerate);
 
   t0 = Clock::now();
   auto np = IT::refinement_parameters::min_angle(opt.min_angle)
@@ -167,11 +163,11 @@ std::string run_refine(const Refine_options& opt, const Loaded_input& in) {
   if (!b.out.empty()) write_itri_output(tr, b.out, in.report, time);
 
   Json_object j;
-  add_input_keys(j, "refine", b, Traits::name(), in, before);
-  add_result_counts(j, tr, after, degenerate, before);
-  add_delaunay_keys(j, st.flips, after, before);
+  add_input_keys(j, "refine", b, Traits::name(), in, prepared);
+  add_result_counts(j, tr, after, prepared);
+  add_delaunay_keys(j, st.flips, after, prepared);
   add_refinement_keys(j, opt, st);
-  add_option_keys(j, b, epsilon, after);
+  add_option_keys(j, b, prepared, after);
   add_common_subdivision_keys(j, b.common_subdivision, subdivision);
   return finish_json(j, in, time);
 }

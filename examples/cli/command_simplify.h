@@ -139,18 +139,7 @@ inline std::string run_simplify(const Simplify_options& opt, const Loaded_input&
 
   auto t0 = Clock::now();
   Tri tr(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
-  const std::size_t degenerate = count_degenerate_faces(tr);
-  time.add("build", t0);
-  check_degenerate_faces(tr, b.input, b.mollify);
-  double epsilon = 0;
-  if (b.mollify) {
-    // Unlike delaunay and refine, faces still degenerate after mollification
-    // are left to the simplification (which skips what it cannot flatten).
-    t0 = Clock::now();
-    epsilon = tr.mollify(b.mollify_delta);
-    time.add("mollify", t0);
-  }
-  const Input_statistics before = input_statistics(tr);
+  const Prepared_input prepared = prepare_input(tr, b, t0, time, After_mollify::accept_degenerate);
 
   t0 = Clock::now();
   IT::Simplification_result res;
@@ -172,17 +161,17 @@ inline std::string run_simplify(const Simplify_options& opt, const Loaded_input&
     skipped.num(IT::Simplification::to_string(IT::Simplification::Skip_reason(r)), res.skipped[r]);
 
   Json_object j;
-  add_input_keys(j, "simplify", b, Traits::name(), in, before);
+  add_input_keys(j, "simplify", b, Traits::name(), in, prepared);
   j.num("target_vertices", opt.target)
       .str("cost", opt.cost == "mixed" ? "mixed:" + json_number(opt.mixed_weight) : opt.cost);
-  add_result_counts(j, tr, after, degenerate, before);
+  add_result_counts(j, tr, after, prepared);
   j.num("flips", res.Delaunay_flips)
       .num("non_delaunay_edges", after.non_delaunay)
       .num("removed_vertices", res.removed_vertices)
       .object("skipped", skipped)
       .num("skipped_vertices", res.skipped_vertices());
-  add_angle_keys(j, after, before);
-  add_option_keys(j, b, epsilon, after);
+  add_angle_keys(j, after, prepared);
+  add_option_keys(j, b, prepared, after);
   if (!opt.prolongation.empty()) j.str("prolongation", opt.prolongation);
   return finish_json(j, in, time);
 }

@@ -22,7 +22,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #ifndef INTRINSIC_CLI_PATH
@@ -35,7 +37,6 @@ TEST(Cli, Unavailable) { GTEST_SKIP() << "the intrinsic CLI target is not built"
 namespace {
 
 using namespace cli_test;
-namespace fs = std::filesystem;
 namespace IT = CGAL::Intrinsic_triangulations;
 using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
 
@@ -135,6 +136,89 @@ constexpr bool sanitized_build = false;
 
 bool corpus_available(const std::string& name) {
   return fs::exists(fs::path(INTRINSIC_CGAL_MESHES_DIR) / name);
+}
+
+// The top-level keys of a one-line JSON object, in their order (the Json
+// reader keeps objects in a std::map, which loses it).
+std::vector<std::string> top_level_keys(const std::string& line) {
+  std::vector<std::string> keys;
+  int depth = 0;
+  bool in_string = false, expect_key = false;
+  std::string current;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (in_string) {
+      if (c == '\\') {
+        current += line[++i];
+      } else if (c == '"') {
+        in_string = false;
+        if (expect_key) keys.push_back(current);
+        expect_key = false;
+      } else {
+        current += c;
+      }
+    } else if (c == '"') {
+      in_string = true;
+      current.clear();
+    } else if (c == '{' || c == '[') {
+      expect_key = ++depth == 1 && c == '{';
+    } else if (c == '}' || c == ']') {
+      --depth;
+    } else if (c == ',') {
+      expect_key = depth == 1;
+    }
+  }
+  return keys;
+}
+
+// The order of the keys is part of the CLI's contract (doc/cli.md): every
+// command, with every optional key present.
+TEST(Cli, JsonTopLevelKeysComeInTheContractOrderForEveryCommand) {
+  const std::string mesh = (cli_data / "blob.off").string();
+  const std::string itri = scratch_file("keys", ".itri").string(), sub = scratch_file("keys", ".off").string(),
+                    mtx = scratch_file("keys", ".mtx").string();
+  const std::vector<std::string> input_keys{"command",        "input",       "format",      "kernel",
+                                            "file_vertices",  "file_faces",  "input_vertices", "input_faces",
+                                            "input_edges"};
+  const std::vector<std::string> counts{"vertices", "edges", "faces", "boundary_edges", "degenerate_faces",
+                                        "input_non_delaunay_edges"};
+  const std::vector<std::string> delaunay_keys{"flips", "non_delaunay_edges", "non_delaunay_edges_native",
+                                               "non_delaunay_edges_rounded"};
+  const std::vector<std::string> angles{"input_min_angle_deg", "min_angle_deg", "max_angle_deg"};
+  const std::vector<std::string> options{"mollify_epsilon", "mollify_delta", "valid", "out"};
+  const std::vector<std::string> subdivision{"common_subdivision_vertices", "common_subdivision_edges",
+                                             "common_subdivision_faces"};
+  const std::vector<std::string> last{"repairs", "time_ms"};
+  const auto concat = [](std::initializer_list<std::vector<std::string>> parts) {
+    std::vector<std::string> v;
+    for (const auto& p : parts) v.insert(v.end(), p.begin(), p.end());
+    return v;
+  };
+  const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> cases{
+      {{"delaunay", mesh, "--mollify", "--check", "--out", itri, "--common-subdivision", sub},
+       concat({input_keys, counts, delaunay_keys, angles, options, subdivision, last})},
+      {{"refine", mesh, "--mollify", "--check", "--out", itri, "--odt", "1", "--max-circumradius", "1",
+        "--common-subdivision", sub},
+       concat({input_keys, counts, delaunay_keys, angles,
+               {"min_angle_bound_deg", "inserted_vertices", "circumcenter_insertions", "segment_splits",
+                "removed_vertices", "rejected_circumcenters", "skipped_faces", "max_insertions_reached",
+                "bad_faces_left", "min_angle_refinable_deg", "exempt_faces", "exempt_faces_by_reason",
+                "max_circumradius", "odt"},
+               options, subdivision, last})},
+      {{"simplify", mesh, "--target-vertices", "30", "--mollify", "--check", "--out", itri, "--prolongation", mtx},
+       concat({input_keys, {"target_vertices", "cost"}, counts,
+               {"flips", "non_delaunay_edges", "removed_vertices", "skipped", "skipped_vertices"}, angles, options,
+               {"prolongation"}, last})},
+      {{"delaunay", mesh}, concat({input_keys, counts, delaunay_keys, angles, last})}};
+  for (const auto& [args, expected] : cases) {
+    const Cli_run r = run_cli(args);
+    SCOPED_TRACE(describe(r));
+    ASSERT_EQ(r.status, 0);
+    const auto lines = r.out_lines();
+    ASSERT_EQ(lines.size(), 1u);
+    EXPECT_EQ(top_level_keys(lines[0]), expected);
+  }
+  for (const auto& p : {itri, sub, mtx}) fs::remove(p);
 }
 
 // ---------------------------------------------------------------------------

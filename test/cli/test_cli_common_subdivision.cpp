@@ -32,7 +32,6 @@ TEST(CliCommonSubdivision, Unavailable) { GTEST_SKIP() << "the intrinsic CLI tar
 namespace {
 
 using namespace cli_test;
-namespace fs = std::filesystem;
 namespace IT = CGAL::Intrinsic_triangulations;
 using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
 

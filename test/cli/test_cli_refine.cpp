@@ -39,7 +39,6 @@ TEST(CliRefine, Unavailable) { GTEST_SKIP() << "the intrinsic CLI target is not 
 namespace {
 
 using namespace cli_test;
-namespace fs = std::filesystem;
 namespace IT = CGAL::Intrinsic_triangulations;
 
 TEST(CliRefine, JsonHasTheIssueKeysAndDescribesTheResult) {

@@ -25,7 +25,6 @@
 namespace {
 
 using namespace cli_test;
-namespace fs = std::filesystem;
 namespace IT = CGAL::Intrinsic_triangulations;
 
 const std::string mesh = std::string(INTRINSIC_TEST_DATA_DIR) + "/cli/blob.off";

@@ -30,6 +30,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cdt_nesting_levels.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -92,25 +94,7 @@ T2 constrained(const std::vector<Point>& pts, const std::vector<std::pair<unsign
   }
   EXPECT_EQ(t.number_of_vertices(), pts.size());
   for (const auto& [a, b] : constraints) t.insert_constraint(vh[a], vh[b]);
-  // Nesting levels by flooding from the infinite face, one level more across each constraint.
-  for (auto f = t.all_faces_begin(); f != t.all_faces_end(); ++f) f->info() = -1;
-  std::deque<std::pair<typename T2::Face_handle, int>> queue{{t.infinite_face(), 0}};
-  std::deque<std::pair<typename T2::Face_handle, int>> next_level;
-  while (!queue.empty()) {
-    while (!queue.empty()) {
-      const auto [f, level] = queue.front();
-      queue.pop_front();
-      if (f->info() != -1) continue;
-      f->info() = level;
-      for (int i = 0; i < 3; ++i) {
-        const auto g = f->neighbor(i);
-        if (g->info() != -1) continue;
-        if (t.is_constrained(typename T2::Edge(f, i))) next_level.emplace_back(g, level + 1);
-        else queue.emplace_back(g, level);
-      }
-    }
-    std::swap(queue, next_level);
-  }
+  intrinsic_test::mark_nesting_levels(t);
   return t;
 }
 

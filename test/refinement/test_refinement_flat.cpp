@@ -35,6 +35,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/cdt_nesting_levels.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -114,26 +116,6 @@ using Fb = CGAL::Triangulation_face_base_with_info_2<int, K, CGAL::Constrained_t
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
 
-// Nesting levels by flooding from the infinite face, one more across each constraint.
-void mark_levels(CDT& t) {
-  for (auto f = t.all_faces_begin(); f != t.all_faces_end(); ++f) f->info() = -1;
-  std::deque<std::pair<CDT::Face_handle, int>> queue{{t.infinite_face(), 0}}, next_level;
-  while (!queue.empty()) {
-    while (!queue.empty()) {
-      const auto [f, level] = queue.front();
-      queue.pop_front();
-      if (f->info() != -1) continue;
-      f->info() = level;
-      for (int i = 0; i < 3; ++i) {
-        const auto g = f->neighbor(i);
-        if (g->info() != -1) continue;
-        if (t.is_constrained(CDT::Edge(f, i))) next_level.emplace_back(g, level + 1);
-        else queue.emplace_back(g, level);
-      }
-    }
-    std::swap(queue, next_level);
-  }
-}
 
 CDT build_cdt(const std::vector<Point>& pts, const std::vector<std::pair<std::size_t, std::size_t>>& segs) {
   CDT t;
@@ -143,7 +125,7 @@ CDT build_cdt(const std::vector<Point>& pts, const std::vector<std::pair<std::si
     vh.back()->info() = i;
   }
   for (const auto& [a, b] : segs) t.insert_constraint(vh[a], vh[b]);
-  mark_levels(t);
+  intrinsic_test::mark_nesting_levels(t);
   return t;
 }
 

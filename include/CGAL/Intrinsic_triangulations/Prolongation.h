@@ -28,6 +28,29 @@ enum class Prolongation_columns {
   vertex_indices
 };
 
+namespace internal {
+
+// The column of each vertex index in a prolongation matrix numbered by
+// `columns` (-1 for removed vertices); `ncols` receives the number of columns.
+// Shared by prolongation_matrix() and tangent_prolongation_matrix(), whose
+// columns must agree.
+template <class Tri>
+std::vector<Eigen::Index> prolongation_column_of_vertex(const Tri& t, Prolongation_columns columns,
+                                                        Eigen::Index& ncols) {
+  const size_type cap = t.complex().vertex_capacity();
+  std::vector<Eigen::Index> col(cap, -1);
+  ncols = 0;
+  if (columns == Prolongation_columns::live_vertices) {
+    for (const Vertex_index v : t.vertices()) col[v.idx()] = ncols++;
+  } else {
+    for (size_type i = 0; i < cap; ++i) col[i] = Eigen::Index(i);
+    ncols = Eigen::Index(cap);
+  }
+  return col;
+}
+
+} // namespace internal
+
 /// \ingroup PkgIntrinsicTriangulationsSimplification
 ///
 /// The prolongation `P` (input vertices x coarse vertices): row `i` holds the
@@ -39,15 +62,8 @@ template <class Traits>
 Eigen::SparseMatrix<double> prolongation_matrix(const Intrinsic_triangulation<Traits, Tracked_points>& t,
                                                 Prolongation_columns columns = Prolongation_columns::live_vertices) {
   const Tracked_points& tp = t.correspondence();
-  const size_type cap = t.complex().vertex_capacity();
-  std::vector<Eigen::Index> col(cap, -1);
   Eigen::Index ncols = 0;
-  if (columns == Prolongation_columns::live_vertices) {
-    for (const Vertex_index v : t.vertices()) col[v.idx()] = ncols++;
-  } else {
-    for (size_type i = 0; i < cap; ++i) col[i] = i;
-    ncols = cap;
-  }
+  const std::vector<Eigen::Index> col = internal::prolongation_column_of_vertex(t, columns, ncols);
   const Eigen::Index rows = Eigen::Index(tp.number_of_input_vertices());
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(3 * std::size_t(rows));

@@ -185,15 +185,8 @@ tangent_prolongation_matrix(const Intrinsic_triangulation<Traits, Tracked_points
   const Tracked_points& tp = t.correspondence();
   if (refs.point.size() != tp.number_of_input_vertices())
     throw Invalid_argument("tangent_prolongation_matrix: reference points of another triangulation");
-  const size_type cap = t.complex().vertex_capacity();
-  std::vector<Eigen::Index> col(cap, -1);
   Eigen::Index ncols = 0;
-  if (columns == Prolongation_columns::live_vertices) {
-    for (const Vertex_index v : t.vertices()) col[v.idx()] = ncols++;
-  } else {
-    for (size_type i = 0; i < cap; ++i) col[i] = i;
-    ncols = cap;
-  }
+  const std::vector<Eigen::Index> col = internal::prolongation_column_of_vertex(t, columns, ncols);
   const Eigen::Index rows = Eigen::Index(tp.number_of_input_vertices());
   std::vector<Eigen::Triplet<std::complex<double>>> trip;
   trip.reserve(3 * std::size_t(rows));

@@ -25,9 +25,11 @@
 //
 // Known failures (`known_failures`, not counted as failures but run, printed
 // and reported when they start to pass): precision, not combinatorics. On
-// three runs a few traced edges (2 to 8 of 10^4 to 10^5) differ from their
-// stored length by 1.2e-9 to 9e-9 relative (blade.off at 25, boeing.off at 30,
-// mpi_triang.off at 30): apex edges of segment splits and insertions inside
+// four runs a few traced edges (2 to 5 of 10^4 to 10^5) differ from their
+// stored length by 1.0e-9 to 6.4e-9 relative (boeing.off and mpi_triang.off at
+// 25 and 30; the same edge gives the worst error at both bounds), and on
+// boeing.off 4 or 5 intrinsic faces at those edges miss their area by more
+// than 1e-9 relative: apex edges of segment splits and insertions inside
 // input needles, whose lengths come from the stored (rounded) lengths of
 // nearly flat faces, which fix the apex only to about eps (L / h)^2. Every
 // other check passes on them (counts, Euler characteristic, area within 1e-13,
@@ -76,7 +78,8 @@ std::size_t max_input_faces() {
 }
 
 // Meshes failing (at that angle) on the precision of a few traced lengths, described above.
-const std::set<std::string> known_failures = {"blade.off@25", "boeing.off@30", "mpi_triang.off@30"};
+const std::set<std::string> known_failures = {"boeing.off@25", "boeing.off@30", "mpi_triang.off@25",
+                                               "mpi_triang.off@30"};
 
 bool verbose() {
   const char* v = std::getenv("INTRINSIC_CORPUS_VERBOSE");

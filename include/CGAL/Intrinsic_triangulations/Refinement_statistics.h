@@ -41,8 +41,9 @@ struct Face_quality_summary {
 ///
 /// Every vertex insertion is counted once: `inserted_vertices =
 /// circumcenter_insertions + segment_splits`; Chew's deletions are
-/// `removed_vertices`; circumcenters inserted, found to encroach upon a
-/// segment and removed at once are `rejected_circumcenters` (in neither).
+/// `removed_vertices`; circumcenters hidden from their face by a segment, or
+/// lying on one, are not inserted: that segment is split instead
+/// (`rejected_circumcenters`, each also counted in `segment_splits`).
 /// So the final number of vertices is the initial one plus
 /// `inserted_vertices` minus `removed_vertices` (smoothing keeps it, except
 /// for `odt_lost_vertices`).
@@ -51,7 +52,7 @@ struct Refinement_statistics {
   std::size_t circumcenter_insertions = 0;  ///< circumcenters (or points on edges) inserted and kept
   std::size_t segment_splits = 0;           ///< boundary or constrained edges split at their midpoint
   std::size_t removed_vertices = 0;         ///< inserted vertices removed within a split segment's diametral circle
-  std::size_t rejected_circumcenters = 0;   ///< circumcenters removed again because they encroached upon a segment
+  std::size_t rejected_circumcenters = 0;   ///< circumcenters replaced by a segment split (hidden by it or on it)
   std::size_t skipped_faces = 0;            ///< bad faces whose circumcenter could not be inserted (at a vertex,
                                             ///< numerically degenerate, or a walk beyond its step bound)
   std::size_t flips = 0;                    ///< edge flips, by refinement and smoothing

@@ -149,15 +149,14 @@ const auto& unwrap_refinement_parameters(const Refinement_named_parameters<NP>& 
 /// constrained Delaunay triangulation (boundary and constrained edges kept as
 /// segments, split but never flipped).
 ///
-/// Each step takes the worst bad face (largest ratio of circumradius to
-/// shortest side first) and walks the straight line from its centroid to its
-/// circumcenter (`trace_straight_line()`). If a boundary or constrained
-/// segment blocks the walk, that segment is split at its midpoint instead.
-/// Otherwise the circumcenter is inserted (`insert_in_face()`, or
-/// `split_edge()` if it lies on an edge) and the triangulation is flipped to
-/// Delaunay around it; if it then lies in the diametral circle of a segment
-/// (the segment is opposite it with an obtuse angle at it), it is removed
-/// again and those segments are split. After each segment split, the
+/// Each step takes a bad face (smallest angle first, by buckets of half a
+/// degree, largest area first within a bucket) and walks the straight line
+/// from its centroid to its circumcenter (`trace_straight_line()`). If a
+/// boundary or constrained segment blocks the walk (the circumcenter is not
+/// visible from the face: Chew's rule), that segment is split at its midpoint
+/// instead, as it is when the circumcenter lies on a segment. Otherwise the
+/// circumcenter is inserted (`insert_in_face()`, or `split_edge()` if it lies
+/// on an edge) and the triangulation is flipped to Delaunay around it. After each segment split, the
 /// inserted vertices strictly inside the segment's diametral circle (found by
 /// unfolding the faces around the midpoint, not across segments) are
 /// removed, except vertices on segments. Input vertices are never removed.

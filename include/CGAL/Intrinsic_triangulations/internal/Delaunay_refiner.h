@@ -56,9 +56,18 @@ public:
     stats_.flips += t_.flip_to_Delaunay();
     for (const Face_index f : t_.faces()) consider(f);
     while (!queue_.empty()) {
-      const Face_index f(queue_.top().second);
+      const Queue_entry top = queue_.top();
       queue_.pop();
-      if (t_.complex().is_removed(f) || !evaluate(f).bad) continue;
+      const Face_index f(top.face);
+      if (t_.complex().is_removed(f)) continue;
+      const Evaluation ev = evaluate(f);
+      if (!ev.bad) continue;
+      // A flip or a removal may have reshaped the face since it was queued:
+      // queue it again under its current key, so that faces go in key order.
+      if (ev.bucket != top.bucket || ev.area != top.area) {
+        queue_.push({ev.bucket, ev.area, top.face});
+        continue;
+      }
       if (insertions() >= s_.max_insertions) {
         stats_.max_insertions_reached = true;
         break;
@@ -71,14 +80,24 @@ public:
   }
 
   // Quality of a face against the criteria: bad (to refine), exempt (bad by
-  // angle only, and covered by the exemption rule), the reason, the priority.
+  // angle only, and covered by the exemption rule), the reason, and its key in
+  // the queue (the bucket of its smallest angle, its area).
   struct Evaluation {
     bool bad = false;
     bool angle_bad = false;
     Refinement_exemption exemption = Refinement_exemption::none;
-    double priority = 0;
+    double bucket = 0;
+    double area = 0;
     double min_angle = 0;
   };
+
+  // Width of the buckets of smallest angle that order the queue. Bad faces
+  // are refined smallest angle first, by buckets of half a degree, and
+  // largest first within a bucket: measured on the corpus (doc/refinement.md),
+  // this inserts fewer vertices than a strict smallest-angle-first order
+  // (which overrefines some surfaces at 30 degrees) and than a largest-first
+  // order.
+  static constexpr double angle_bucket_rad = 0.5 * std::numbers::pi / 180;
 
   Evaluation evaluate(Face_index f) const {
     Evaluation ev;
@@ -92,7 +111,10 @@ public:
     if (s1 < s0) std::swap(s0, s1);
     if (s2 < s0) std::swap(s0, s2);
     ev.min_angle = std::atan2(4 * area, s1 * s1 + s2 * s2 - s0 * s0);
-    ev.priority = R / s0;
+    // A key that compares equal to itself (no NaN), or the face would be queued again forever.
+    ev.bucket = std::isnan(ev.min_angle) ? -std::numeric_limits<double>::infinity()
+                                         : std::floor(ev.min_angle / angle_bucket_rad);
+    ev.area = std::isnan(area) ? 0.0 : area;
     ev.angle_bad = ev.min_angle < s_.min_angle_rad;
     bool other_bad = R > s_.max_circumradius;
     if (!other_bad && s_.sizing) other_bad = R > s_.sizing(t_, f);
@@ -209,7 +231,7 @@ private:
   void consider(Face_index f) {
     if (t_.complex().is_removed(f)) return;
     const Evaluation ev = evaluate(f);
-    if (ev.bad) queue_.emplace(ev.priority, f.idx());
+    if (ev.bad) queue_.push({ev.bucket, ev.area, f.idx()});
   }
   void enqueue_touched() {
     for (const Face_index f : touched_)
@@ -248,7 +270,10 @@ private:
     const Trace_result r = trace_straight_line(t_, f, {1.0 / 3, 1.0 / 3, 1.0 / 3}, dir, dist,
                                                [&](Edge_index e) { return t_.is_constrained(e); });
     switch (r.status) {
-    case Trace_status::blocked: split_segment(Tri::edge(r.blocking_halfedge)); return;
+    case Trace_status::blocked:
+      ++stats_.rejected_circumcenters;
+      split_segment(Tri::edge(r.blocking_halfedge));
+      return;
     case Trace_status::step_limit: ++stats_.skipped_faces; return;
     case Trace_status::reached: insert_circumcenter(r.face, r.barycentric); return;
     }
@@ -282,7 +307,11 @@ private:
       const Halfedge_index h0 = t_.halfedge(f);
       const std::array<Halfedge_index, 3> side{t_.next(h0), t_.prev(h0), h0};  // opposite corner 0, 1, 2
       const Halfedge_index s = side[k_min];
-      if (is_segment(Tri::edge(s))) { split_segment(Tri::edge(s)); return; }
+      if (is_segment(Tri::edge(s))) {
+        ++stats_.rejected_circumcenters;
+        split_segment(Tri::edge(s));
+        return;
+      }
       // Parameter from source(s): corners of s are (k_min+1, k_min+2).
       const double bs = b[(k_min + 1) % 3], bt = b[(k_min + 2) % 3];
       double par = bt / (bs + bt);
@@ -294,31 +323,13 @@ private:
         return;
       }
     }
+    // Chew's rule: a segment is split only when it hides the circumcenter
+    // from its face (the walk was blocked, refine_face()); a visible
+    // circumcenter is kept even inside a segment's diametral circle, since
+    // rejecting it and splitting that segment as well (Ruppert's rule) was
+    // measured to insert more vertices on surfaces with many boundary edges.
     flip_around_new_vertex(v);
-    // Encroachment: a segment opposite v whose angle at v is obtuse has v in its diametral circle.
-    std::vector<Edge_index> encroached;
-    {
-      const Halfedge_index h0 = t_.halfedge(v);
-      Halfedge_index h = h0;
-      do {
-        if (t_.face(h).is_valid()) {
-          const Edge_index e = Tri::edge(t_.prev(h));
-          if (is_segment(e) && t_.corner_angle(h) > std::numbers::pi / 2) encroached.push_back(e);
-        }
-        h = t_.complex().next_around_target(h);
-      } while (h != h0);
-    }
-    if (encroached.empty()) {
-      ++stats_.circumcenter_insertions;
-      return;
-    }
-    if (!remove_free_vertex(v)) {  // keep it: the triangulation stays valid
-      ++stats_.circumcenter_insertions;
-      return;
-    }
-    ++stats_.rejected_circumcenters;
-    for (const Edge_index e : encroached)
-      if (!t_.complex().is_removed(e) && is_segment(e)) split_segment(e);
+    ++stats_.circumcenter_insertions;
   }
 
   // Removes an inserted vertex and restores the Delaunay property around it.
@@ -453,7 +464,18 @@ private:
   Refinement_settings<Tri> s_;
   Local_Delaunay_flipper<Tri> flipper_;
   Refinement_statistics stats_;
-  std::priority_queue<std::pair<double, size_type>> queue_;
+  // The top is the face of the smallest angle bucket, then of the largest area.
+  struct Queue_entry {
+    double bucket;
+    double area;
+    size_type face;
+    bool operator<(const Queue_entry& o) const {
+      if (bucket != o.bucket) return bucket > o.bucket;
+      if (area != o.area) return area < o.area;
+      return face < o.face;
+    }
+  };
+  std::priority_queue<Queue_entry> queue_;
   std::vector<Face_index> touched_;
   std::vector<unsigned char> small_;                 // by input vertex: some sector below 60 degrees
   std::vector<std::array<size_type, 2>> chain_;      // by split vertex: its original segment

@@ -403,6 +403,11 @@ private:
   using Counts = internal::Face_counts;
   using Region = internal::Face_region;
 
+  // A new vertex this close to an input edge (relative: barycentric coordinate in
+  // its input face, or parameter along the split edge) is put on that edge, by
+  // insertions and splits alike.
+  static constexpr double on_input_edge_tolerance = 1e-10;
+
   // What an insertion or split computed before the connectivity changed.
   struct Pending {
     Location location;

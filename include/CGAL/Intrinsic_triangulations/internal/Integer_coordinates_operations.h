@@ -34,7 +34,7 @@ template <class Tri>
 void Integer_coordinates<Traits>::prepare_insert_on_arc(const Tri& t, const std::array<Halfedge_index, 3>& hs,
                                                         const Face_point_data& d) {
   const Location& l = d.location;
-  const FT snap(1e-10);
+  const FT snap(on_input_edge_tolerance);
   int j = 0;
   for (int k = 1; k < 3; ++k)
     if (l.barycentric[k] < l.barycentric[j]) j = k;
@@ -158,7 +158,7 @@ void Integer_coordinates<Traits>::prepare_split(const Tri& t, Halfedge_index h, 
     // A split point where h crosses an input edge (up to rounding) goes on that
     // input edge: left in a face, it would make every new edge at it cross the
     // input edge at the same point, a degenerate subdivision.
-    const FT snap(1e-10);
+    const FT snap(on_input_edge_tolerance);
     for (const std::int64_t q : {m - 1, m}) {
       if (q < 0 || q >= n) continue;
       const Crossing& c = tr.crossings[std::size_t(q)];

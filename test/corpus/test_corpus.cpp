@@ -598,6 +598,13 @@ TEST(CorpusSlow, DoubleKernel) { run_double_kernel<IT::Double_intrinsic_traits>(
 
 TEST(CorpusSlow, ExactKernel) {
   if (!fs::is_directory(meshes_dir())) GTEST_SKIP() << "CGAL data meshes not found at " << meshes_dir();
+  // CORE appends its warnings to Core_Diagnostics in the working directory,
+  // which ctest shares between the tests it runs in parallel: work in a
+  // directory of this process's own, so that only this test's warnings count.
+  const fs::path own = fs::path(INTRINSIC_BINARY_DIR) / "test-scratch" / "corpus_exact";
+  fs::create_directories(own);
+  fs::remove(own / CORE::CORE_DIAGFILE);
+  fs::current_path(own);
   const Corpus& c = corpus();
   Corpus_run run(Exact_traits::name(), c);
   std::vector<std::string> not_run;

@@ -63,5 +63,11 @@ public:
   void before_remove_vertex_flips(const Tri& t, Vertex_index v);
   /// Called after `mollify()` changed the lengths.
   void after_mollify(const Tri& t);
+  /// Called (floating-point lengths only) at the end of a flip of a nearly
+  /// degenerate diamond, whose new diagonal the rounded lengths determine
+  /// poorly (`flipped_diagonal_condition` above 10^4): the length of the new
+  /// edge `e` measured on the input, or empty. The triangulation takes it if
+  /// both new faces stay strictly triangular.
+  std::optional<FT> length_on_input(const Tri& t, Edge_index e) const;
   /// @}
 };

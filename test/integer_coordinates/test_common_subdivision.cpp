@@ -27,6 +27,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <random>
 #include <vector>
@@ -199,6 +200,58 @@ TEST(FaceArcs, RegionsOfEveryAdmissibleTripleTileTheFace) {
         for (const auto g : gap) EXPECT_GE(g, 0);
       }
   EXPECT_GT(triples, 100u);
+}
+
+// A vertex inserted 1.4e-6 from the diagonal AC of the unit square: flipping AC
+// joins it to D across a nearly flat triangle, whose apex the rounded lengths
+// place only to about eps L^2 / h. The plain flip formula is then off by far
+// more than rounding; with integer coordinates the new edge is measured on the
+// input. Oracle: the distance between the points in the plane.
+TEST(CommonSubdivision, FlipOfANearlyFlatDiamondKeepsTheLengthMeasuredOnTheInput) {
+  Mesh3 m;
+  const auto a = m.add_vertex(Point3(0, 0, 0)), b = m.add_vertex(Point3(1, 0, 0)), c = m.add_vertex(Point3(1, 1, 0)),
+             d = m.add_vertex(Point3(0, 1, 0));
+  m.add_face(a, b, c);
+  m.add_face(a, c, d);
+  const double off = 1e-6;
+  const std::array<double, 3> by_corner{0.7 - off, 2 * off, 0.3 - off};  // of a, b, c: the point (0.3+off, 0.3-off)
+  const Point3 v_point(0.3 + off, 0.3 - off, 0);
+  const double expected = std::sqrt(CGAL::squared_distance(v_point, Point3(0, 1, 0)));
+
+  const auto run = [&](auto& tri) {
+    using T = std::decay_t<decltype(tri)>;
+    typename T::Face_index f{};  // the face (a, b, c): the one without d
+    for (const auto g : tri.faces()) {
+      bool has_d = false;
+      for (const auto h : {tri.halfedge(g), tri.next(tri.halfedge(g)), tri.prev(tri.halfedge(g))})
+        has_d = has_d || tri.target(h).idx() == d.idx();
+      if (!has_d) f = g;
+    }
+    const auto h0 = tri.halfedge(f);
+    const std::array<double, 3> bary{by_corner[tri.source(h0).idx()], by_corner[tri.target(h0).idx()],
+                                     by_corner[tri.target(tri.next(h0)).idx()]};
+    const auto v = tri.insert_in_face(f, bary);
+    typename T::Edge_index ac{};
+    for (const auto e : tri.edges()) {
+      const auto s = tri.source(tri.halfedge(e)).idx(), t = tri.target(tri.halfedge(e)).idx();
+      if ((s == a.idx() && t == c.idx()) || (s == c.idx() && t == a.idx())) ac = e;
+    }
+    EXPECT_EQ(tri.flip(ac), IT::Flip_status::flipped);
+    const auto vd = tri.halfedge(ac);
+    EXPECT_TRUE((tri.source(vd) == v && tri.target(vd).idx() == d.idx()) ||
+                (tri.target(vd) == v && tri.source(vd).idx() == d.idx()));
+    return std::abs(tri.length(ac) - expected) / expected;
+  };
+  IT::Intrinsic_triangulation<> plain(m);
+  const double plain_error = run(plain);
+  Tri tri(m);
+  const double error = run(tri);
+  std::cout << "[nearly flat flip] relative length error: flip formula " << plain_error << ", measured on the input "
+            << error << std::endl;
+  EXPECT_GT(plain_error, 1e-12) << "the diamond should be ill-conditioned for the flip formula";
+  EXPECT_LT(error, 1e-14) << "plain formula error " << plain_error;
+  const auto r = check_common_subdivision(tri, m, 1e-13);
+  EXPECT_TRUE(r.problems.empty()) << r.problems;
 }
 
 TEST(CommonSubdivision, UnflippedTriangulationReproducesTheInput) {

@@ -16,24 +16,28 @@
 //    normal coordinates only) and the written Surface_mesh's, its Euler
 //    characteristic is the input's, its area (3D polygons on the input) is
 //    the input's within 1e-9 relative, every traced intrinsic edge's polyline
-//    on the input has the stored length within 1e-9 relative, corners lie in
+//    on the input has the stored length within 1e-9 relative (see the
+//    tolerance below), corners lie in
 //    both parent faces, the roundabouts agree with the traces.
 //  Mollified meshes have lengths that differ from the input's: their
 //  geometric comparisons are skipped, the combinatorial ones are kept.
 // One line per failed mesh in <build>/test-logs/refinement_integer_coordinates.log;
 // INTRINSIC_CORPUS_VERBOSE=1 prints every mesh.
 //
+// Tolerance of the length and per-face area comparisons: 1e-9 relative, or
+// more on an input with nearly flat faces (`input_precision_tolerance`):
+// double lengths determine a face of height h and longest side L only to
+// about eps L / h (the apex's distance to the longest side is a difference of
+// nearly equal squares), so points laid out in such a face, and any length
+// measured through it, carry that error whatever the method. Only
+// mpi_triang.off (h / L = 2.1e-7 on two faces) gets a larger tolerance
+// (8.6e-9); its worst traced length error measures 1.0e-9.
+//
 // Known failures (`known_failures`, not counted as failures but run, printed
-// and reported when they start to pass): precision, not combinatorics. On
-// four runs a few traced edges (2 to 5 of 10^4 to 10^5) differ from their
-// stored length by 1.0e-9 to 6.4e-9 relative (boeing.off and mpi_triang.off at
-// 25 and 30; the same edge gives the worst error at both bounds), and on
-// boeing.off 4 or 5 intrinsic faces at those edges miss their area by more
-// than 1e-9 relative: lengths recomputed by flips of nearly degenerate
-// diamonds (e.g. while Chew's deletion removes a vertex next to a segment),
-// which rounded lengths fix only to about eps (L / h)^2. Every
-// other check passes on them (counts, Euler characteristic, area within 1e-13,
-// corners, traces).
+// and reported when they start to pass): none now. Flips of nearly degenerate
+// diamonds used to leave a few traced lengths 1e-9 to 6.4e-9 away from the
+// stored ones (boeing.off); such flips now take the new edge's length measured
+// on the input (Integer_coordinates::length_on_input).
 //
 // RefinementIntegerCoordinates (fast label): two small corpus meshes, one with
 // boundary (segment splits, Chew's removals), one closed, with the same checks.
@@ -77,9 +81,26 @@ std::size_t max_input_faces() {
   return v != nullptr && *v != '\0' ? std::size_t(std::strtoull(v, nullptr, 10)) : std::numeric_limits<std::size_t>::max();
 }
 
-// Meshes failing (at that angle) on the precision of a few traced lengths, described above.
-const std::set<std::string> known_failures = {"boeing.off@25", "boeing.off@30", "mpi_triang.off@25",
-                                               "mpi_triang.off@30"};
+// Meshes expected to fail at that angle ("name@angle"), described above.
+const std::set<std::string> known_failures = {};
+
+// The relative precision to which the input's double lengths determine its
+// geometry (see above): 8 eps times the largest ratio of longest side to height
+// over the input faces, from the 3D points; at least 1e-9.
+double input_precision_tolerance(const Mesh3& mesh) {
+  double worst = 0;
+  for (const auto f : faces(mesh)) {
+    const auto h = halfedge(f, mesh);
+    const auto& a = mesh.point(source(h, mesh));
+    const auto& b = mesh.point(target(h, mesh));
+    const auto& c = mesh.point(target(next(h, mesh), mesh));
+    const double longest2 = (std::max)({CGAL::squared_distance(a, b), CGAL::squared_distance(b, c),
+                                        CGAL::squared_distance(c, a)});
+    const double twice_area = std::sqrt(CGAL::cross_product(b - a, c - a).squared_length());
+    if (twice_area > 0) worst = (std::max)(worst, longest2 / twice_area);  // L / h = L^2 / (2 area)
+  }
+  return (std::max)(1e-9, 8 * std::numeric_limits<double>::epsilon() * worst);
+}
 
 bool verbose() {
   const char* v = std::getenv("INTRINSIC_CORPUS_VERBOSE");
@@ -124,8 +145,10 @@ std::string refine_and_check(const Mesh3& mesh, double angle, std::ostringstream
   const std::string coordinates = IT::check_validity(tri);
   if (!coordinates.empty()) problems += " coordinates invalid: " + coordinates + ";";
   if (valid.empty() && coordinates.empty()) {
-    const Subdivision_report r = check_common_subdivision(tri, mesh, mollified ? 1e300 : 1e-9);
+    const Subdivision_report r =
+        check_common_subdivision(tri, mesh, mollified ? 1e300 : input_precision_tolerance(mesh));
     problems += r.problems;
+    if (!mollified && r.area_error > 1e-9) problems += " total area off by more than 1e-9 relative;";
     line << " V=" << tri.number_of_vertices() << " inserted=" << st.inserted_vertices
          << " splits=" << st.segment_splits << " removed=" << st.removed_vertices << " subdivision V/E/F="
          << r.counts.vertices << "/" << r.counts.edges << "/" << r.counts.faces << std::setprecision(3)

@@ -11,11 +11,14 @@
 #include <CGAL/Intrinsic_triangulations/internal/normal_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/internal/normal_coordinates_geometry.h>
 
+#include <CGAL/number_utils.h>
+
 #include <array>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <string>
 #include <utility>
-#include <limits>
 #include <vector>
 
 /// \file Integer_coordinates.h
@@ -318,6 +321,26 @@ public:
     internal::Trace_geometry<FT> g;
     trace_with_layout(t, h, tr, g);
     return tr;
+  }
+
+  /// The length of intrinsic edge `e` measured on the input: the distance
+  /// between its ends in the layout of the input faces it crosses (for an edge
+  /// along an input edge between two input vertices, that edge's length).
+  /// Empty when it cannot be measured that way (an edge along part of an
+  /// input edge). Hook used by `Intrinsic_triangulation` after flips of nearly
+  /// degenerate diamonds, whose lengths rounding determines poorly.
+  template <class Tri> std::optional<FT> length_on_input(const Tri& t, Edge_index e) const {
+    const Halfedge_index h = Delta_complex::halfedge(e);
+    if (n_[e.idx()] < 0) {
+      const Location &a = loc_[t.complex().source(h).idx()], &b = loc_[t.complex().target(h).idx()];
+      if (!a.is_vertex() || !b.is_vertex()) return std::nullopt;
+      return input_length_[shared_[e.idx()] / 2];
+    }
+    Intrinsic_edge_trace tr;
+    internal::Trace_geometry<FT> g;
+    trace_with_layout(t, h, tr, g);
+    const Vec d = g.T - g.S;
+    return CGAL::sqrt(d.x * d.x + d.y * d.y);
   }
 
   /// The input location of the point of intrinsic face `f` with barycentric

@@ -17,6 +17,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -382,10 +383,12 @@ public:
     const Halfedge_index h = halfedge(e), t = opposite(h);
     const FT l = Traits::flipped_length(length(h), length(next(h)), length(prev(h)), length(next(t)),
                                         length(prev(t)));
+    const bool ill_conditioned = flip_needs_length_from_input(e);
     corr_.before_flip(*this, e);
     dc_.flip(e);
     length_[e.idx()] = l;
     corr_.after_flip(*this, e);
+    if (ill_conditioned) take_length_from_input(e);
   }
 
   /// Inserts a vertex at the point of barycentric coordinates `(b0,b1,b2)`
@@ -607,6 +610,37 @@ private:
     length_[edge(b_in).idx()] = joined;
     notify_after_remove_vertex(v, merged);
     return true;
+  }
+
+  // Rounded lengths determine the flipped diagonal of a nearly degenerate diamond
+  // poorly (the error grows with flipped_diagonal_condition()), and chains of such
+  // flips drift away from the surface. A policy that knows the input geometry
+  // (optional hook `length_on_input`) then measures the new edge on the input
+  // instead. Only for floating-point lengths: exact constructions do not drift.
+  static constexpr double ill_conditioned_flip = 1e4;
+  bool flip_needs_length_from_input(Edge_index e) const {
+    if constexpr (std::is_floating_point_v<FT> && requires { corr_.length_on_input(*this, e); }) {
+      const Halfedge_index h = halfedge(e), t = opposite(h);
+      return internal::flipped_diagonal_condition(length(h), length(next(h)), length(prev(h)), length(next(t)),
+                                                  length(prev(t))) > ill_conditioned_flip;
+    } else {
+      (void)e;
+      return false;
+    }
+  }
+  // Takes the policy's measure of the flipped edge `e` if it keeps both faces strictly
+  // triangular.
+  void take_length_from_input(Edge_index e) {
+    if constexpr (std::is_floating_point_v<FT> && requires { corr_.length_on_input(*this, e); }) {
+      const std::optional<FT> m = corr_.length_on_input(*this, e);
+      if (!m || !(*m > FT(0)) || !std::isfinite(*m)) return;
+      const Halfedge_index h = halfedge(e), t = opposite(h);
+      if (Traits::strict_triangle_inequality(*m, length(next(h)), length(prev(h))) &&
+          Traits::strict_triangle_inequality(*m, length(next(t)), length(prev(t))))
+        length_[e.idx()] = *m;
+    } else {
+      (void)e;
+    }
   }
 
   // Optional hook after a removal: `f` is the face that now covers the removed

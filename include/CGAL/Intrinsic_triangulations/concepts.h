@@ -54,7 +54,8 @@ concept IntrinsicTriangulationTraits = requires(const typename T::FT& x, double 
 /// `Intrinsic_triangulation::make_flipped_edge_Delaunay()`.
 /// More optional hooks:
 /// `before_insert_in_face(t, f, b)` (normalized barycentric coordinates `b`),
-/// `before_split_edge(t, h, param)`, `before_remove_vertex_flips(t, v)` and `after_mollify(t)`
+/// `before_split_edge(t, h, param)`, `before_remove_vertex_flips(t, v)`, `after_mollify(t)` and
+/// `length_on_input(t, e)` (a better length for an edge made by an ill-conditioned flip)
 /// (see `doc/Concepts/CorrespondencePolicy.h`).
 template <class P, class Tri>
 concept CorrespondencePolicy =

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 #include <utility>
 
@@ -100,6 +101,25 @@ NT flipped_diagonal(const NT& ab, const NT& bc, const NT& ca, const NT& ad, cons
   using CGAL::sqrt;
   using std::sqrt;
   return sqrt(dx * dx + dy * dy);
+}
+
+// First-order condition number of the flipped diagonal in double: a bound on
+// how much a relative perturbation of the five lengths (their rounding) is
+// amplified in the new diagonal. About 1 for well-shaped diamonds; large when
+// an old triangle is nearly flat (its apex is poorly determined by the
+// lengths) or a needle (the apex's abscissa cancels); infinite when degenerate.
+inline double flipped_diagonal_condition(double ab, double bc, double ca, double ad, double db) {
+  const std::pair<double, double> c = apex_position(ab, ca, bc, true);
+  const std::pair<double, double> d = apex_position(ab, ad, db, false);
+  const double yc = c.second, yd = -d.second;
+  const double dx = c.first - d.first, dy = yc + yd;
+  const double cd = std::sqrt(dx * dx + dy * dy);
+  if (!(yc > 0 && yd > 0 && cd > 0)) return std::numeric_limits<double>::infinity();
+  // |d apex| per unit relative change of each length: the abscissa from the law of
+  // cosines, the ordinate from y^2 = side^2 - x^2.
+  const double sx_c = (ca * ca + bc * bc + ab * ab) / ab, sx_d = (ad * ad + db * db + ab * ab) / ab;
+  const double sy_c = (ca * ca + std::abs(c.first) * sx_c) / yc, sy_d = (ad * ad + std::abs(d.first) * sx_d) / yd;
+  return (std::abs(dx) * (sx_c + sx_d) + dy * (sy_c + sy_d)) / (cd * cd);
 }
 
 // The corner angle between sides b and c, opposite side a, in radians, from double lengths.

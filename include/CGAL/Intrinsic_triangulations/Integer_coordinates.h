@@ -524,20 +524,28 @@ private:
     shared_[e.idx()] = nkl < 0 ? (input_direction(k, r_kl) ^ 1u) : null_index;
   }
 
+  // Whether an arc walk of `steps` steps can only be an endless one (inconsistent
+  // coordinates): an input edge passes each crossing once, so a walk is bounded by
+  // the number of crossings. That number costs a pass over all edges and changes
+  // with every operation, so it is computed only once a walk gets long: computing
+  // it for every walk made each insertion with integer coordinates O(E).
+  bool walk_too_long(const Delta_complex& dc, std::int64_t steps) const {
+    if (steps < 1024) return false;
+    if (crossing_total_ < 0) {
+      std::int64_t total = 0;
+      for (const Edge_index e : dc.edges()) total += npos(e);
+      crossing_total_ = total;
+    }
+    return steps >= crossing_total_ + 8;
+  }
+
   // Follows the input edge through crossing p of x into face(x) up to the vertex where it ends.
   Halfedge_index follow_arc(const Delta_complex& dc, Halfedge_index x, std::int64_t p) const {
     if (dc.is_border(x)) {
       const std::int64_t n = npos(Delta_complex::edge(x));
       return Delta_complex::opposite(follow_arc(dc, Delta_complex::opposite(x), n - 1 - p));
     }
-    // An input edge crosses each crossing point once: the walk is bounded by all crossings.
-    if (crossing_total_ < 0) {
-      std::int64_t total = 0;
-      for (const Edge_index e : dc.edges()) total += npos(e);
-      crossing_total_ = total;
-    }
-    const std::int64_t guard = crossing_total_ + 8;
-    for (std::int64_t step = 0; step < guard; ++step) {
+    for (std::int64_t step = 0; !walk_too_long(dc, step); ++step) {
       const Counts F = counts(dc, x);
       if (p < 0 || p >= F.n[0]) throw Intrinsic_error("Integer_coordinates: crossing index out of range");
       const Halfedge_index nx = dc.next(x), px = dc.next(nx);

@@ -306,6 +306,48 @@ TEST(DeltaComplex, RejectsANonManifoldVertexJoiningTwoFans) {
   EXPECT_THROW(Delta_complex(5, {{0, 1, 2}, {0, 3, 4}}, {{0, 1, 2}, {3, 4, 5}}, 6), IT::Invalid_connectivity);
 }
 
+// Halfedge arrays of the bowtie above: faces (0,1,2) and (0,3,4); edge k has
+// its face's side 2k and the border twin 2k+1; the border loops are
+// 1 -> 5 -> 3 -> 1 and 7 -> 11 -> 9 -> 7.
+struct Bowtie_halfedges {
+  std::vector<IT::size_type> next{2, 5, 4, 1, 0, 3, 8, 11, 10, 7, 6, 9};
+  std::vector<IT::size_type> target{1, 0, 2, 1, 0, 2, 3, 0, 4, 3, 0, 4};
+  std::vector<IT::size_type> face;
+  Bowtie_halfedges() {
+    const IT::size_type n = IT::null_index;
+    face = {0, n, 0, n, 0, n, 1, n, 1, n, 1, n};
+  }
+};
+
+TEST(DeltaComplex, FromHalfedgesReportsANonManifoldVertexOfAValidHalfedgeStructure) {
+  Bowtie_halfedges b;
+  try {
+    (void)Delta_complex::from_halfedges(5, 2, b.next, b.target, b.face);
+    FAIL() << "the bowtie was accepted";
+  } catch (const IT::Invalid_connectivity& e) {
+    EXPECT_NE(std::string(e.what()).find("non-manifold vertex 0"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)Delta_complex::from_consistent_halfedges(5, 2, b.next, b.target, b.face),
+               IT::Invalid_connectivity);
+  // One of its triangles alone (vertices 0, 1, 2; edges 0, 1, 2) is accepted by both.
+  const std::vector<IT::size_type> next{2, 5, 4, 1, 0, 3}, target{1, 0, 2, 1, 0, 2};
+  const std::vector<IT::size_type> face{0, IT::null_index, 0, IT::null_index, 0, IT::null_index};
+  EXPECT_TRUE(Delta_complex::from_halfedges(3, 1, next, target, face).check_validity().empty());
+  EXPECT_TRUE(Delta_complex::from_consistent_halfedges(3, 1, next, target, face).check_validity().empty());
+}
+
+TEST(DeltaComplex, FromHalfedgesReportsTwoBorderHalfedgesWithTheSameNextInsteadOfWalkingForever) {
+  // Border halfedge 1 (1 -> 0) is given next 11 (0 -> 4), which halfedge 7
+  // (3 -> 0) also has: every local check passes (same face, matching ends),
+  // but the walk around vertex 0 from halfedge 1 enters the cycle 10, 7 and
+  // never comes back. It must end with an error.
+  Bowtie_halfedges b;
+  b.next[1] = 11;
+  EXPECT_THROW((void)Delta_complex::from_halfedges(5, 2, b.next, b.target, b.face), IT::Invalid_connectivity);
+  EXPECT_THROW((void)Delta_complex::from_consistent_halfedges(5, 2, b.next, b.target, b.face),
+               IT::Invalid_connectivity);
+}
+
 TEST(DeltaComplex, AcceptsTwoTrianglesGluedAlongAllThreeEdgesAsASphere) {
   // Face (0,1,2) and face (0,2,1) glued along e0 = 01, e1 = 12, e2 = 20.
   const Delta_complex c(3, {{0, 1, 2}, {0, 2, 1}}, {{0, 1, 2}, {2, 1, 0}}, 3);

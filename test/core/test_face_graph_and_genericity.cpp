@@ -632,6 +632,12 @@ TEST(Genericity, InvalidFaceGraphInputsThrowTypedErrors) {
                d = m.add_vertex({0, 1, 0});
     m.add_face(a, b, c, d);
     EXPECT_THROW(Tri{m}, IT::Invalid_connectivity);
+    try {
+      const Tri t{m};
+      ADD_FAILURE() << "a quad was accepted";
+    } catch (const IT::Invalid_connectivity& e) {
+      EXPECT_NE(std::string(e.what()).find("face 0 is not a triangle (4 sides)"), std::string::npos) << e.what();
+    }
   }
   {  // a collinear triangle: rejected by the strict check, accepted and mollified otherwise
     Mesh m;

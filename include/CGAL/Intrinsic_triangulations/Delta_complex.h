@@ -76,47 +76,25 @@ public:
                                       std::vector<size_type> next, std::vector<size_type> target,
                                       std::vector<size_type> face,
                                       const std::vector<size_type>& face_halfedge = {}) {
-    Delta_complex c;
-    const std::size_t nh = next.size();
-    if (nh % 2 != 0 || target.size() != nh || face.size() != nh)
-      throw Invalid_connectivity("halfedge arrays of inconsistent sizes");
-    if (number_of_faces == 0) throw Invalid_connectivity("the triangulation has no face");
-    c.next_ = std::move(next);
-    c.target_ = std::move(target);
-    c.face_ = std::move(face);
-    c.v_halfedge_.assign(number_of_vertices, null_index);
-    c.f_halfedge_.assign(number_of_faces, null_index);
-    std::vector<size_type> incoming(number_of_vertices, 0);
-    for (size_type h = 0; h < nh; ++h) {
-      const size_type n = c.next_[h], v = c.target_[h], f = c.face_[h];
-      if (n >= nh || v >= number_of_vertices || (f != null_index && f >= number_of_faces))
-        throw Invalid_connectivity("halfedge " + std::to_string(h) + " has an index out of range");
-      if (c.face_[n] != f || c.target_[n ^ 1u] != v)
-        throw Invalid_connectivity("halfedge " + std::to_string(h) + ": next is not its successor in its face");
-      ++incoming[v];
-      if (c.v_halfedge_[v] == null_index || (f == null_index && c.face_[c.v_halfedge_[v]] != null_index))
-        c.v_halfedge_[v] = h;
-      if (f != null_index) {
-        if (c.next_[c.next_[n]] != h) throw Invalid_connectivity("face " + std::to_string(f) + " is not a triangle");
-        c.f_halfedge_[f] = h;
-      }
-    }
-    if (!face_halfedge.empty()) {
-      if (face_halfedge.size() != number_of_faces) throw Invalid_connectivity("one halfedge per face is needed");
-      for (size_type f = 0; f < number_of_faces; ++f) {
-        if (face_halfedge[f] >= nh || c.face_[face_halfedge[f]] != f)
-          throw Invalid_connectivity("face " + std::to_string(f) + ": its halfedge is not in it");
-        c.f_halfedge_[f] = face_halfedge[f];
-      }
-    }
-    for (size_type f = 0; f < number_of_faces; ++f)
-      if (c.f_halfedge_[f] == null_index) throw Invalid_connectivity("face " + std::to_string(f) + " has no halfedge");
-    for (size_type v = 0; v < number_of_vertices; ++v) {
-      if (c.v_halfedge_[v] == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
-      if (c.degree(Vertex_index(v)) != incoming[v])
-        throw Invalid_connectivity("non-manifold vertex " + std::to_string(v) + " (several fans of faces)");
-    }
-    return c;
+    return assemble(number_of_vertices, number_of_faces, std::move(next), std::move(target), std::move(face),
+                    face_halfedge, true);
+  }
+
+  /// Same as `from_halfedges()` for arrays known to be consistent, as those
+  /// read from a valid halfedge graph: the next halfedge of each halfedge
+  /// starts where it ends and lies in the same face (or border loop), and
+  /// each face is a cycle of three halfedges. This is a precondition, not
+  /// checked (the FaceGraph constructor checks that faces are triangles by
+  /// counting their sides while reading, which is much cheaper than following
+  /// `next` at random). Indices out of range, vertices in no face and
+  /// non-manifold vertices are still reported.
+  /// \throws Invalid_connectivity as `from_halfedges()`.
+  static Delta_complex from_consistent_halfedges(size_type number_of_vertices, size_type number_of_faces,
+                                                 std::vector<size_type> next, std::vector<size_type> target,
+                                                 std::vector<size_type> face,
+                                                 const std::vector<size_type>& face_halfedge = {}) {
+    return assemble(number_of_vertices, number_of_faces, std::move(next), std::move(target), std::move(face),
+                    face_halfedge, false);
   }
 
   /// @}
@@ -483,14 +461,62 @@ public:
       if (is_removed(h) || target(h) != v) return "vertex " + std::to_string(v) + ": bad halfedge";
       const bool has_border = has_incoming_border[v] != 0;
       if (has_border != is_border(h)) return "vertex " + std::to_string(v) + ": halfedge is not its border halfedge";
-      if (degree(v) != incoming[v]) return "vertex " + std::to_string(v) + " is not manifold";
     }
+    const size_type bad = first_vertex_with_several_fans(incoming);
+    if (bad != null_index) return "vertex " + std::to_string(bad) + " is not manifold";
     return {};
   }
 
   /// @}
 
 private:
+  static Delta_complex assemble(size_type number_of_vertices, size_type number_of_faces,
+                                std::vector<size_type> next, std::vector<size_type> target, std::vector<size_type> face,
+                                const std::vector<size_type>& face_halfedge, bool check_consistency) {
+    Delta_complex c;
+    const std::size_t nh = next.size();
+    if (nh % 2 != 0 || target.size() != nh || face.size() != nh)
+      throw Invalid_connectivity("halfedge arrays of inconsistent sizes");
+    if (number_of_faces == 0) throw Invalid_connectivity("the triangulation has no face");
+    c.next_ = std::move(next);
+    c.target_ = std::move(target);
+    c.face_ = std::move(face);
+    c.v_halfedge_.assign(number_of_vertices, null_index);
+    c.f_halfedge_.assign(number_of_faces, null_index);
+    std::vector<size_type> incoming(number_of_vertices, 0);
+    for (size_type h = 0; h < nh; ++h) {
+      const size_type n = c.next_[h], v = c.target_[h], f = c.face_[h];
+      if (n >= nh || v >= number_of_vertices || (f != null_index && f >= number_of_faces))
+        throw Invalid_connectivity("halfedge " + std::to_string(h) + " has an index out of range");
+      if (check_consistency && (c.face_[n] != f || c.target_[n ^ 1u] != v))
+        throw Invalid_connectivity("halfedge " + std::to_string(h) + ": next is not its successor in its face");
+      ++incoming[v];
+      if (c.v_halfedge_[v] == null_index || (f == null_index && c.face_[c.v_halfedge_[v]] != null_index))
+        c.v_halfedge_[v] = h;
+      if (f != null_index) {
+        if (check_consistency && c.next_[c.next_[n]] != h)
+          throw Invalid_connectivity("face " + std::to_string(f) + " is not a triangle");
+        if (face_halfedge.empty()) c.f_halfedge_[f] = h;
+      }
+    }
+    if (!face_halfedge.empty()) {
+      if (face_halfedge.size() != number_of_faces) throw Invalid_connectivity("one halfedge per face is needed");
+      for (size_type f = 0; f < number_of_faces; ++f) {
+        if (face_halfedge[f] >= nh || c.face_[face_halfedge[f]] != f)
+          throw Invalid_connectivity("face " + std::to_string(f) + ": its halfedge is not in it");
+        c.f_halfedge_[f] = face_halfedge[f];
+      }
+    }
+    for (size_type f = 0; f < number_of_faces; ++f)
+      if (c.f_halfedge_[f] == null_index) throw Invalid_connectivity("face " + std::to_string(f) + " has no halfedge");
+    for (size_type v = 0; v < number_of_vertices; ++v)
+      if (c.v_halfedge_[v] == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
+    const size_type bad = c.first_vertex_with_several_fans(incoming);
+    if (bad != null_index)
+      throw Invalid_connectivity("non-manifold vertex " + std::to_string(bad) + " (several fans of faces)");
+    return c;
+  }
+
   void set_triangle(size_type f, size_type a, size_type b, size_type c) {
     next_[a] = b; next_[b] = c; next_[c] = a;
     face_[a] = face_[b] = face_[c] = f;
@@ -576,11 +602,33 @@ private:
     }
     std::vector<size_type> incoming(nv, 0);
     for (size_type h = 0; h < next_.size(); ++h) ++incoming[target_[h]];
-    for (size_type v = 0; v < nv; ++v) {
+    for (size_type v = 0; v < nv; ++v)
       if (v_halfedge_[v] == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
-      if (degree(Vertex_index(v)) != incoming[v])
-        throw Invalid_connectivity("non-manifold vertex " + std::to_string(v) + " (several fans of faces)");
+    const size_type bad = first_vertex_with_several_fans(incoming);
+    if (bad != null_index)
+      throw Invalid_connectivity("non-manifold vertex " + std::to_string(bad) + " (several fans of faces)");
+  }
+
+  // The first live vertex whose fan, walked from its halfedge, does not meet
+  // exactly its `incoming[v]` incoming halfedges (several fans, or a corrupt
+  // `next`), or null_index. Each walk stops after `incoming[v]` steps, so a
+  // corrupt `next` cannot make it loop forever.
+  size_type first_vertex_with_several_fans(const std::vector<size_type>& incoming) const {
+    const size_type nv = vertex_capacity(), nh = halfedge_capacity();
+    for (size_type v = 0; v < nv; ++v) {
+      const size_type h0 = v_halfedge_[v];
+      if (h0 == null_index) continue;
+      const size_type limit = incoming[v];
+      size_type h = h0, steps = 0;
+      do {
+        const size_type n = next_[h];
+        if (n >= nh) return v;
+        h = n ^ 1u;
+        ++steps;
+      } while (h != h0 && steps < limit);
+      if (h != h0 || steps != limit) return v;
     }
+    return null_index;
   }
   std::vector<size_type> next_, target_, face_;
   std::vector<size_type> v_halfedge_, f_halfedge_;

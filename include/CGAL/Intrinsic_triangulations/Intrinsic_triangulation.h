@@ -105,7 +105,9 @@ public:
   /// Builds the intrinsic triangulation of a triangulated FaceGraph `g`: the
   /// connectivity of `g` and the lengths of its edges between the points of
   /// the vertex point map (2D or 3D points of any CGAL kernel). `g` is only
-  /// read. Named parameters: `vertex_point_map` (default: the internal
+  /// read; it must be a valid halfedge graph (`CGAL::is_valid_halfedge_graph()`:
+  /// its own next, opposite, target and face relations consistent), which is
+  /// not checked again. Named parameters: `vertex_point_map` (default: the internal
   /// `CGAL::vertex_point` map), `vertex_index_map`, `face_index_map`,
   /// `halfedge_index_map`.
   /// \throws Invalid_connectivity for non-triangle faces, non-manifold
@@ -118,8 +120,9 @@ public:
                                    const NamedParameters& np = parameters::default_values(),
                                    Geometry_check check = Geometry_check::strict) {
     auto arrays = internal::read_face_graph<FT>(g, np, [](const FT& x) { return Traits::sqrt(x); });
-    dc_ = Delta_complex::from_halfedges(arrays.number_of_vertices, arrays.number_of_faces, std::move(arrays.next),
-                                        std::move(arrays.target), std::move(arrays.face), arrays.face_halfedge);
+    dc_ = Delta_complex::from_consistent_halfedges(arrays.number_of_vertices, arrays.number_of_faces,
+                                                   std::move(arrays.next), std::move(arrays.target),
+                                                   std::move(arrays.face), arrays.face_halfedge);
     set_geometry(std::move(arrays.lengths), check);
   }
 
@@ -337,8 +340,7 @@ public:
   /// The number of edges that are not locally Delaunay, ignoring constrained edges.
   size_type number_of_non_Delaunay_edges() const {
     size_type n = 0;
-    for (const Edge_index e : edges())
-      if (!is_constrained(e) && !is_Delaunay(e)) ++n;
+    for_each_non_Delaunay_edge([this](Edge_index e) { return is_constrained(e); }, [&n](Edge_index) { ++n; });
     return n;
   }
   /// Whether every unconstrained edge is locally Delaunay.
@@ -677,8 +679,7 @@ public:
     // once and queueing the failures: cheaper on nearly Delaunay inputs.
     std::vector<Edge_index> stack;
     std::vector<unsigned char> queued(dc_.edge_capacity(), 0);
-    for (const Edge_index e : edges())
-      if (!is_fixed(e) && !is_Delaunay(e)) { stack.push_back(e); queued[e.idx()] = 1; }
+    for_each_non_Delaunay_edge(is_fixed, [&](Edge_index e) { stack.push_back(e); queued[e.idx()] = 1; });
     std::size_t flips = 0;
     const std::size_t bound = 1000 * (std::size_t(number_of_edges()) + 10);
     while (!stack.empty()) {
@@ -806,6 +807,30 @@ private:
       u[k] = u[k] - FT(1);
       const FT d2 = -(l[0] * l[0] * u[0] * u[1] + l[1] * l[1] * u[1] * u[2] + l[2] * l[2] * u[2] * u[0]);
       return Traits::sqrt(d2 > FT(0) ? d2 : FT(0));
+    }
+  }
+
+  // Calls `found(e)` for every live edge, in index order, that is not
+  // `is_fixed(e)` and not locally Delaunay. With double lengths, an edge whose
+  // two opposite angles are certainly acute (both u^2 + v^2 - w^2 above their
+  // rounding error bound) is Delaunay for any correct predicate; that test is
+  // made inline, and only the other edges go through the traits' predicate
+  // (this halves the time of the scan on large meshes: it is most of
+  // flip_to_Delaunay on nearly Delaunay inputs).
+  template <class IsFixed, class Found>
+  void for_each_non_Delaunay_edge(const IsFixed& is_fixed, const Found& found) const {
+    const size_type ne = dc_.edge_capacity();
+    for (size_type e = 0; e < ne; ++e) {
+      const Edge_index ei(e);
+      if (dc_.is_removed(ei) || is_fixed(ei)) continue;
+      if constexpr (std::is_same_v<FT, double>) {
+        const Halfedge_index h = halfedge(ei), t = opposite(h);
+        if (dc_.is_border(h) || dc_.is_border(t)) continue;
+        if (internal::certainly_acute(length_[next(h).idx() / 2], length_[next(next(h)).idx() / 2], length_[e]) &&
+            internal::certainly_acute(length_[next(t).idx() / 2], length_[next(next(t)).idx() / 2], length_[e]))
+          continue;
+      }
+      if (!is_Delaunay(ei)) found(ei);
     }
   }
 

@@ -107,7 +107,9 @@ struct Face_graph_arrays {
   std::vector<FT> lengths;                    // per edge
 };
 
-// Reads the graph's own halfedge structure; triangulation vertex i is the
+// Reads the graph's own halfedge structure (precondition: a valid halfedge
+// graph, as CGAL::is_valid_halfedge_graph checks; faces that are not
+// triangles are reported); triangulation vertex i is the
 // vertex of index i of the graph's (initialized) vertex index map, face f
 // likewise, and edge e the e-th edge of edges(g).
 template <class FT, class FaceGraph, class NamedParameters, class Sqrt>
@@ -137,16 +139,36 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
   // of a Triangulation_2 (its edge descriptor has no hash).
   const auto him = get_initialized_halfedge_index_map(g, np);
   const std::size_t nh = static_cast<std::size_t>(num_halfedges(g));
-  std::vector<size_type> edge_of(nh, null_index);
+  // Whether the graph's own halfedge indices already are ours (edge e has
+  // halfedges 2e and 2e+1, as in a Surface_mesh without garbage): then the
+  // numbering needs no table, whose look-ups (a random access per halfedge)
+  // are otherwise a good part of the reading time.
   std::size_t ne = 0;
+  bool same_numbering = true;
   for (const auto& e : edges(g)) {
     const std::size_t i = get(him, halfedge(e, g)), j = get(him, opposite(halfedge(e, g), g));
     if (i >= nh || j >= nh)
       throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
-    edge_of[i] = edge_of[j] = static_cast<size_type>(ne++);
+    same_numbering = same_numbering && i == 2 * ne && j == 2 * ne + 1;
+    ++ne;
+  }
+  same_numbering = same_numbering && nh == 2 * ne;
+  std::vector<size_type> edge_of;
+  if (!same_numbering) {
+    edge_of.assign(nh, null_index);
+    size_type k = 0;
+    for (const auto& e : edges(g)) {
+      edge_of[get(him, halfedge(e, g))] = k;
+      edge_of[get(him, opposite(halfedge(e, g), g))] = k;
+      ++k;
+    }
   }
   const auto ours = [&](const auto& h) -> size_type {
     const std::size_t i = get(him, h);
+    if (same_numbering) {
+      if (i >= nh) throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
+      return static_cast<size_type>(i);
+    }
     if (i >= nh || edge_of[i] == null_index)
       throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
     return static_cast<size_type>(2 * std::size_t(edge_of[i]) + (i < get(him, opposite(h, g)) ? 0 : 1));
@@ -155,11 +177,20 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
   out.target.assign(2 * ne, null_index);
   out.face.assign(2 * ne, null_index);
   out.lengths.resize(ne);
+  // Sides per face: in a valid halfedge graph the halfedges of a face form
+  // one cycle, so a face is a triangle exactly when it has three.
+  std::vector<unsigned char> sides(nf, 0);
+  const auto face_number = [&](const auto& f) -> size_type {
+    const std::size_t i = get(fim, f);
+    if (i >= nf) throw Invalid_argument("the input's face indices are out of range: collect its garbage first");
+    if (sides[i] < 255) ++sides[i];
+    return static_cast<size_type>(i);
+  };
   using GT = boost::graph_traits<FaceGraph>;
   for (const auto& e : edges(g)) {
-    const std::size_t ei = edge_of[get(him, halfedge(e, g))];
     const auto h0 = halfedge(e, g);
     const auto h1 = opposite(h0, g);
+    const std::size_t ei = same_numbering ? get(him, h0) / 2 : edge_of[get(him, h0)];
     const std::size_t v0 = get(vim, target(h0, g)), v1 = get(vim, target(h1, g));
     if (v0 >= nv || v1 >= nv)
       throw Invalid_argument("the input's vertex indices are not in [0, number of vertices): collect its garbage first");
@@ -169,9 +200,20 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
     out.target[k0] = static_cast<size_type>(v0);
     out.target[k1] = static_cast<size_type>(v1);
     const auto f0 = face(h0, g), f1 = face(h1, g);
-    if (f0 != GT::null_face()) out.face[k0] = static_cast<size_type>(get(fim, f0));
-    if (f1 != GT::null_face()) out.face[k1] = static_cast<size_type>(get(fim, f1));
-    out.lengths[ei] = point_distance<FT>(get(vpm, target(h1, g)), get(vpm, target(h0, g)), sqrt_);
+    if (f0 != GT::null_face()) out.face[k0] = face_number(f0);
+    if (f1 != GT::null_face()) out.face[k1] = face_number(f1);
+  }
+  // The lengths in a loop of their own: reading the points is a random access
+  // per edge end, and a short loop body lets many of them be in flight at once
+  // (measured: about twice faster than inside the loop above).
+  {
+    std::size_t k = 0;
+    for (const auto& e : edges(g)) {
+      const auto h0 = halfedge(e, g);
+      const std::size_t ei = same_numbering ? k : edge_of[get(him, h0)];
+      out.lengths[ei] = point_distance<FT>(get(vpm, source(h0, g)), get(vpm, target(h0, g)), sqrt_);
+      ++k;
+    }
   }
   out.face_halfedge.assign(nf, null_index);
   for (const auto& f : faces(g)) {
@@ -179,6 +221,11 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
     if (fi >= nf) throw Invalid_argument("the input's face indices are out of range: collect its garbage first");
     out.face_halfedge[fi] = ours(halfedge(f, g));
   }
+  for (std::size_t f = 0; f < nf; ++f)
+    if (sides[f] != 3)
+      throw Invalid_connectivity("face " + std::to_string(f) + " is not a triangle (" +
+                                 (sides[f] == 255 ? std::string("255 or more") : std::to_string(int(sides[f]))) +
+                                 " sides)");
   return out;
 }
 

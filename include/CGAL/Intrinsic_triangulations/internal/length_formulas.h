@@ -103,6 +103,16 @@ NT flipped_diagonal(const NT& ab, const NT& bc, const NT& ca, const NT& ad, cons
   return sqrt(dx * dx + dy * dy);
 }
 
+// Whether the corner between sides u and v, opposite w, is certainly acute:
+// u^2 + v^2 - w^2 > 0 beyond the rounding errors of its evaluation in double
+// (8 units of roundoff of the sum of squares, squares far from overflow and
+// underflow). False only means "not certain".
+inline bool certainly_acute(double u, double v, double w) {
+  const double a = u * u, b = v * v, c = w * w;
+  const double s = a + b + c;
+  return s > 1e-280 && s < 1e280 && a + b - c > 4 * std::numeric_limits<double>::epsilon() * s;
+}
+
 // First-order condition number of the flipped diagonal in double: a bound on
 // how much a relative perturbation of the five lengths (their rounding) is
 // amplified in the new diagonal. About 1 for well-shaped diamonds; large when

@@ -205,7 +205,7 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
   }
   // The lengths in a loop of their own: reading the points is a random access
   // per edge end, and a short loop body lets many of them be in flight at once
-  // (measured: about twice faster than inside the loop above).
+  // (measured on armadillo.off: the whole reading 1.98 -> 1.35-1.55 ms).
   {
     std::size_t k = 0;
     for (const auto& e : edges(g)) {

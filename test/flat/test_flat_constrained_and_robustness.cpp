@@ -41,6 +41,7 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -393,6 +394,82 @@ T diamond(const std::array<Point, 4>& p) {
   };
   return T(std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}},
            std::vector<std::array<double, 3>>{{d(0, 1), d(1, 2), d(2, 0)}, {d(0, 2), d(2, 3), d(3, 0)}});
+}
+
+// The exact sign of cot(alpha1) + cot(alpha2), alpha_k the angle opposite o_k in the triangle
+// (a_k, b_k, o_k), in CORE::Expr from Heron's formula. It is also the sign of sin(alpha1 + alpha2),
+// so it decides the convexity of a corner made of the two angles.
+CGAL::Sign exact_two_angle_cotan_sum_sign(double a1, double b1, double o1, double a2, double b2, double o2) {
+  // cot = X / (4 area) with X = a^2 + b^2 - o^2: the sign of X1 (4 area2) + X2 (4 area1), free of
+  // divisions (CORE's division can fail on a divisor it cannot bound away from zero).
+  using E = CORE::Expr;
+  const auto x = [](const E& a, const E& b, const E& o) { return a * a + b * b - o * o; };
+  const auto four_area = [](const E& a, const E& b, const E& o) {
+    return CGAL::sqrt((a + b + o) * (a + b - o) * (a - b + o) * (b + o - a));
+  };
+  const E A1(a1), B1(b1), O1(o1), A2(a2), B2(b2), O2(o2);
+  return CGAL::sign(x(A1, B1, O1) * four_area(A2, B2, O2) + x(A2, B2, O2) * four_area(A1, B1, O1));
+}
+
+double distance(const Point& p, const Point& q) {
+  const double dx = p.x() - q.x(), dy = p.y() - q.y();
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+TEST(Robustness, DefaultDelaunayAndConvexityPredicatesEqualTheExactSignOnRightAngledCocircularAndTiedDiamonds) {
+  // Diamonds (p0, p1, p2) + (p0, p2, p3) with the diagonal p0 p2, in the families whose signs
+  // are hardest in floating point: rotated rectangles (both opposite angles nearly right: the
+  // accurate-squares stage), points rounded onto a circle and isosceles trapezoids (opposite
+  // signs, nearly equal magnitudes: the double-double stage), integer rectangles with integer
+  // diagonals (exact ties: the exact stage) and all of them scaled far out of the filters' range.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> side(0.1, 10), turn(0, 2 * std::numbers::pi), unit(0.05, 0.95);
+  std::vector<std::pair<std::string, std::array<Point, 4>>> cases;
+  for (int k = 0; k < 150; ++k) {
+    const double w = side(rng), h = side(rng), t = turn(rng), c = std::cos(t), s = std::sin(t);
+    const auto at = [&](double x, double y) { return Point(c * x - s * y, s * x + c * y); };
+    cases.push_back({"rectangle", {at(0, 0), at(w, 0), at(w, h), at(0, h)}});
+  }
+  for (int k = 0; k < 150; ++k) {
+    std::array<Point, 4> p;
+    for (int q = 0; q < 4; ++q) {
+      const double a = (q + unit(rng)) * std::numbers::pi / 2;
+      p[q] = Point(std::cos(a), std::sin(a));
+    }
+    cases.push_back({"circle", p});
+  }
+  for (int k = 0; k < 150; ++k) {
+    const double a = side(rng), b = side(rng), h = side(rng);
+    cases.push_back({"trapezoid", {Point(-a, 0), Point(a, 0), Point(b, h), Point(-b, h)}});
+  }
+  for (const auto& [w, h] : std::vector<std::pair<double, double>>{{3, 4}, {5, 12}, {8, 15}, {20, 21}, {7, 24}})
+    cases.push_back({"integer rectangle", {Point(0, 0), Point(w, 0), Point(w, h), Point(0, h)}});
+
+  std::map<std::string, std::array<int, 3>> signs_seen;  // per family: negative, zero, positive
+  for (const auto& [family, p] : cases) {
+    for (const double scale : {1.0, 0x1p-60, 1e-35, 1e35}) {
+      const double e = scale * distance(p[0], p[2]), a1 = scale * distance(p[0], p[1]),
+                   b1 = scale * distance(p[1], p[2]), a2 = scale * distance(p[2], p[3]),
+                   b2 = scale * distance(p[3], p[0]);
+      ASSERT_TRUE(IT::Filtered_intrinsic_traits::strict_triangle_inequality(a1, b1, e)) << family;
+      ASSERT_TRUE(IT::Filtered_intrinsic_traits::strict_triangle_inequality(a2, b2, e)) << family;
+      const CGAL::Sign exact = exact_two_angle_cotan_sum_sign(a1, b1, e, a2, b2, e);
+      ASSERT_EQ(IT::Filtered_intrinsic_traits::delaunay_sign(a1, b1, e, a2, b2), exact)
+          << family << " scale " << scale << std::hexfloat << ": " << a1 << " " << b1 << " " << e << " " << a2
+          << " " << b2;
+      if (scale == 1.0) ++signs_seen[family][exact + 1];
+      // The corner at p0 is made of the angles (p1 p0 p2), opposite b1, and (p2 p0 p3), opposite a2.
+      ASSERT_EQ(IT::Filtered_intrinsic_traits::convex_corner_sign(e, a1, b1, b2, a2),
+                exact_two_angle_cotan_sum_sign(a1, e, b1, e, b2, a2))
+          << family << " scale " << scale;
+    }
+  }
+  // The rounded rectangles and circles fall on both sides of the tie; the integer ones are ties.
+  for (const char* family : {"rectangle", "circle"}) {
+    EXPECT_GT(signs_seen[family][0], 10) << family;
+    EXPECT_GT(signs_seen[family][2], 10) << family;
+  }
+  EXPECT_EQ(signs_seen["integer rectangle"][1], 5);
 }
 
 TEST(Robustness, DoublePredicatesLeaveANonDelaunayEdgeThatTheDefaultTraitsFlip) {

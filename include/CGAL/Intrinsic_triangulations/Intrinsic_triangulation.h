@@ -677,24 +677,33 @@ public:
     };
     // Seeding the queue with every edge is the same as checking every edge
     // once and queueing the failures: cheaper on nearly Delaunay inputs.
+    // An edge found non-Delaunay by that scan is not tested again when popped
+    // unless a flip changed its diamond meanwhile (it is then a side of the
+    // flipped diamond, marked for a test).
+    enum : unsigned char { not_queued, queued_to_test, queued_non_Delaunay };
     std::vector<Edge_index> stack;
-    std::vector<unsigned char> queued(dc_.edge_capacity(), 0);
-    for_each_non_Delaunay_edge(is_fixed, [&](Edge_index e) { stack.push_back(e); queued[e.idx()] = 1; });
+    std::vector<unsigned char> state(dc_.edge_capacity(), not_queued);
+    for_each_non_Delaunay_edge(is_fixed, [&](Edge_index e) {
+      stack.push_back(e);
+      state[e.idx()] = queued_non_Delaunay;
+    });
     std::size_t flips = 0;
     const std::size_t bound = 1000 * (std::size_t(number_of_edges()) + 10);
     while (!stack.empty()) {
       const Edge_index e = stack.back();
       stack.pop_back();
-      queued[e.idx()] = 0;
-      if (is_fixed(e) || is_Delaunay(e)) continue;
+      const bool known_non_Delaunay = state[e.idx()] == queued_non_Delaunay;
+      state[e.idx()] = not_queued;
+      if (!known_non_Delaunay && (is_fixed(e) || is_Delaunay(e))) continue;
       if (!dc_.is_flippable(e) || !is_strictly_convex(e)) continue;  // only with inexact predicates
       flip_unchecked(e);
       make_flipped_edge_Delaunay(e);
       if (++flips > bound) throw Non_termination("flip_to_Delaunay exceeded " + std::to_string(bound) + " flips");
       const Halfedge_index h = halfedge(e), t = opposite(h);
       for (const Halfedge_index g : {next(h), prev(h), next(t), prev(t)}) {
-        const Edge_index ge = edge(g);
-        if (!queued[ge.idx()]) { queued[ge.idx()] = 1; stack.push_back(ge); }
+        unsigned char& sg = state[edge(g).idx()];
+        if (sg == not_queued) stack.push_back(edge(g));
+        sg = queued_to_test;
       }
     }
     return flips;
@@ -812,24 +821,34 @@ private:
 
   // Calls `found(e)` for every live edge, in index order, that is not
   // `is_fixed(e)` and not locally Delaunay. With double lengths, an edge whose
-  // two opposite angles are certainly acute (both u^2 + v^2 - w^2 above their
-  // rounding error bound) is Delaunay for any correct predicate; that test is
-  // made inline, and only the other edges go through the traits' predicate
-  // (this halves the time of the scan on large meshes: it is most of
-  // flip_to_Delaunay on nearly Delaunay inputs).
+  // two opposite angles are certainly acute (u^2 + v^2 - w^2 above its
+  // rounding error bound) is Delaunay for any correct predicate: a pass over
+  // the faces marks the halfedges whose opposite angle is certainly acute
+  // (three lengths read per face, where a pass over the edges reads five per
+  // edge), and only the other edges go through the traits' predicate. The scan
+  // is most of flip_to_Delaunay on nearly Delaunay inputs.
   template <class IsFixed, class Found>
   void for_each_non_Delaunay_edge(const IsFixed& is_fixed, const Found& found) const {
     const size_type ne = dc_.edge_capacity();
+    std::vector<unsigned char> acute_opposite;
+    if constexpr (std::is_same_v<FT, double>) {
+      acute_opposite.assign(2 * std::size_t(ne), 0);
+      const size_type nf = dc_.face_capacity();
+      for (size_type f = 0; f < nf; ++f) {
+        const Face_index fi(f);
+        if (dc_.is_removed(fi)) continue;
+        const Halfedge_index h0 = halfedge(fi), h1 = next(h0), h2 = next(h1);
+        const double l0 = length_[h0.idx() / 2], l1 = length_[h1.idx() / 2], l2 = length_[h2.idx() / 2];
+        acute_opposite[h0.idx()] = internal::certainly_acute(l1, l2, l0);
+        acute_opposite[h1.idx()] = internal::certainly_acute(l2, l0, l1);
+        acute_opposite[h2.idx()] = internal::certainly_acute(l0, l1, l2);
+      }
+    }
     for (size_type e = 0; e < ne; ++e) {
+      if constexpr (std::is_same_v<FT, double>)
+        if (acute_opposite[2 * std::size_t(e)] && acute_opposite[2 * std::size_t(e) + 1]) continue;
       const Edge_index ei(e);
       if (dc_.is_removed(ei) || is_fixed(ei)) continue;
-      if constexpr (std::is_same_v<FT, double>) {
-        const Halfedge_index h = halfedge(ei), t = opposite(h);
-        if (dc_.is_border(h) || dc_.is_border(t)) continue;
-        if (internal::certainly_acute(length_[next(h).idx() / 2], length_[next(next(h)).idx() / 2], length_[e]) &&
-            internal::certainly_acute(length_[next(t).idx() / 2], length_[next(next(t)).idx() / 2], length_[e]))
-          continue;
-      }
       if (!is_Delaunay(ei)) found(ei);
     }
   }

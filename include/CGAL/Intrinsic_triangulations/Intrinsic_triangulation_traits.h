@@ -41,9 +41,11 @@ struct Double_length_constructions {
 /// *exact on the stored lengths*: the Delaunay test, the convexity of a
 /// diamond and the triangle inequality return the sign of the exact real
 /// expression of the stored `double` values. A forward error bound decides
-/// the common case in `double`; error-free squares (fused multiply-add) with a
-/// compensated sum settle nearly cocircular diamonds; exact rationals
-/// (`CGAL::Exact_rational`) decide true ties. The new diagonal of a flip is
+/// the common case in `double`; error-free squares (a fused multiply-add, or
+/// Dekker's product without a hardware one) with a compensated sum settle
+/// nearly cocircular diamonds, double-double arithmetic the near ties of
+/// opposite signs; an exact floating-point ring type (`CGAL::Mpzf`, else
+/// `CGAL::Exact_rational`) decides true ties. The new diagonal of a flip is
 /// rounded to a `double`, so a flip is exact up to one rounding of the new
 /// length; the sequence of flips is the one exact arithmetic would choose for
 /// those stored lengths.

@@ -33,25 +33,48 @@ struct Approximate_value {
   double error;
 };
 
-// Plain double evaluation: squares and sums each round once.
-inline Approximate_value quick_difference_of_squares(double u, double v, double w) {
-  const double s = u * u + v * v - w * w;
-  return {s, 8 * unit_roundoff * (u * u + v * v + w * w)};
-}
-
 inline void two_sum(double a, double b, double& s, double& e) {
   s = a + b;
   const double bb = s - a;
   e = (a - (s - bb)) + (b - bb);
 }
 
+// a * a = hi + lo exactly, barring overflow and underflow (the callers keep
+// the lengths within 1e-30..1e30). With a hardware fma, one instruction;
+// otherwise Dekker's product on Veltkamp's split, inline: std::fma without
+// hardware support is a library call (on the blade mesh, this stage was then
+// the largest part of the predicate's time). Both give the same result.
+inline void exact_square(double a, double& hi, double& lo) {
+  hi = a * a;
+#if defined(__FMA__) || defined(FP_FAST_FMA)
+  lo = std::fma(a, a, -hi);
+#else
+  const double t = 134217729.0 * a;  // 2^27 + 1
+  const double ah = t - (t - a), al = a - ah;
+  lo = ((ah * ah - hi) + 2 * ah * al) + al * al;
+#endif
+}
+
+// a * b = hi + lo exactly, barring overflow and underflow (as exact_square).
+inline void exact_product(double a, double b, double& hi, double& lo) {
+  hi = a * b;
+#if defined(__FMA__) || defined(FP_FAST_FMA)
+  lo = std::fma(a, b, -hi);
+#else
+  const double ta = 134217729.0 * a, tb = 134217729.0 * b;
+  const double ah = ta - (ta - a), al = a - ah, bh = tb - (tb - b), bl = b - bh;
+  lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl;
+#endif
+}
+
 // Error-free squares, then a compensated sum of the six parts (Ogita, Rump,
 // Oishi's Sum2: error at most u|s| + gamma_5^2 sum|p_i|).
 inline Approximate_value accurate_difference_of_squares(double u, double v, double w) {
-  const double uh = u * u, ul = std::fma(u, u, -uh);
-  const double vh = v * v, vl = std::fma(v, v, -vh);
-  const double wh = -(w * w), wl = -std::fma(w, w, -(w * w));
-  const double p[6] = {uh, vh, wh, ul, vl, wl};
+  double uh, ul, vh, vl, wh, wl;
+  exact_square(u, uh, ul);
+  exact_square(v, vh, vl);
+  exact_square(w, wh, wl);
+  const double p[6] = {uh, vh, -wh, ul, vl, -wl};
   double s = p[0], c = 0, abs_sum = std::abs(p[0]);
   for (int i = 1; i < 6; ++i) {
     double e;
@@ -88,8 +111,9 @@ struct Double_double {
   double hi, lo;
 };
 inline Double_double dd_square(double a) {
-  const double p = a * a;
-  return {p, std::fma(a, a, -p)};
+  Double_double r;
+  exact_square(a, r.hi, r.lo);
+  return r;
 }
 inline Double_double dd_add(const Double_double& a, const Double_double& b) {
   double s, e;
@@ -100,8 +124,8 @@ inline Double_double dd_add(const Double_double& a, const Double_double& b) {
 }
 inline Double_double dd_neg(const Double_double& a) { return {-a.hi, -a.lo}; }
 inline Double_double dd_mul(const Double_double& a, const Double_double& b) {
-  const double p = a.hi * b.hi;
-  double e = std::fma(a.hi, b.hi, -p);
+  double p, e;
+  exact_product(a.hi, b.hi, p, e);
   e += a.hi * b.lo + a.lo * b.hi;
   const double hi = p + e;
   return {hi, e - (hi - p)};
@@ -126,41 +150,35 @@ inline Sign dd_compare_sign(double u1, double v1, double w1, double u2, double v
   return ZERO;
 }
 
-// 16 area^2 = 4 u^2 v^2 - X^2 in double from an approximate X; returns false
-// when the bound does not separate it from zero.
+// 16 area^2 = 4 u^2 v^2 - X^2 in double from an approximate X, and a bound
+// on its error; returns false when the bound does not separate it from zero.
 inline bool approximate_sixteen_area_squared(double u, double v, const Approximate_value& x, double& value,
-                                             double& rel_error) {
+                                             double& error) {
   const double p = 4 * (u * u) * (v * v);
   const double xx = x.value * x.value;
   const double x_abs_err = x.error * (2 * std::abs(x.value) + x.error) + 2 * unit_roundoff * xx;
   value = p - xx;
-  const double err = 4 * unit_roundoff * p + x_abs_err + unit_roundoff * std::abs(value);
-  if (!(value > 2 * err)) return false;
-  rel_error = err / value;
-  return true;
+  error = 4 * unit_roundoff * p + x_abs_err + unit_roundoff * std::abs(value);
+  return value > 2 * error;
 }
 
 inline Sign filtered_root_sum_sign(double u1, double v1, double w1, double u2, double v2, double w2) {
   // Stage 1, the common case: both signs clear in plain double. The bound
   // 8u * (sum of squares) covers the roundings as long as the sums are far
   // from overflow and underflow (subnormal squares err by far less).
-  {
-    const double a = u1 * u1, b = v1 * v1, c = w1 * w1, d = u2 * u2, e = v2 * v2, f = w2 * w2;
-    const double s1 = a + b + c, s2 = d + e + f;
-    if (s1 > 1e-280 && s1 < 1e280 && s2 > 1e-280 && s2 < 1e280) {
-      const double x1 = a + b - c, x2 = d + e - f;
-      const double e1 = 8 * unit_roundoff * s1, e2 = 8 * unit_roundoff * s2;
-      if (x1 > e1 && x2 > e2) return POSITIVE;
-      if (x1 < -e1 && x2 < -e2) return NEGATIVE;
-    }
+  const double a = u1 * u1, b = v1 * v1, c = w1 * w1, d = u2 * u2, e = v2 * v2, f = w2 * w2;
+  const double s1 = a + b + c, s2 = d + e + f;
+  Approximate_value x1{a + b - c, 8 * unit_roundoff * s1}, x2{d + e - f, 8 * unit_roundoff * s2};
+  if (s1 > 1e-280 && s1 < 1e280 && s2 > 1e-280 && s2 < 1e280) {
+    if (x1.value > x1.error && x2.value > x2.error) return POSITIVE;
+    if (x1.value < -x1.error && x2.value < -x2.error) return NEGATIVE;
   }
   // Keep every intermediate (degree 8 in the lengths) far from overflow and underflow.
   const auto in_range = [](double t) { return t > 1e-30 && t < 1e30; };
   if (!(in_range(u1) && in_range(v1) && in_range(w1) && in_range(u2) && in_range(v2) && in_range(w2)))
     return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
 
-  Approximate_value x1 = quick_difference_of_squares(u1, v1, w1);
-  Approximate_value x2 = quick_difference_of_squares(u2, v2, w2);
+  // Stage 2: an X too close to zero for its plain bound is evaluated accurately.
   if (std::abs(x1.value) <= x1.error) {
     x1 = accurate_difference_of_squares(u1, v1, w1);
     if (std::abs(x1.value) <= x1.error) return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
@@ -172,16 +190,20 @@ inline Sign filtered_root_sum_sign(double u1, double v1, double w1, double u2, d
   const bool p1 = x1.value > 0, p2 = x2.value > 0;
   if (p1 == p2) return p1 ? POSITIVE : NEGATIVE;
 
-  // Opposite signs: compare x1^2 D2 with x2^2 D1.
-  double d1, d2, rd1, rd2;
-  if (!approximate_sixteen_area_squared(u1, v1, x1, d1, rd1) || !approximate_sixteen_area_squared(u2, v2, x2, d2, rd2))
+  // Opposite signs: compare x1^2 D2 with x2^2 D1. With relative errors r of
+  // x1, x2 (at most 1e-6) and of d1, d2, the products err by at most
+  // (2.1 r_x + r_d + 3u) of themselves; written without divisions.
+  double d1, d2, ed1, ed2;
+  if (!approximate_sixteen_area_squared(u1, v1, x1, d1, ed1) || !approximate_sixteen_area_squared(u2, v2, x2, d2, ed2))
     return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
-  const double rx1 = x1.error / std::abs(x1.value), rx2 = x2.error / std::abs(x2.value);
-  if (rx1 > 1e-6 || rx2 > 1e-6 || rd1 > 1e-6 || rd2 > 1e-6) return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
-  const double lhs = x1.value * x1.value * d2, rhs = x2.value * x2.value * d1;
-  const double rl = 2.1 * rx1 + rd2 + 3 * unit_roundoff, rr = 2.1 * rx2 + rd1 + 3 * unit_roundoff;
+  const double ax1 = std::abs(x1.value), ax2 = std::abs(x2.value);
+  if (x1.error > 1e-6 * ax1 || x2.error > 1e-6 * ax2 || ed1 > 1e-6 * d1 || ed2 > 1e-6 * d2)
+    return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
+  const double xx1 = x1.value * x1.value, xx2 = x2.value * x2.value;
+  const double lhs = xx1 * d2, rhs = xx2 * d1;
   const double diff = lhs - rhs;
-  const double bound = rl * lhs + rr * rhs + 2 * unit_roundoff * (lhs + rhs);
+  const double bound = 2.1 * x1.error * ax1 * d2 + ed2 * xx1 + 2.1 * x2.error * ax2 * d1 + ed1 * xx2 +
+                       5 * unit_roundoff * (lhs + rhs);
   Sign s = diff > 0 ? POSITIVE : NEGATIVE;
   if (std::abs(diff) <= bound) {
     s = dd_compare_sign(u1, v1, w1, u2, v2, w2);

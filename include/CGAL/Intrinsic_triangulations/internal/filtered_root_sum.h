@@ -39,29 +39,18 @@ inline void two_sum(double a, double b, double& s, double& e) {
   e = (a - (s - bb)) + (b - bb);
 }
 
-// a * a = hi + lo exactly, barring overflow and underflow (the callers keep
+// a * b = hi + lo exactly, barring overflow and underflow (the callers keep
 // the lengths within 1e-30..1e30). With a hardware fma, one instruction;
 // otherwise Dekker's product on Veltkamp's split, inline: std::fma without
-// hardware support is a library call (on the blade mesh, this stage was then
-// the largest part of the predicate's time). Both give the same result.
-inline void exact_square(double a, double& hi, double& lo) {
-  hi = a * a;
-#if defined(__FMA__) || defined(FP_FAST_FMA)
-  lo = std::fma(a, a, -hi);
-#else
-  const double t = 134217729.0 * a;  // 2^27 + 1
-  const double ah = t - (t - a), al = a - ah;
-  lo = ((ah * ah - hi) + 2 * ah * al) + al * al;
-#endif
-}
-
-// a * b = hi + lo exactly, barring overflow and underflow (as exact_square).
+// hardware support is a library call (on the blade mesh, the error-free
+// squares were then the largest part of the predicate's time). Both give the
+// same result.
 inline void exact_product(double a, double b, double& hi, double& lo) {
   hi = a * b;
 #if defined(__FMA__) || defined(FP_FAST_FMA)
   lo = std::fma(a, b, -hi);
 #else
-  const double ta = 134217729.0 * a, tb = 134217729.0 * b;
+  const double ta = 134217729.0 * a, tb = 134217729.0 * b;  // 2^27 + 1
   const double ah = ta - (ta - a), al = a - ah, bh = tb - (tb - b), bl = b - bh;
   lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl;
 #endif
@@ -71,9 +60,9 @@ inline void exact_product(double a, double b, double& hi, double& lo) {
 // Oishi's Sum2: error at most u|s| + gamma_5^2 sum|p_i|).
 inline Approximate_value accurate_difference_of_squares(double u, double v, double w) {
   double uh, ul, vh, vl, wh, wl;
-  exact_square(u, uh, ul);
-  exact_square(v, vh, vl);
-  exact_square(w, wh, wl);
+  exact_product(u, u, uh, ul);
+  exact_product(v, v, vh, vl);
+  exact_product(w, w, wh, wl);
   const double p[6] = {uh, vh, -wh, ul, vl, -wl};
   double s = p[0], c = 0, abs_sum = std::abs(p[0]);
   for (int i = 1; i < 6; ++i) {
@@ -112,7 +101,7 @@ struct Double_double {
 };
 inline Double_double dd_square(double a) {
   Double_double r;
-  exact_square(a, r.hi, r.lo);
+  exact_product(a, a, r.hi, r.lo);
   return r;
 }
 inline Double_double dd_add(const Double_double& a, const Double_double& b) {

@@ -509,11 +509,7 @@ private:
     }
     for (size_type f = 0; f < number_of_faces; ++f)
       if (c.f_halfedge_[f] == null_index) throw Invalid_connectivity("face " + std::to_string(f) + " has no halfedge");
-    for (size_type v = 0; v < number_of_vertices; ++v)
-      if (c.v_halfedge_[v] == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
-    const size_type bad = c.first_vertex_with_several_fans(incoming);
-    if (bad != null_index)
-      throw Invalid_connectivity("non-manifold vertex " + std::to_string(bad) + " (several fans of faces)");
+    c.require_every_vertex_in_one_fan(incoming);
     return c;
   }
 
@@ -602,7 +598,13 @@ private:
     }
     std::vector<size_type> incoming(nv, 0);
     for (size_type h = 0; h < next_.size(); ++h) ++incoming[target_[h]];
-    for (size_type v = 0; v < nv; ++v)
+    require_every_vertex_in_one_fan(incoming);
+  }
+
+  // Throws unless every vertex has a halfedge and exactly one fan
+  // (`incoming[v]`: the number of halfedges ending at v).
+  void require_every_vertex_in_one_fan(const std::vector<size_type>& incoming) const {
+    for (size_type v = 0; v < vertex_capacity(); ++v)
       if (v_halfedge_[v] == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
     const size_type bad = first_vertex_with_several_fans(incoming);
     if (bad != null_index)

@@ -348,6 +348,25 @@ TEST(DeltaComplex, FromHalfedgesReportsTwoBorderHalfedgesWithTheSameNextInsteadO
                IT::Invalid_connectivity);
 }
 
+TEST(DeltaComplex, FromHalfedgesRejectsAnEdgeWhoseTwoHalfedgesAreBorder) {
+  // A triangle (edges 0-2) and edge 3 joining vertices 3 and 4 by itself: its
+  // two halfedges form a border loop of their own and every local check
+  // passes, but an edge in no face has no place in a triangulation (and the
+  // triangulation's geometry check, face by face, would not see its length).
+  const IT::size_type n = IT::null_index;
+  const std::vector<IT::size_type> next{2, 5, 4, 1, 0, 3, 7, 6}, target{1, 0, 2, 1, 0, 2, 4, 3};
+  const std::vector<IT::size_type> face{0, n, 0, n, 0, n, n, n};
+  for (const bool checked : {true, false}) {
+    try {
+      (void)(checked ? Delta_complex::from_halfedges(5, 1, next, target, face)
+                     : Delta_complex::from_consistent_halfedges(5, 1, next, target, face));
+      FAIL() << "an edge in no face was accepted";
+    } catch (const IT::Invalid_connectivity& e) {
+      EXPECT_NE(std::string(e.what()).find("edge 3 is in no face"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(DeltaComplex, AcceptsTwoTrianglesGluedAlongAllThreeEdgesAsASphere) {
   // Face (0,1,2) and face (0,2,1) glued along e0 = 01, e1 = 12, e2 = 20.
   const Delta_complex c(3, {{0, 1, 2}, {0, 2, 1}}, {{0, 1, 2}, {2, 1, 0}}, 3);

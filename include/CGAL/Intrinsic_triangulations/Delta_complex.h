@@ -70,8 +70,8 @@ public:
   /// (otherwise one of its halfedges). This is how a FaceGraph is read: its
   /// own gluing, border loops included, is kept as it is.
   /// \throws Invalid_connectivity if an index is out of range, a face is not
-  ///         a triangle, `next` does not chain halfedges, a vertex is in no face
-  ///         or is not manifold (several fans).
+  ///         a triangle, `next` does not chain halfedges, a vertex or an edge is
+  ///         in no face, or a vertex is not manifold (several fans).
   static Delta_complex from_halfedges(size_type number_of_vertices, size_type number_of_faces,
                                       std::vector<size_type> next, std::vector<size_type> target,
                                       std::vector<size_type> face,
@@ -86,8 +86,8 @@ public:
   /// each face is a cycle of three halfedges. This is a precondition, not
   /// checked (the FaceGraph constructor checks that faces are triangles by
   /// counting their sides while reading, which is much cheaper than following
-  /// `next` at random). Indices out of range, vertices in no face and
-  /// non-manifold vertices are still reported.
+  /// `next` at random). Indices out of range, vertices and edges in no face
+  /// and non-manifold vertices are still reported.
   /// \throws Invalid_connectivity as `from_halfedges()`.
   static Delta_complex from_consistent_halfedges(size_type number_of_vertices, size_type number_of_faces,
                                                  std::vector<size_type> next, std::vector<size_type> target,
@@ -483,22 +483,21 @@ private:
     c.face_ = std::move(face);
     c.v_halfedge_.assign(number_of_vertices, null_index);
     c.f_halfedge_.assign(number_of_faces, null_index);
-    std::vector<size_type> incoming(number_of_vertices, 0);
     for (size_type h = 0; h < nh; ++h) {
       const size_type n = c.next_[h], v = c.target_[h], f = c.face_[h];
       if (n >= nh || v >= number_of_vertices || (f != null_index && f >= number_of_faces))
         throw Invalid_connectivity("halfedge " + std::to_string(h) + " has an index out of range");
       if (check_consistency && (c.face_[n] != f || c.target_[n ^ 1u] != v))
         throw Invalid_connectivity("halfedge " + std::to_string(h) + ": next is not its successor in its face");
-      ++incoming[v];
-      if (c.v_halfedge_[v] == null_index || (f == null_index && c.face_[c.v_halfedge_[v]] != null_index))
-        c.v_halfedge_[v] = h;
+      if (f == null_index && c.face_[h ^ 1u] == null_index)
+        throw Invalid_connectivity("edge " + std::to_string(h / 2) + " is in no face");
       if (f != null_index) {
         if (check_consistency && c.next_[c.next_[n]] != h)
           throw Invalid_connectivity("face " + std::to_string(f) + " is not a triangle");
         if (face_halfedge.empty()) c.f_halfedge_[f] = h;
       }
     }
+    c.set_vertex_halfedges();
     if (!face_halfedge.empty()) {
       if (face_halfedge.size() != number_of_faces) throw Invalid_connectivity("one halfedge per face is needed");
       for (size_type f = 0; f < number_of_faces; ++f) {
@@ -509,7 +508,7 @@ private:
     }
     for (size_type f = 0; f < number_of_faces; ++f)
       if (c.f_halfedge_[f] == null_index) throw Invalid_connectivity("face " + std::to_string(f) + " has no halfedge");
-    c.require_every_vertex_in_one_fan(incoming);
+    c.require_every_vertex_in_one_fan();
     return c;
   }
 
@@ -591,24 +590,54 @@ private:
         x = y;
       }
     }
-    for (size_type h = 0; h < next_.size(); ++h) {
-      const size_type v = target_[h];
-      if (v_halfedge_[v] == null_index || (face_[h] == null_index && face_[v_halfedge_[v]] != null_index))
-        v_halfedge_[v] = h;
-    }
-    std::vector<size_type> incoming(nv, 0);
-    for (size_type h = 0; h < next_.size(); ++h) ++incoming[target_[h]];
-    require_every_vertex_in_one_fan(incoming);
+    set_vertex_halfedges();
+    require_every_vertex_in_one_fan();
   }
 
-  // Throws unless every vertex has a halfedge and exactly one fan
-  // (`incoming[v]`: the number of halfedges ending at v).
-  void require_every_vertex_in_one_fan(const std::vector<size_type>& incoming) const {
-    for (size_type v = 0; v < vertex_capacity(); ++v)
+  // halfedge(v): the halfedge of smallest index among the border ones ending
+  // at v if there are any, else among all those ending at v (null if none).
+  // Written by unconditional stores, in decreasing order so that the smallest
+  // index is the last one written: no read of v_halfedge_ per halfedge.
+  void set_vertex_halfedges() {
+    std::vector<size_type> border;
+    for (size_type h = halfedge_capacity(); h-- > 0;) {
+      v_halfedge_[target_[h]] = h;
+      if (face_[h] == null_index) border.push_back(h);
+    }
+    for (const size_type h : border) v_halfedge_[target_[h]] = h;
+  }
+
+  // Throws unless every vertex has a halfedge and exactly one fan. The
+  // halfedges are partitioned into fans (the orbits of h -> opposite(next(h)),
+  // each ending at one vertex), so the walks from every vertex's halfedge
+  // cover them all exactly when no vertex has a second fan: one budget of
+  // steps for all walks replaces per-vertex counts of incoming halfedges, and
+  // only a failure counts them, to name the vertex.
+  void require_every_vertex_in_one_fan() const {
+    const size_type nv = vertex_capacity(), nh = halfedge_capacity();
+    size_type budget = nh;
+    bool ok = true;
+    for (size_type v = 0; v < nv && ok; ++v) {
+      const size_type h0 = v_halfedge_[v];
+      if (h0 == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
+      size_type h = h0;
+      do {
+        if (budget == 0) { ok = false; break; }
+        --budget;
+        const size_type n = next_[h];
+        if (n >= nh) { ok = false; break; }
+        h = n ^ 1u;
+      } while (h != h0);
+    }
+    if (ok && budget == 0) return;
+    std::vector<size_type> incoming(nv, 0);
+    for (size_type h = 0; h < nh; ++h) ++incoming[target_[h]];
+    for (size_type v = 0; v < nv; ++v)
       if (v_halfedge_[v] == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
     const size_type bad = first_vertex_with_several_fans(incoming);
-    if (bad != null_index)
-      throw Invalid_connectivity("non-manifold vertex " + std::to_string(bad) + " (several fans of faces)");
+    if (bad == null_index)  // only if `next` breaks the preconditions of from_consistent_halfedges()
+      throw Invalid_connectivity("the next halfedges do not form one fan around each vertex");
+    throw Invalid_connectivity("non-manifold vertex " + std::to_string(bad) + " (several fans of faces)");
   }
 
   // The first live vertex whose fan, walked from its halfedge, does not meet

@@ -871,6 +871,26 @@ private:
     length_ = std::move(lengths);
     constrained_.assign(length_.size(), 0);
     input_vertices_ = dc_.vertex_capacity();
+    // Every edge is a side of a face, and a face passing the strict triangle
+    // inequality has positive finite sides: with the strict check, the pass
+    // over the edges is needed only to name a bad edge when a face fails.
+    if (check == Geometry_check::strict) {
+      const Face_index bad = first_face_violating_triangle_inequality();
+      if (bad == Face_index()) {
+        corr_.on_build(*this);
+        return;
+      }
+      require_positive_finite_lengths();
+      const Halfedge_index h = halfedge(bad);
+      throw Invalid_geometry("face " + std::to_string(bad.idx()) + " (vertices " + std::to_string(source(h).idx()) +
+                             ", " + std::to_string(target(h).idx()) + ", " + std::to_string(target(next(h)).idx()) +
+                             ") is degenerate: its lengths violate the strict triangle inequality");
+    }
+    require_positive_finite_lengths();
+    corr_.on_build(*this);
+  }
+
+  void require_positive_finite_lengths() const {
     for (const Edge_index e : edges()) {
       const double d = Traits::to_double(length(e));
       if (!std::isfinite(d))
@@ -880,19 +900,14 @@ private:
         throw Invalid_geometry("zero-length edge between vertices " + std::to_string(source(halfedge(e)).idx()) +
                                " and " + std::to_string(target(halfedge(e)).idx()));
     }
-    if (check == Geometry_check::strict) {
-      for (const Face_index f : faces()) {
-        const auto l = side_lengths(f);
-        if (!Traits::strict_triangle_inequality(l[0], l[1], l[2])) {
-          const Halfedge_index h = halfedge(f);
-          throw Invalid_geometry("face " + std::to_string(f.idx()) + " (vertices " +
-                                 std::to_string(source(h).idx()) + ", " + std::to_string(target(h).idx()) + ", " +
-                                 std::to_string(target(next(h)).idx()) +
-                                 ") is degenerate: its lengths violate the strict triangle inequality");
-        }
-      }
+  }
+  // The first live face whose lengths violate the strict triangle inequality, or a null index.
+  Face_index first_face_violating_triangle_inequality() const {
+    for (const Face_index f : faces()) {
+      const auto l = side_lengths(f);
+      if (!Traits::strict_triangle_inequality(l[0], l[1], l[2])) return f;
     }
-    corr_.on_build(*this);
+    return Face_index();
   }
 
   Delta_complex dc_;

@@ -124,85 +124,109 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
   const std::size_t nv = static_cast<std::size_t>(std::distance(vertices(g).begin(), vertices(g).end()));
   const std::size_t nf = static_cast<std::size_t>(std::distance(faces(g).begin(), faces(g).end()));
   if (nf == 0) throw Invalid_connectivity("the input mesh has no face");
-  if (nv >= null_index || 2 * std::size_t(num_edges(g)) >= null_index)
+  if (nv >= null_index || 2 * std::size_t(num_edges(g)) >= null_index || std::size_t(num_halfedges(g)) >= null_index)
     throw Invalid_argument("the input mesh is too large for 32-bit indices");
   out.number_of_vertices = static_cast<size_type>(nv);
   out.number_of_faces = static_cast<size_type>(nf);
 
   // Edge e is the e-th edge of edges(g) (the edge index order of a
   // Surface_mesh without garbage), with our halfedge 2e the one of smaller
-  // halfedge index and 2e+1 the other; computed on the fly, so one pass
-  // suffices. (`halfedge(edge(h))` need not be canonical: CGAL's edge
-  // descriptors may remember an orientation.) The numbering goes through the
-  // halfedge index map only: CGAL 5.5 cannot make an edge index map of a
-  // Polyhedron_3 without ids (its edge descriptor always claims an id()) nor
-  // of a Triangulation_2 (its edge descriptor has no hash).
+  // halfedge index and 2e+1 the other. (`halfedge(edge(h))` need not be
+  // canonical: CGAL's edge descriptors may remember an orientation.) The
+  // numbering goes through the halfedge index map only: CGAL 5.5 cannot make
+  // an edge index map of a Polyhedron_3 without ids (its edge descriptor
+  // always claims an id()) nor of a Triangulation_2 (its edge descriptor has
+  // no hash).
   const auto him = get_initialized_halfedge_index_map(g, np);
   const std::size_t nh = static_cast<std::size_t>(num_halfedges(g));
-  // Whether the graph's own halfedge indices already are ours (edge e has
-  // halfedges 2e and 2e+1, as in a Surface_mesh without garbage): then the
-  // numbering needs no table, whose look-ups (a random access per halfedge)
-  // are otherwise a good part of the reading time.
-  std::size_t ne = 0;
-  bool same_numbering = true;
-  for (const auto& e : edges(g)) {
-    const std::size_t i = get(him, halfedge(e, g)), j = get(him, opposite(halfedge(e, g), g));
-    if (i >= nh || j >= nh)
-      throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
-    same_numbering = same_numbering && i == 2 * ne && j == 2 * ne + 1;
-    ++ne;
-  }
-  same_numbering = same_numbering && nh == 2 * ne;
+  using GT = boost::graph_traits<FaceGraph>;
+  // Sides per face: in a valid halfedge graph the halfedges of a face form
+  // one cycle, so a face is a triangle exactly when it has three. (A count
+  // cannot overflow: it is at most the number of halfedges.)
+  std::vector<size_type> sides;
+  // Reads the connectivity, with our halfedge of each graph halfedge given by
+  // `ours`; returns false, having read nothing useful, if `same_numbering`
+  // (the graph's own halfedge indices are ours: edge e has halfedges 2e and
+  // 2e+1, as in a Surface_mesh without garbage, which spares a look-up table
+  // whose random accesses are otherwise a good part of the reading time) is
+  // found not to hold.
+  const auto read_connectivity = [&](auto same_numbering_tag, std::size_t ne, const auto& ours) -> bool {
+    constexpr bool same_numbering = decltype(same_numbering_tag)::value;
+    if constexpr (same_numbering)
+      if (nh != 2 * ne) return false;
+    out.next.assign(2 * ne, null_index);
+    out.target.assign(2 * ne, null_index);
+    out.face.assign(2 * ne, null_index);
+    sides.assign(nf, 0);
+    const auto face_number = [&](const auto& f) -> size_type {
+      const std::size_t i = get(fim, f);
+      if (i >= nf) throw Invalid_argument("the input's face indices are out of range: collect its garbage first");
+      ++sides[i];
+      return static_cast<size_type>(i);
+    };
+    std::size_t k = 0;
+    for (const auto& e : edges(g)) {
+      const auto h0 = halfedge(e, g);
+      const auto h1 = opposite(h0, g);
+      const std::size_t i = get(him, h0), j = get(him, h1);
+      if (i >= nh || j >= nh)
+        throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
+      size_type k0;
+      if constexpr (same_numbering) {
+        if (k >= ne || i != 2 * k || j != 2 * k + 1) return false;
+        k0 = static_cast<size_type>(i);
+      } else {
+        k0 = ours(h0);
+      }
+      const size_type k1 = k0 ^ 1u;
+      const std::size_t v0 = get(vim, target(h0, g)), v1 = get(vim, target(h1, g));
+      if (v0 >= nv || v1 >= nv)
+        throw Invalid_argument("the input's vertex indices are not in [0, number of vertices): collect its garbage first");
+      out.next[k0] = ours(next(h0, g));
+      out.next[k1] = ours(next(h1, g));
+      out.target[k0] = static_cast<size_type>(v0);
+      out.target[k1] = static_cast<size_type>(v1);
+      const auto f0 = face(h0, g), f1 = face(h1, g);
+      if (f0 != GT::null_face()) out.face[k0] = face_number(f0);
+      if (f1 != GT::null_face()) out.face[k1] = face_number(f1);
+      ++k;
+    }
+    return !same_numbering || k == ne;
+  };
+  const auto identity = [&](const auto& h) -> size_type {
+    const std::size_t i = get(him, h);
+    if (i >= nh) throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
+    return static_cast<size_type>(i);
+  };
+  std::size_t ne = static_cast<std::size_t>(num_edges(g));
+  const bool same_numbering = read_connectivity(std::true_type(), ne, identity);
   std::vector<size_type> edge_of;
   if (!same_numbering) {
     edge_of.assign(nh, null_index);
-    size_type k = 0;
+    ne = 0;
     for (const auto& e : edges(g)) {
-      edge_of[get(him, halfedge(e, g))] = k;
-      edge_of[get(him, opposite(halfedge(e, g), g))] = k;
-      ++k;
+      const std::size_t i = get(him, halfedge(e, g)), j = get(him, opposite(halfedge(e, g), g));
+      if (i >= nh || j >= nh)
+        throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
+      edge_of[i] = edge_of[j] = static_cast<size_type>(ne);
+      ++ne;
     }
+    const auto through_table = [&](const auto& h) -> size_type {
+      const std::size_t i = get(him, h);
+      if (i >= nh || edge_of[i] == null_index)
+        throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
+      return static_cast<size_type>(2 * std::size_t(edge_of[i]) + (i < get(him, opposite(h, g)) ? 0 : 1));
+    };
+    read_connectivity(std::false_type(), ne, through_table);
   }
   const auto ours = [&](const auto& h) -> size_type {
+    if (same_numbering) return identity(h);
     const std::size_t i = get(him, h);
-    if (same_numbering) {
-      if (i >= nh) throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
-      return static_cast<size_type>(i);
-    }
     if (i >= nh || edge_of[i] == null_index)
       throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
     return static_cast<size_type>(2 * std::size_t(edge_of[i]) + (i < get(him, opposite(h, g)) ? 0 : 1));
   };
-  out.next.assign(2 * ne, null_index);
-  out.target.assign(2 * ne, null_index);
-  out.face.assign(2 * ne, null_index);
   out.lengths.resize(ne);
-  // Sides per face: in a valid halfedge graph the halfedges of a face form
-  // one cycle, so a face is a triangle exactly when it has three.
-  std::vector<unsigned char> sides(nf, 0);
-  const auto face_number = [&](const auto& f) -> size_type {
-    const std::size_t i = get(fim, f);
-    if (i >= nf) throw Invalid_argument("the input's face indices are out of range: collect its garbage first");
-    if (sides[i] < 255) ++sides[i];
-    return static_cast<size_type>(i);
-  };
-  using GT = boost::graph_traits<FaceGraph>;
-  for (const auto& e : edges(g)) {
-    const auto h0 = halfedge(e, g);
-    const auto h1 = opposite(h0, g);
-    const std::size_t ei = same_numbering ? get(him, h0) / 2 : edge_of[get(him, h0)];
-    const std::size_t v0 = get(vim, target(h0, g)), v1 = get(vim, target(h1, g));
-    if (v0 >= nv || v1 >= nv)
-      throw Invalid_argument("the input's vertex indices are not in [0, number of vertices): collect its garbage first");
-    const size_type k0 = static_cast<size_type>(2 * ei + (get(him, h0) < get(him, h1) ? 0 : 1)), k1 = k0 ^ 1u;
-    out.next[k0] = ours(next(h0, g));
-    out.next[k1] = ours(next(h1, g));
-    out.target[k0] = static_cast<size_type>(v0);
-    out.target[k1] = static_cast<size_type>(v1);
-    const auto f0 = face(h0, g), f1 = face(h1, g);
-    if (f0 != GT::null_face()) out.face[k0] = face_number(f0);
-    if (f1 != GT::null_face()) out.face[k1] = face_number(f1);
-  }
   // The lengths in a loop of their own: reading the points is a random access
   // per edge end, and a short loop body lets many of them be in flight at once
   // (measured on armadillo.off: the whole reading 1.98 -> 1.35-1.55 ms).
@@ -223,8 +247,7 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
   }
   for (std::size_t f = 0; f < nf; ++f)
     if (sides[f] != 3)
-      throw Invalid_connectivity("face " + std::to_string(f) + " is not a triangle (" +
-                                 (sides[f] == 255 ? std::string("255 or more") : std::to_string(int(sides[f]))) +
+      throw Invalid_connectivity("face " + std::to_string(f) + " is not a triangle (" + std::to_string(sides[f]) +
                                  " sides)");
   return out;
 }

@@ -56,22 +56,37 @@ inline void exact_product(double a, double b, double& hi, double& lo) {
 #endif
 }
 
-// Error-free squares, then a compensated sum of the six parts (Ogita, Rump,
-// Oishi's Sum2: error at most u|s| + gamma_5^2 sum|p_i|).
+// X = u^2 + v^2 - w^2 from error-free squares u^2 = uh + ul (and so on).
+// The callers need it when X is too close to zero for the plain bound, that
+// is, when uh + vh nearly equals wh (a corner nearly a right angle). Then,
+// with uh + vh = s + e exactly (two_sum), s - wh is exact (Sterbenz: s and wh
+// within a factor 2 of each other), and only the small parts e + ul + vl - wl
+// round, three times, each by at most u of their sum of magnitudes m: the
+// error is at most u|r| + 2.01 u m, bounded by 2u|r| + 4u m. This replaces a
+// compensated sum of the six parts, a chain of five dependent two_sums, which
+// stays for other inputs (Ogita, Rump, Oishi's Sum2: error at most
+// u|s| + gamma_5^2 sum|p_i|).
 inline Approximate_value accurate_difference_of_squares(double u, double v, double w) {
   double uh, ul, vh, vl, wh, wl;
   exact_product(u, u, uh, ul);
   exact_product(v, v, vh, vl);
   exact_product(w, w, wh, wl);
+  double s, e;
+  two_sum(uh, vh, s, e);
+  if (s <= 2 * wh && wh <= 2 * s) {
+    const double r = (s - wh) + ((e + ul) + (vl - wl));
+    const double m = std::abs(e) + std::abs(ul) + std::abs(vl) + std::abs(wl);
+    return {r, 2 * unit_roundoff * std::abs(r) + 4 * unit_roundoff * m};
+  }
   const double p[6] = {uh, vh, -wh, ul, vl, -wl};
-  double s = p[0], c = 0, abs_sum = std::abs(p[0]);
+  double sum = p[0], c = 0, abs_sum = std::abs(p[0]);
   for (int i = 1; i < 6; ++i) {
-    double e;
-    two_sum(s, p[i], s, e);
-    c += e;
+    double err;
+    two_sum(sum, p[i], sum, err);
+    c += err;
     abs_sum += std::abs(p[i]);
   }
-  const double r = s + c;
+  const double r = sum + c;
   return {r, 2 * unit_roundoff * std::abs(r) + 64 * unit_roundoff * unit_roundoff * abs_sum};
 }
 

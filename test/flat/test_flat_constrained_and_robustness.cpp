@@ -19,6 +19,7 @@
 #include <CGAL/Constrained_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_2.h>
@@ -470,6 +471,43 @@ TEST(Robustness, DefaultDelaunayAndConvexityPredicatesEqualTheExactSignOnRightAn
     EXPECT_GT(signs_seen[family][2], 10) << family;
   }
   EXPECT_EQ(signs_seen["integer rectangle"][1], 5);
+}
+
+TEST(Robustness, ErrorFreeProductsAndAccurateDifferencesOfSquaresAreExactOrBoundedWithAndWithoutHardwareFma) {
+  // The default traits' accurate stage computes X = u^2 + v^2 - w^2 from error-free squares, by the
+  // fma instruction where the processor has it and by Dekker's product otherwise: both must be
+  // exact, give the same bits, and the error bound must hold against exact rationals. Nearly right
+  // corners (w the rounded hypotenuse: the Sterbenz path) and ordinary ones (the compensated sum).
+  namespace I = IT::internal;
+  using Q = CGAL::Exact_rational;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> side(0.1, 10);
+  int right_corners = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double scale = std::ldexp(1.0, int(k % 41) * 4 - 80);  // 2^-80 .. 2^80
+    const double u = scale * side(rng), v = scale * side(rng);
+    const bool right = k % 2 == 0;
+    const double w = right ? std::sqrt(u * u + v * v) : scale * side(rng) * 0.5 + std::abs(u - v);
+    for (const double a : {u, v, w}) {
+      double h0, l0, h1, l1;
+      I::exact_product<false>(a, a * 0.75, h0, l0);
+      I::exact_product<true>(a, a * 0.75, h1, l1);
+      ASSERT_EQ(Q(h0) + Q(l0), Q(a) * Q(a * 0.75)) << std::hexfloat << a;
+      ASSERT_EQ(h0, h1);
+      ASSERT_EQ(l0, l1);
+    }
+    const I::Approximate_value by_dekker = I::accurate_difference_of_squares_with<false>(u, v, w);
+    const I::Approximate_value by_fma = I::accurate_difference_of_squares_with<true>(u, v, w);
+    const I::Approximate_value chosen = I::accurate_difference_of_squares(u, v, w);
+    ASSERT_EQ(by_dekker.value, by_fma.value);
+    ASSERT_EQ(by_dekker.error, by_fma.error);
+    ASSERT_EQ(chosen.value, by_fma.value);
+    const Q exact = Q(u) * Q(u) + Q(v) * Q(v) - Q(w) * Q(w);
+    const Q deviation = Q(by_fma.value) - exact;
+    ASSERT_LE(CGAL::abs(deviation), Q(by_fma.error)) << std::hexfloat << u << " " << v << " " << w;
+    if (right && CGAL::abs(exact) < Q(1e-12) * Q(w) * Q(w)) ++right_corners;
+  }
+  EXPECT_GT(right_corners, 900);  // the nearly right corners were nearly right
 }
 
 TEST(Robustness, DoublePredicatesLeaveANonDelaunayEdgeThatTheDefaultTraitsFlip) {

@@ -838,10 +838,11 @@ private:
         const Face_index fi(f);
         if (dc_.is_removed(fi)) continue;
         const Halfedge_index h0 = halfedge(fi), h1 = next(h0), h2 = next(h1);
-        const double l0 = length_[h0.idx() / 2], l1 = length_[h1.idx() / 2], l2 = length_[h2.idx() / 2];
-        acute_opposite[h0.idx()] = internal::certainly_acute(l1, l2, l0);
-        acute_opposite[h1.idx()] = internal::certainly_acute(l2, l0, l1);
-        acute_opposite[h2.idx()] = internal::certainly_acute(l0, l1, l2);
+        const auto acute = internal::certainly_acute_corners(length_[h0.idx() / 2], length_[h1.idx() / 2],
+                                                             length_[h2.idx() / 2]);
+        acute_opposite[h0.idx()] = acute[0];
+        acute_opposite[h1.idx()] = acute[1];
+        acute_opposite[h2.idx()] = acute[2];
       }
     }
     for (size_type e = 0; e < ne; ++e) {

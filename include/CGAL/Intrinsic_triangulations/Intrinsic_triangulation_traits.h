@@ -41,9 +41,10 @@ struct Double_length_constructions {
 /// *exact on the stored lengths*: the Delaunay test, the convexity of a
 /// diamond and the triangle inequality return the sign of the exact real
 /// expression of the stored `double` values. A forward error bound decides
-/// the common case in `double`; error-free squares (a fused multiply-add, or
-/// Dekker's product without a hardware one) with a compensated sum settle
-/// nearly cocircular diamonds, double-double arithmetic the near ties of
+/// the common case in `double`; error-free squares (a fused multiply-add,
+/// chosen at run time on x86-64 when the build does not target it, or
+/// Dekker's product on processors without one), summed exactly but for their
+/// small parts, settle nearly cocircular diamonds, double-double arithmetic the near ties of
 /// opposite signs; an exact floating-point ring type (`CGAL::Mpzf`, else
 /// `CGAL::Exact_rational`) decides true ties. The new diagonal of a flip is
 /// rounded to a `double`, so a flip is exact up to one rounding of the new

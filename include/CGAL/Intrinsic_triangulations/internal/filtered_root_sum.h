@@ -8,9 +8,10 @@
 // the squared area of the triangle u, v, w). Both the Delaunay test and the
 // convexity test of a diamond have this form.
 //
-// Three stages: plain double with a forward error bound; error-free squares
-// (fma) with a compensated sum, which settles nearly cocircular diamonds where
-// X is tiny; exact rationals for true ties.
+// Stages: plain double with a forward error bound; X from error-free squares
+// where it is too small for that bound (nearly right corners); for opposite
+// signs, a comparison of X1^2 D2 with X2^2 D1 in double, then double-double;
+// an exact ring type (Mpzf, else rationals) for true ties.
 
 #include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
 
@@ -39,21 +40,28 @@ inline void two_sum(double a, double b, double& s, double& e) {
   e = (a - (s - bb)) + (b - bb);
 }
 
+// Whether the build has a hardware fma (then std::fma is one instruction).
+#if defined(__FMA__) || defined(FP_FAST_FMA)
+inline constexpr bool build_has_fma = true;
+#else
+inline constexpr bool build_has_fma = false;
+#endif
+
 // a * b = hi + lo exactly, barring overflow and underflow (the callers keep
-// the lengths within 1e-30..1e30). With a hardware fma, one instruction;
-// otherwise Dekker's product on Veltkamp's split, inline: std::fma without
-// hardware support is a library call (on the blade mesh, the error-free
-// squares were then the largest part of the predicate's time). Both give the
-// same result.
+// the lengths within 1e-30..1e30): with `HardwareFma`, one fma; otherwise
+// Dekker's product on Veltkamp's split, inline (std::fma without hardware
+// support is a library call: on the blade mesh the error-free squares were
+// then the largest part of the predicate's time). Both give the same result.
+template <bool HardwareFma = build_has_fma>
 inline void exact_product(double a, double b, double& hi, double& lo) {
   hi = a * b;
-#if defined(__FMA__) || defined(FP_FAST_FMA)
-  lo = std::fma(a, b, -hi);
-#else
-  const double ta = 134217729.0 * a, tb = 134217729.0 * b;  // 2^27 + 1
-  const double ah = ta - (ta - a), al = a - ah, bh = tb - (tb - b), bl = b - bh;
-  lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl;
-#endif
+  if constexpr (HardwareFma) {
+    lo = std::fma(a, b, -hi);
+  } else {
+    const double ta = 134217729.0 * a, tb = 134217729.0 * b;  // 2^27 + 1
+    const double ah = ta - (ta - a), al = a - ah, bh = tb - (tb - b), bl = b - bh;
+    lo = ((ah * bh - hi) + ah * bl + al * bh) + al * bl;
+  }
 }
 
 // X = u^2 + v^2 - w^2 from error-free squares u^2 = uh + ul (and so on).
@@ -66,11 +74,12 @@ inline void exact_product(double a, double b, double& hi, double& lo) {
 // compensated sum of the six parts, a chain of five dependent two_sums, which
 // stays for other inputs (Ogita, Rump, Oishi's Sum2: error at most
 // u|s| + gamma_5^2 sum|p_i|).
-inline Approximate_value accurate_difference_of_squares(double u, double v, double w) {
+template <bool HardwareFma>
+inline Approximate_value accurate_difference_of_squares_with(double u, double v, double w) {
   double uh, ul, vh, vl, wh, wl;
-  exact_product(u, u, uh, ul);
-  exact_product(v, v, vh, vl);
-  exact_product(w, w, wh, wl);
+  exact_product<HardwareFma>(u, u, uh, ul);
+  exact_product<HardwareFma>(v, v, vh, vl);
+  exact_product<HardwareFma>(w, w, wh, wl);
   double s, e;
   two_sum(uh, vh, s, e);
   if (s <= 2 * wh && wh <= 2 * s) {
@@ -88,6 +97,31 @@ inline Approximate_value accurate_difference_of_squares(double u, double v, doub
   }
   const double r = sum + c;
   return {r, 2 * unit_roundoff * std::abs(r) + 64 * unit_roundoff * unit_roundoff * abs_sum};
+}
+
+// Builds without a hardware fma for x86-64 (the default flags) choose at run
+// time: the fma instruction, where the processor has it, is about four times
+// cheaper than Dekker's product.
+#if !(defined(__FMA__) || defined(FP_FAST_FMA)) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define CGAL_INTRINSIC_TRIANGULATIONS_FMA_AT_RUN_TIME 1
+__attribute__((target("fma"))) inline Approximate_value accurate_difference_of_squares_by_fma(double u, double v,
+                                                                                            double w) {
+  return accurate_difference_of_squares_with<true>(u, v, w);
+}
+inline bool processor_has_fma() {
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("fma") != 0;
+  }();
+  return has;
+}
+#endif
+
+inline Approximate_value accurate_difference_of_squares(double u, double v, double w) {
+#ifdef CGAL_INTRINSIC_TRIANGULATIONS_FMA_AT_RUN_TIME
+  if (processor_has_fma()) return accurate_difference_of_squares_by_fma(u, v, w);
+#endif
+  return accurate_difference_of_squares_with<build_has_fma>(u, v, w);
 }
 
 // Exact fallback. The expression is a polynomial in the doubles (no
@@ -188,7 +222,9 @@ inline Sign filtered_root_sum_sign(double u1, double v1, double w1, double u2, d
     if (std::abs(x1.value) <= x1.error) return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
   }
   if (std::abs(x2.value) <= x2.error) {
-    x2 = accurate_difference_of_squares(u2, v2, w2);
+    // Mirror triangles (a rectangle's two halves): the same X.
+    const bool same_triple = w1 == w2 && ((u1 == u2 && v1 == v2) || (u1 == v2 && v1 == u2));
+    x2 = same_triple ? x1 : accurate_difference_of_squares(u2, v2, w2);
     if (std::abs(x2.value) <= x2.error) return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
   }
   const bool p1 = x1.value > 0, p2 = x2.value > 0;

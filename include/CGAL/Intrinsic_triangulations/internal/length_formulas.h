@@ -12,6 +12,7 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -103,14 +104,17 @@ NT flipped_diagonal(const NT& ab, const NT& bc, const NT& ca, const NT& ad, cons
   return sqrt(dx * dx + dy * dy);
 }
 
-// Whether the corner between sides u and v, opposite w, is certainly acute:
-// u^2 + v^2 - w^2 > 0 beyond the rounding errors of its evaluation in double
-// (8 units of roundoff of the sum of squares, squares far from overflow and
-// underflow). False only means "not certain".
-inline bool certainly_acute(double u, double v, double w) {
-  const double a = u * u, b = v * v, c = w * w;
+// Whether each corner of a triangle of sides l0, l1, l2 (corner k opposite
+// side k) is certainly acute: l_(k+1)^2 + l_(k+2)^2 - l_k^2 > 0 beyond the
+// rounding errors of its evaluation in double (8 units of roundoff of the sum
+// of the squares, whatever the order of that sum; squares far from overflow
+// and underflow). False only means "not certain".
+inline std::array<bool, 3> certainly_acute_corners(double l0, double l1, double l2) {
+  const double a = l0 * l0, b = l1 * l1, c = l2 * l2;
   const double s = a + b + c;
-  return s > 1e-280 && s < 1e280 && a + b - c > 4 * std::numeric_limits<double>::epsilon() * s;
+  const double bound = 4 * std::numeric_limits<double>::epsilon() * s;
+  const bool in_range = s > 1e-280 && s < 1e280;
+  return {in_range && b + c - a > bound, in_range && c + a - b > bound, in_range && a + b - c > bound};
 }
 
 // First-order condition number of the flipped diagonal in double: a bound on

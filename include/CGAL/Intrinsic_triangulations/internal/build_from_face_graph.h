@@ -198,9 +198,15 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
     if (i >= nh) throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
     return static_cast<size_type>(i);
   };
+  std::vector<size_type> edge_of;  // per graph halfedge index, our edge, when the numberings differ
+  const auto through_table = [&](const auto& h) -> size_type {
+    const std::size_t i = get(him, h);
+    if (i >= nh || edge_of[i] == null_index)
+      throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
+    return static_cast<size_type>(2 * std::size_t(edge_of[i]) + (i < get(him, opposite(h, g)) ? 0 : 1));
+  };
   std::size_t ne = static_cast<std::size_t>(num_edges(g));
   const bool same_numbering = read_connectivity(std::true_type(), ne, identity);
-  std::vector<size_type> edge_of;
   if (!same_numbering) {
     edge_of.assign(nh, null_index);
     ne = 0;
@@ -211,21 +217,9 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
       edge_of[i] = edge_of[j] = static_cast<size_type>(ne);
       ++ne;
     }
-    const auto through_table = [&](const auto& h) -> size_type {
-      const std::size_t i = get(him, h);
-      if (i >= nh || edge_of[i] == null_index)
-        throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
-      return static_cast<size_type>(2 * std::size_t(edge_of[i]) + (i < get(him, opposite(h, g)) ? 0 : 1));
-    };
     read_connectivity(std::false_type(), ne, through_table);
   }
-  const auto ours = [&](const auto& h) -> size_type {
-    if (same_numbering) return identity(h);
-    const std::size_t i = get(him, h);
-    if (i >= nh || edge_of[i] == null_index)
-      throw Invalid_argument("the input's halfedge indices are out of range: collect its garbage first");
-    return static_cast<size_type>(2 * std::size_t(edge_of[i]) + (i < get(him, opposite(h, g)) ? 0 : 1));
-  };
+  const auto ours = [&](const auto& h) -> size_type { return same_numbering ? identity(h) : through_table(h); };
   out.lengths.resize(ne);
   // The lengths in a loop of their own: reading the points is a random access
   // per edge end, and a short loop body lets many of them be in flight at once

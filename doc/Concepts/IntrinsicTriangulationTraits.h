@@ -28,6 +28,9 @@ public:
   /// The name of the model, as used by the CLI's `--kernel` option.
   static const char* name();
   /// Whether the predicates return the exact sign for the stored lengths.
+  /// `flip_to_Delaunay()` relies on it: with exact predicates it does not test
+  /// the convexity of a diamond whose edge fails the Delaunay test (such a
+  /// diamond is strictly convex), so a model must not claim exactness it lacks.
   static constexpr bool has_exact_predicates;
   /// Whether constructions (the flipped diagonal) are exact.
   static constexpr bool has_exact_constructions;

@@ -510,6 +510,82 @@ TEST(Robustness, ErrorFreeProductsAndAccurateDifferencesOfSquaresAreExactOrBound
   EXPECT_GT(right_corners, 900);  // the nearly right corners were nearly right
 }
 
+TEST(Robustness, FlippedDiagonalInDoubleIsWithinItsConditionBoundOfTheExactDiagonalOfTheSameLengths) {
+  // The new length of a flip, computed in double (shared by the default and the double traits),
+  // against the exact diagonal of the same five stored lengths (CORE::Expr, nested square roots):
+  // the relative error stays within a few units of roundoff times (1 + the condition number that
+  // decides when a flip takes its length from the input instead). Diamonds from regular to needles
+  // and flat triangles of aspect 1e6, at scales 2^-40 .. 2^40.
+  namespace I = IT::internal;
+  using Exact = IT::Exact_intrinsic_traits<>;
+  using E = Exact::FT;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int needles = 0;
+  for (int k = 0; k < 1500; ++k) {
+    const double aspect = std::pow(10.0, 6 * std::abs(unit(rng)));
+    const double scale = std::ldexp(1.0, int(k % 21) * 4 - 40);
+    // Tall needles (apices far from AB) and flat triangles (an apex close to the line AB).
+    const double height = k % 2 ? aspect : 1 / aspect;
+    const double cx = 1.5 * unit(rng) + 0.5, cy = std::abs(unit(rng)) * height + 1e-12;
+    const double dx = 1.5 * unit(rng) + 0.5, dy = -(std::abs(unit(rng)) * (k % 3 ? height : 1) + 1e-12);
+    const auto dist = [&](double x0, double y0, double x1, double y1) {
+      return scale * std::sqrt((x1 - x0) * (x1 - x0) + (y1 - y0) * (y1 - y0));
+    };
+    // A = (0,0), B = (1,0), C above AB, D below: sides AB, BC, CA of (A,B,C), AD, DB of (B,A,D).
+    const double ab = scale, bc = dist(1, 0, cx, cy), ca = dist(0, 0, cx, cy), ad = dist(0, 0, dx, dy),
+                 db = dist(1, 0, dx, dy);
+    if (!IT::Filtered_intrinsic_traits::strict_triangle_inequality(ab, bc, ca) ||
+        !IT::Filtered_intrinsic_traits::strict_triangle_inequality(ab, ad, db))
+      continue;
+    const double condition = I::flipped_diagonal_condition(ab, bc, ca, ad, db);
+    if (!std::isfinite(condition)) continue;
+    if (condition > 1e3) ++needles;
+    const double l = IT::Filtered_intrinsic_traits::flipped_length(ab, bc, ca, ad, db);
+    ASSERT_EQ(l, IT::Double_intrinsic_traits::flipped_length(ab, bc, ca, ad, db));
+    const E exact = Exact::flipped_length(E(ab), E(bc), E(ca), E(ad), E(db));
+    const double bound = 8 * I::unit_roundoff * (1 + condition);
+    ASSERT_LE(CGAL::abs(E(l) - exact), E(bound) * exact)
+        << std::hexfloat << ab << " " << bc << " " << ca << " " << ad << " " << db << std::defaultfloat
+        << " condition " << condition;
+  }
+  EXPECT_GT(needles, 100);  // the ill-conditioned diamonds were there
+}
+
+TEST(Robustness, DefaultStrictTriangleInequalityIsExactWhenASideEqualsOrNearlyEqualsTheRoundedSumOfTheOthers) {
+  // Lengths whose sum rounds onto the third side (or one unit in the last place off it), across
+  // binades down to subnormals: the default traits must answer as exact rationals do.
+  using Q = CGAL::Exact_rational;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> mantissa(0.5, 2);
+  int rounded_onto = 0, checked = 0;
+  for (int k = 0; k < 40000; ++k) {
+    const bool tiny = k % 10 == 0;
+    double y = std::ldexp(mantissa(rng), tiny ? -1060 + int(rng() % 40) : int(rng() % 200) - 100);
+    double z = tiny ? std::ldexp(mantissa(rng), -1070 + int(rng() % 60))
+                    : (k % 3 == 0 ? std::ldexp(mantissa(rng), int(rng() % 200) - 100)
+                                  : y * mantissa(rng) * std::ldexp(1.0, -int(rng() % 60)));
+    if (k % 2) std::swap(y, z);
+    const double s = y + z;
+    const double x = k % 4 == 0   ? s
+                     : k % 4 == 1 ? std::nextafter(s, 0.0)
+                     : k % 4 == 2 ? std::nextafter(s, 1e300)
+                                  : s * mantissa(rng);
+    if (!(x > 0)) continue;
+    if (x == s && Q(x) != Q(y) + Q(z)) ++rounded_onto;
+    const Q qx(x), qy(y), qz(z);
+    const bool exact = qx < qy + qz && qy < qz + qx && qz < qx + qy;
+    // Every rotation of the arguments.
+    using Traits = IT::Filtered_intrinsic_traits;
+    ASSERT_EQ(Traits::strict_triangle_inequality(x, y, z), exact) << std::hexfloat << x << " " << y << " " << z;
+    ASSERT_EQ(Traits::strict_triangle_inequality(y, z, x), exact) << std::hexfloat << x << " " << y << " " << z;
+    ASSERT_EQ(Traits::strict_triangle_inequality(z, x, y), exact) << std::hexfloat << x << " " << y << " " << z;
+    ++checked;
+  }
+  EXPECT_GT(rounded_onto, 3000);  // sums that round onto the side, decided by the rounding error's sign
+  EXPECT_GT(checked, 35000);
+}
+
 TEST(Robustness, DoublePredicatesLeaveANonDelaunayEdgeThatTheDefaultTraitsFlip) {
   Double_tri dbl = diamond<Double_tri>(nearly_cocircular);
   Tri flt = diamond<Tri>(nearly_cocircular);

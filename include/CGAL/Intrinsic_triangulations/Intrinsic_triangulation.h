@@ -695,7 +695,12 @@ public:
       const bool known_non_Delaunay = state[e.idx()] == queued_non_Delaunay;
       state[e.idx()] = not_queued;
       if (!known_non_Delaunay && (is_fixed(e) || is_Delaunay(e))) continue;
-      if (!dc_.is_flippable(e) || !is_strictly_convex(e)) continue;  // only with inexact predicates
+      if (!dc_.is_flippable(e)) continue;
+      // With exact predicates a non-Delaunay diamond is strictly convex: its
+      // angles at the ends of e sum to 2 pi minus the two opposite angles,
+      // which exceed pi. Inexact predicates can disagree with each other.
+      if constexpr (!Traits::has_exact_predicates)
+        if (!is_strictly_convex(e)) continue;
       flip_unchecked(e);
       make_flipped_edge_Delaunay(e);
       if (++flips > bound) throw Non_termination("flip_to_Delaunay exceeded " + std::to_string(bound) + " flips");

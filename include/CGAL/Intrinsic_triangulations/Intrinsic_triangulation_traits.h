@@ -8,7 +8,6 @@
 #include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
 
 #include <CGAL/CORE_Expr.h>
-#include <CGAL/Exact_rational.h>
 
 #include <cmath>
 #include <limits>
@@ -29,7 +28,7 @@ struct Double_length_constructions {
   static double sqrt(double x) { return std::sqrt(x); }
   static double area(double a, double b, double c) { return triangle_area(a, b, c); }
   static double flipped_length(double ab, double bc, double ca, double ad, double db) {
-    return flipped_diagonal(ab, bc, ca, ad, db);
+    return flipped_diagonal_of_doubles(ab, bc, ca, ad, db);
   }
 };
 
@@ -78,17 +77,16 @@ struct Filtered_intrinsic_traits : internal::Double_length_constructions {
   }
 
 private:
-  // x < y + z, decided exactly: the rounded sum is within one ulp of the exact one.
+  // x < y + z, decided exactly: with rounding to nearest, a double x below
+  // (above) the rounded sum s is below (above) the exact sum, and when x == s
+  // the sign of the sum's rounding error (Knuth's two_sum, exact barring
+  // overflow, which the caller excludes) decides.
   static bool less_than_sum(double x, double y, double z) {
     const double s = y + z;
-    const double slack = s * std::numeric_limits<double>::epsilon();
-    if (x < s - slack) return true;
-    if (x > s + slack) return false;
-    return less_than_sum_exactly(x, y, z);
-  }
-  static bool less_than_sum_exactly(double x, double y, double z) {
-    const Exact_rational qx(x), qy(y), qz(z), qs = qy + qz;
-    return qx < qs;
+    if (x != s) return x < s;
+    double rounded, error;
+    internal::two_sum(y, z, rounded, error);
+    return error > 0;
   }
 
 };

@@ -62,8 +62,21 @@ Sign convex_corner_sign_from_squares(const NT& ab2, const NT& ac2, const NT& bc2
                               sixteen_area_squared<NT>(ab2, ad2, bd2));
 }
 
-// Area of a triangle with sides a, b, c by Kahan's arrangement of Heron's
-// formula, accurate for needles; 0 when the triangle inequality fails.
+// 16 area^2 of a triangle with floating-point sides a, b, c by Kahan's
+// arrangement of Heron's formula, accurate for needles; 0 when the triangle
+// inequality fails.
+template <class NT>
+NT sixteen_area_squared_Kahan(NT a, NT b, NT c) {
+  static_assert(std::is_floating_point_v<NT>);
+  if (a < b) std::swap(a, b);
+  if (a < c) std::swap(a, c);
+  if (b < c) std::swap(b, c);
+  const NT p = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+  return p > NT(0) ? p : NT(0);
+}
+
+// Area of a triangle with sides a, b, c: Kahan's arrangement in floating
+// point; 0 when the triangle inequality fails.
 // Exact number types take Heron's formula as it is: it is exact there, and
 // the comparisons of Kahan's sort would cost exact zero tests (exponential
 // for CORE::Expr when two sides are equal but built differently).
@@ -72,15 +85,9 @@ NT triangle_area(NT a, NT b, NT c) {
   if constexpr (!std::is_floating_point_v<NT>) {
     using CGAL::sqrt;
     return sqrt((a + b + c) * (b + c - a) * (c + a - b) * (a + b - c)) / NT(4);
+  } else {
+    return std::sqrt(sixteen_area_squared_Kahan(a, b, c)) / NT(4);
   }
-  if (a < b) std::swap(a, b);
-  if (a < c) std::swap(a, c);
-  if (b < c) std::swap(b, c);
-  const NT p = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
-  if (!(p > NT(0))) return NT(0);
-  using CGAL::sqrt;
-  using std::sqrt;
-  return sqrt(p) / NT(4);
 }
 
 // Position of the apex of a triangle laid out with base from (0,0) to (base,0):
@@ -102,6 +109,21 @@ NT flipped_diagonal(const NT& ab, const NT& bc, const NT& ca, const NT& ad, cons
   using CGAL::sqrt;
   using std::sqrt;
   return sqrt(dx * dx + dy * dy);
+}
+
+// flipped_diagonal() in double, with one division and no apex positions:
+// laid out with AB on the x-axis, 2|AB| (x_C - x_D) = (|CA|^2 - |BC|^2) -
+// (|AD|^2 - |DB|^2), where the |AB|^2 of the two abscissae cancels before
+// any rounding, and 2|AB| (y_C - y_D) is the sum of 4 times the two areas.
+// Its error is of the order of flipped_diagonal()'s in double (measured on random diamonds
+// up to aspect 1e6: smaller on average, at most about 2u (1 + condition)).
+inline double flipped_diagonal_of_doubles(double ab, double bc, double ca, double ad, double db) {
+  const double n = (ca - bc) * (ca + bc) - (ad - db) * (ad + db);
+  const double m =
+      std::sqrt(sixteen_area_squared_Kahan(ab, bc, ca)) + std::sqrt(sixteen_area_squared_Kahan(ab, ad, db));
+  const double r = 1 / (2 * ab);
+  const double dx = n * r, dy = m * r;
+  return std::sqrt(dx * dx + dy * dy);
 }
 
 // Whether each corner of a triangle of sides l0, l1, l2 (corner k opposite

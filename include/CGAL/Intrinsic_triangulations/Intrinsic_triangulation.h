@@ -662,6 +662,9 @@ public:
   /// edges (the internal flags, or the `edge_is_constrained_map` named
   /// parameter, a readable map from `Edge_index` to `bool`) and boundary edges
   /// are never flipped. Returns the number of flips.
+  /// \pre Every face satisfies the strict triangle inequality (as checked by
+  ///      the default `Geometry_check::strict`; after
+  ///      `Geometry_check::allow_degenerate_faces`, call `mollify()` first).
   /// \throws Non_termination when the flips exceed a safety bound (possible
   ///         only with inexact predicates).
   template <class NamedParameters = parameters::Default_named_parameters>

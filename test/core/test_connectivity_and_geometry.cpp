@@ -336,16 +336,56 @@ TEST(DeltaComplex, FromHalfedgesReportsANonManifoldVertexOfAValidHalfedgeStructu
   EXPECT_TRUE(Delta_complex::from_consistent_halfedges(3, 1, next, target, face).check_validity().empty());
 }
 
-TEST(DeltaComplex, FromHalfedgesReportsTwoBorderHalfedgesWithTheSameNextInsteadOfWalkingForever) {
-  // Border halfedge 1 (1 -> 0) is given next 11 (0 -> 4), which halfedge 7
-  // (3 -> 0) also has: every local check passes (same face, matching ends),
-  // but the walk around vertex 0 from halfedge 1 enters the cycle 10, 7 and
-  // never comes back. It must end with an error.
-  Bowtie_halfedges b;
-  b.next[1] = 11;
-  EXPECT_THROW((void)Delta_complex::from_halfedges(5, 2, b.next, b.target, b.face), IT::Invalid_connectivity);
-  EXPECT_THROW((void)Delta_complex::from_consistent_halfedges(5, 2, b.next, b.target, b.face),
-               IT::Invalid_connectivity);
+TEST(DeltaComplex, FromHalfedgesReportsTwoHalfedgesWithTheSameNextInsteadOfWalkingForever) {
+  // Two triangles glued along their three edges (vertices 0, 1, 2; face 0 is
+  // 0 -> 2 -> 4, face 1 is 1 -> 5 -> 3), with halfedge 1 (1 -> 0) given next 2
+  // (1 -> 2), which halfedge 0 also has: no border, every index in range, but
+  // the walk around vertex 0 from halfedge 1 enters the cycle 3, 0 and never
+  // comes back. from_consistent_halfedges() does not check `next` locally:
+  // its walk must end with an error.
+  const std::vector<IT::size_type> next{2, 2, 4, 1, 0, 3}, target{1, 0, 2, 1, 0, 2}, face{0, 1, 0, 1, 0, 1};
+  EXPECT_THROW((void)Delta_complex::from_halfedges(3, 2, next, target, face), IT::Invalid_connectivity);
+  EXPECT_THROW((void)Delta_complex::from_consistent_halfedges(3, 2, next, target, face), IT::Invalid_connectivity);
+  // With the proper next of halfedge 1 (5), the same arrays are a valid sphere.
+  std::vector<IT::size_type> fixed = next;
+  fixed[1] = 5;
+  EXPECT_TRUE(Delta_complex::from_consistent_halfedges(3, 2, fixed, target, face).check_validity().empty());
+}
+
+// The bowtie of Bowtie_halfedges with its two border loops joined into one
+// that passes vertex 0 twice, 1 -> 11 -> 9 -> 7 -> 5 -> 3 -> 1 (as a
+// Surface_mesh built with add_face() links them): the halfedges ending at
+// vertex 0 (1, 10, 7, 4) are then one orbit of h -> opposite(next(h)), every
+// local check passes, yet the two faces meet only at vertex 0.
+struct Joined_bowtie_halfedges {
+  std::vector<IT::size_type> next{2, 11, 4, 1, 0, 3, 8, 5, 10, 7, 6, 9};
+  std::vector<IT::size_type> target{1, 0, 2, 1, 0, 2, 3, 0, 4, 3, 0, 4};
+  std::vector<IT::size_type> face;
+  Joined_bowtie_halfedges() {
+    const IT::size_type n = IT::null_index;
+    face = {0, n, 0, n, 0, n, 1, n, 1, n, 1, n};
+  }
+};
+
+TEST(DeltaComplex, ABoundaryVertexWhereTwoBorderHalfedgesEndIsRejectedAsNonManifoldEvenInOneOrbit) {
+  const Joined_bowtie_halfedges b;
+  // The orbit of halfedge 1 covers every halfedge ending at vertex 0.
+  std::vector<IT::size_type> orbit;
+  IT::size_type h = 1;
+  do {
+    orbit.push_back(h);
+    h = b.next[h] ^ 1u;
+  } while (h != 1 && orbit.size() < 12);
+  EXPECT_EQ(orbit, (std::vector<IT::size_type>{1, 10, 7, 4}));
+  for (const bool checked : {true, false}) {
+    try {
+      (void)(checked ? Delta_complex::from_halfedges(5, 2, b.next, b.target, b.face)
+                     : Delta_complex::from_consistent_halfedges(5, 2, b.next, b.target, b.face));
+      ADD_FAILURE() << "the joined bowtie was accepted";
+    } catch (const IT::Invalid_connectivity& e) {
+      EXPECT_NE(std::string(e.what()).find("non-manifold vertex 0"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(DeltaComplex, FromHalfedgesRejectsAnEdgeWhoseTwoHalfedgesAreBorder) {

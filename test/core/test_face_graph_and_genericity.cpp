@@ -624,6 +624,46 @@ TEST(Genericity, VertexPointMapNamedParameterProvidesThePoints) {
   for (const Edge_index e : plain.edges()) EXPECT_EQ(from_epeck.length(e), plain.length(e));
 }
 
+// Two triangles that meet only at vertex o form a valid halfedge graph when
+// their border loops are joined through o (Surface_mesh::add_face() does so,
+// and so does a Face_filtered_graph selecting two faces of a fan that touch
+// only at its centre): one orbit of halfedges around o, but not a surface
+// there. Both are rejected, naming the vertex.
+TEST(Genericity, ABowtieVertexOfAValidHalfedgeGraphIsRejectedAsNonManifold) {
+  using Mesh = CGAL::Surface_mesh<Epick::Point_3>;
+  const auto expect_non_manifold_vertex_0 = [](const auto& graph, const char* what) {
+    EXPECT_TRUE(CGAL::is_valid_halfedge_graph(graph)) << what;
+    try {
+      const Tri t(graph);
+      ADD_FAILURE() << what << ": the bowtie was accepted";
+    } catch (const IT::Invalid_connectivity& e) {
+      EXPECT_NE(std::string(e.what()).find("non-manifold vertex 0"), std::string::npos) << what << ": " << e.what();
+    }
+  };
+  {
+    Mesh m;
+    const auto o = m.add_vertex({0, 0, 0}), a = m.add_vertex({1, 0, 0}), b = m.add_vertex({1, 1, 0}),
+               c = m.add_vertex({-1, 0, 0}), d = m.add_vertex({-1, -1, 0});
+    ASSERT_NE(m.add_face(o, a, b), Mesh::null_face());
+    ASSERT_NE(m.add_face(o, c, d), Mesh::null_face());
+    expect_non_manifold_vertex_0(m, "Surface_mesh");
+  }
+  {
+    Mesh m;
+    const auto o = m.add_vertex({0, 0, 0}), a = m.add_vertex({1, 0, 0}), b = m.add_vertex({0, 1, 0}),
+               c = m.add_vertex({-1, 0, 0}), d = m.add_vertex({0, -1, 0});
+    const std::vector<Mesh::Face_index> fan{m.add_face(o, a, b), m.add_face(o, b, c), m.add_face(o, c, d),
+                                            m.add_face(o, d, a)};
+    const std::vector<Mesh::Face_index> opposite_faces{fan[0], fan[2]};
+    const CGAL::Face_filtered_graph<Mesh> ffg(m, opposite_faces);
+    expect_non_manifold_vertex_0(ffg, "Face_filtered_graph");
+    // The whole fan, and two adjacent faces of it, are surfaces.
+    EXPECT_NO_THROW(Tri{m});
+    const std::vector<Mesh::Face_index> adjacent_faces{fan[0], fan[1]};
+    EXPECT_NO_THROW(Tri{CGAL::Face_filtered_graph<Mesh>(m, adjacent_faces)});
+  }
+}
+
 TEST(Genericity, InvalidFaceGraphInputsThrowTypedErrors) {
   using Mesh = CGAL::Surface_mesh<Epick::Point_3>;
   {  // a quad

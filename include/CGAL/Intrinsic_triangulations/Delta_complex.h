@@ -8,6 +8,7 @@
 #include <CGAL/Intrinsic_triangulations/internal/Index_range.h>
 
 #include <CGAL/Iterator_range.h>
+#include <CGAL/assertions.h>
 
 #include <array>
 #include <cstddef>
@@ -95,6 +96,42 @@ public:
                                                  const std::vector<size_type>& face_halfedge = {}) {
     return assemble(number_of_vertices, number_of_faces, std::move(next), std::move(target), std::move(face),
                     face_halfedge, false);
+  }
+
+  /// Same as `from_consistent_halfedges()` for the arrays of a valid halfedge
+  /// graph (`CGAL::is_valid_halfedge_graph()`) whose indices the caller has
+  /// already checked, as the FaceGraph constructor of `Intrinsic_triangulation`
+  /// does while reading one: every index is in range, every edge has a face on
+  /// at least one side, `face_halfedge[f]`, given for every face, is a halfedge
+  /// of face `f` (or `null_index`), and the halfedges ending at each vertex
+  /// form one orbit of `h -> opposite(next(h))` (`is_valid_halfedge_graph()`
+  /// counts them). These are preconditions, checked only when CGAL's
+  /// preconditions are (the orbits: the walks around every vertex, most of the
+  /// cost of this function otherwise). Still reported: faces without a
+  /// halfedge, vertices in no face, and vertices at which several boundary
+  /// halfedges end (a valid halfedge graph can join two fans of faces
+  /// through their boundary at one vertex: a bowtie).
+  /// \throws Invalid_connectivity as `from_halfedges()`.
+  static Delta_complex from_checked_halfedges(size_type number_of_vertices, size_type number_of_faces,
+                                              std::vector<size_type> next, std::vector<size_type> target,
+                                              std::vector<size_type> face, std::vector<size_type> face_halfedge) {
+    Delta_complex c;
+    const std::size_t nh = next.size();
+    if (nh % 2 != 0 || target.size() != nh || face.size() != nh || face_halfedge.size() != number_of_faces)
+      throw Invalid_connectivity("halfedge arrays of inconsistent sizes");
+    if (number_of_faces == 0) throw Invalid_connectivity("the triangulation has no face");
+    c.next_ = std::move(next);
+    c.target_ = std::move(target);
+    c.face_ = std::move(face);
+    c.f_halfedge_ = std::move(face_halfedge);
+    c.v_halfedge_.assign(number_of_vertices, null_index);
+    for (size_type f = 0; f < number_of_faces; ++f)
+      if (c.f_halfedge_[f] == null_index) throw Invalid_connectivity("face " + std::to_string(f) + " has no halfedge");
+    c.set_vertex_halfedges();
+    for (size_type v = 0; v < number_of_vertices; ++v)
+      if (c.v_halfedge_[v] == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
+    CGAL_precondition_code(c.require_every_vertex_in_one_fan();)
+    return c;
   }
 
   /// @}
@@ -454,7 +491,11 @@ public:
     std::vector<unsigned char> has_incoming_border(vertex_capacity(), 0);
     for (const Halfedge_index h : halfedges()) {
       ++incoming[target_[h]];
-      if (is_border(h)) has_incoming_border[target_[h]] = 1;
+      if (is_border(h)) {
+        if (has_incoming_border[target_[h]])
+          return "vertex " + std::to_string(target_[h]) + " is not manifold (several boundary halfedges end at it)";
+        has_incoming_border[target_[h]] = 1;
+      }
     }
     for (const Vertex_index v : vertices()) {
       const Halfedge_index h = halfedge(v);
@@ -598,6 +639,12 @@ private:
   // at v if there are any, else among all those ending at v (null if none).
   // Written by unconditional stores, in decreasing order so that the smallest
   // index is the last one written: no read of v_halfedge_ per halfedge.
+  //
+  // Throws if two border halfedges end at one vertex: its faces form several
+  // fans that meet only there (each fan of a boundary vertex has one border
+  // halfedge ending at the vertex). A valid halfedge graph can join them into
+  // one orbit of h -> opposite(next(h)) through the border (a Surface_mesh
+  // built with add_face() does), so the fan walk would not see it.
   void set_vertex_halfedges() {
     std::vector<size_type> border;
     for (size_type h = halfedge_capacity(); h-- > 0;) {
@@ -605,6 +652,14 @@ private:
       if (face_[h] == null_index) border.push_back(h);
     }
     for (const size_type h : border) v_halfedge_[target_[h]] = h;
+    // Each vertex now has its smallest border halfedge: any other one differs.
+    for (const size_type h : border)
+      if (v_halfedge_[target_[h]] != h) throw_pinched_boundary_vertex(target_[h]);
+  }
+
+  [[noreturn]] static void throw_pinched_boundary_vertex(size_type v) {
+    throw Invalid_connectivity("non-manifold vertex " + std::to_string(v) +
+                               " (several boundary halfedges end at it: fans of faces that meet only there)");
   }
 
   // Throws unless every vertex has a halfedge and exactly one fan. The

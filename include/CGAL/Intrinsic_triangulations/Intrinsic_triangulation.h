@@ -106,8 +106,13 @@ public:
   /// connectivity of `g` and the lengths of its edges between the points of
   /// the vertex point map (2D or 3D points of any CGAL kernel). `g` is only
   /// read; it must be a valid halfedge graph (`CGAL::is_valid_halfedge_graph()`:
-  /// its own next, opposite, target and face relations consistent), which is
-  /// not checked again. Named parameters: `vertex_point_map` (default: the internal
+  /// its own next, opposite, target and face relations consistent, and the
+  /// halfedges around each vertex one cycle), which is not checked again
+  /// (the cycles are, when CGAL's preconditions are checked). What a valid
+  /// halfedge graph can hold and a triangulation cannot is reported: faces that
+  /// are not triangles, isolated vertices, edges in no face, and vertices where
+  /// fans of faces meet only at the vertex, joined through the boundary (a
+  /// bowtie). Named parameters: `vertex_point_map` (default: the internal
   /// `CGAL::vertex_point` map), `vertex_index_map`, `face_index_map`,
   /// `halfedge_index_map`.
   /// \throws Invalid_connectivity for non-triangle faces, non-manifold
@@ -120,9 +125,9 @@ public:
                                    const NamedParameters& np = parameters::default_values(),
                                    Geometry_check check = Geometry_check::strict) {
     auto arrays = internal::read_face_graph<FT>(g, np, [](const FT& x) { return Traits::sqrt(x); });
-    dc_ = Delta_complex::from_consistent_halfedges(arrays.number_of_vertices, arrays.number_of_faces,
-                                                   std::move(arrays.next), std::move(arrays.target),
-                                                   std::move(arrays.face), arrays.face_halfedge);
+    dc_ = Delta_complex::from_checked_halfedges(arrays.number_of_vertices, arrays.number_of_faces,
+                                                std::move(arrays.next), std::move(arrays.target),
+                                                std::move(arrays.face), std::move(arrays.face_halfedge));
     set_geometry(std::move(arrays.lengths), check);
   }
 

@@ -189,6 +189,8 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
       const auto f0 = face(h0, g), f1 = face(h1, g);
       if (f0 != GT::null_face()) out.face[k0] = face_number(f0);
       if (f1 != GT::null_face()) out.face[k1] = face_number(f1);
+      else if (f0 == GT::null_face())
+        throw Invalid_connectivity("edge " + std::to_string(k) + " is in no face");
       ++k;
     }
     return !same_numbering || k == ne;

@@ -473,6 +473,58 @@ TEST(Robustness, DefaultDelaunayAndConvexityPredicatesEqualTheExactSignOnRightAn
   EXPECT_EQ(signs_seen["integer rectangle"][1], 5);
 }
 
+TEST(Robustness, DefaultPredicatesEqualTheExactSignOnRandomDiamondsWithOppositeAnglesOfBothKindsAtAllScales) {
+  // Diamonds over the edge (0,0)-(1,0): an apex C above, an apex D below,
+  // generic (one opposite angle obtuse and the other acute, both acute, both
+  // obtuse), with D nearly on the circle through (0,0), (1,0), C (relative
+  // offsets 1e-18..1e-6, down to below the rounding of the lengths), or with flat triangles (heights down to 1e-7); all
+  // scaled by 2^k, k in [-120, 120], in and out of the filters' ranges. The
+  // oracle is the sign of cot + cot in CORE::Expr; the families must reach
+  // both signs, and opposite signs of X = a^2 + b^2 - e^2 (decided by
+  // rationals), where the default traits compare X1 u2 v2 with -X2 u1 v1.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  using Q = CGAL::Exact_rational;
+  const auto x_sign = [](double a, double b, double e) {
+    return CGAL::sign(Q(a) * Q(a) + Q(b) * Q(b) - Q(e) * Q(e));
+  };
+  std::array<int, 3> seen{};  // exact Delaunay signs
+  int opposite_x = 0, tested = 0;
+  for (int k = 0; k < 6000; ++k) {
+    const int family = k % 3;
+    const double height = family == 2 ? std::pow(10.0, -7 * unit(rng)) : 0.05 + 2 * unit(rng);
+    const double cx = 3 * unit(rng) - 1, cy = height;
+    double dx = 3 * unit(rng) - 1, dy = -(family == 2 ? std::pow(10.0, -7 * unit(rng)) : 0.05 + 2 * unit(rng));
+    if (family == 1) {  // onto the circle through (0,0), (1,0), C, then off it
+      const double my = (cx * cx - cx + cy * cy) / (2 * cy), r = std::hypot(0.5, my);
+      const double t = -std::numbers::pi * (0.02 + 0.96 * unit(rng));
+      const double off = 1 + (unit(rng) < 0.5 ? -1 : 1) * std::pow(10.0, -6 - 12 * unit(rng));
+      dx = 0.5 + off * r * std::cos(t);
+      dy = my + off * r * std::sin(t);
+      if (!(dy < 0)) continue;
+    }
+    const double scale = std::ldexp(1.0, int(std::floor(241 * unit(rng))) - 120);
+    const double e = scale, a1 = scale * std::hypot(cx, cy), b1 = scale * std::hypot(cx - 1, cy),
+                 a2 = scale * std::hypot(dx - 1, dy), b2 = scale * std::hypot(dx, dy);
+    if (!IT::Filtered_intrinsic_traits::strict_triangle_inequality(a1, b1, e) ||
+        !IT::Filtered_intrinsic_traits::strict_triangle_inequality(a2, b2, e))
+      continue;
+    ++tested;
+    const CGAL::Sign exact = exact_two_angle_cotan_sum_sign(a1, b1, e, a2, b2, e);
+    ASSERT_EQ(IT::Filtered_intrinsic_traits::delaunay_sign(a1, b1, e, a2, b2), exact)
+        << "family " << family << std::hexfloat << ": " << a1 << " " << b1 << " " << e << " " << a2 << " " << b2;
+    ASSERT_EQ(IT::Filtered_intrinsic_traits::convex_corner_sign(e, a1, b1, b2, a2),
+              exact_two_angle_cotan_sum_sign(a1, e, b1, e, b2, a2))
+        << "family " << family << std::hexfloat << ": " << a1 << " " << b1 << " " << e << " " << a2 << " " << b2;
+    ++seen[exact + 1];
+    if (x_sign(a1, b1, e) * x_sign(a2, b2, e) < 0) ++opposite_x;
+  }
+  EXPECT_GT(tested, 4500);
+  EXPECT_GT(seen[0], 1000);  // non-Delaunay
+  EXPECT_GT(seen[2], 1000);  // Delaunay
+  EXPECT_GT(opposite_x, 1500) << "tested " << tested << ", signs " << seen[0] << " " << seen[1] << " " << seen[2];
+}
+
 TEST(Robustness, ErrorFreeProductsAndAccurateDifferencesOfSquaresAreExactOrBoundedWithAndWithoutHardwareFma) {
   // The default traits' accurate stage computes X = u^2 + v^2 - w^2 from error-free squares, by the
   // fma instruction where the processor has it and by Dekker's product otherwise: both must be

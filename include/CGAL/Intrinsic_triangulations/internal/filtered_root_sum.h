@@ -6,12 +6,20 @@
 // The exact sign of X1*sqrt(D2) + X2*sqrt(D1) for double lengths, where for
 // each triple (u, v, w): X = u^2 + v^2 - w^2 and D = 4 u^2 v^2 - X^2 (16 times
 // the squared area of the triangle u, v, w). Both the Delaunay test and the
-// convexity test of a diamond have this form.
+// convexity test of a diamond have this form: with alpha the angle opposite w,
+// it is the sign of cot(alpha1) + cot(alpha2), that is of sin(alpha1 + alpha2),
+// whether alpha1 + alpha2 is below pi.
 //
-// Stages: plain double with a forward error bound; X from error-free squares
-// where it is too small for that bound (nearly right corners); for opposite
-// signs, a comparison of X1^2 D2 with X2^2 D1 in double, then double-double;
-// an exact ring type (Mpzf, else rationals) for true ties.
+// Stages: plain X1 and X2 of the same sign, in double with a forward error
+// bound; for clear opposite signs, the sign of cos(alpha1) + cos(alpha2)
+// (alpha1 + alpha2 < pi iff cos(alpha1) > cos(pi - alpha2)), that is of
+// X1 u2 v2 + X2 u1 v1, a polynomial without square roots, in plain double;
+// X from error-free squares where it is too small for its bound (nearly right
+// corners; once for mirror triangles); for opposite signs, X1 u2 v2 + X2 u1 v1
+// from those, then a comparison of X1^2 D2 with X2^2 D1 in double, then
+// double-double; an exact ring type (Mpzf, else rationals) for true ties. The
+// triangles must not be degenerate (D1, D2 > 0: the strict triangle
+// inequality), for the cosine form.
 
 #include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
 
@@ -207,30 +215,57 @@ inline Sign filtered_root_sum_sign(double u1, double v1, double w1, double u2, d
   const double a = u1 * u1, b = v1 * v1, c = w1 * w1, d = u2 * u2, e = v2 * v2, f = w2 * w2;
   const double s1 = a + b + c, s2 = d + e + f;
   Approximate_value x1{a + b - c, 8 * unit_roundoff * s1}, x2{d + e - f, 8 * unit_roundoff * s2};
+  const double q1 = u1 * v1, q2 = u2 * v2;
   if (s1 > 1e-280 && s1 < 1e280 && s2 > 1e-280 && s2 < 1e280) {
     if (x1.value > x1.error && x2.value > x2.error) return POSITIVE;
     if (x1.value < -x1.error && x2.value < -x2.error) return NEGATIVE;
+    // Stage 2, clear opposite signs: y = X1 u2 v2 + X2 u1 v1 in plain double.
+    // With s < 1e60 and u v > 1e-60 every length is in 1e-90..1e30, so nothing
+    // overflows or leaves the normal range. Each X errs by at most 8u s and
+    // |X| <= s, so with the roundings of u v, of the products and of the sum,
+    // y errs by at most 11.1u (s1 u2 v2 + s2 u1 v1): 16u covers it and the
+    // rounding of the bound itself.
+    if (std::abs(x1.value) > x1.error && std::abs(x2.value) > x2.error && s1 < 1e60 && s2 < 1e60 && q1 > 1e-60 &&
+        q2 > 1e-60) {
+      const double y = x1.value * q2 + x2.value * q1;
+      if (std::abs(y) > 16 * unit_roundoff * (s1 * q2 + s2 * q1)) return y > 0 ? POSITIVE : NEGATIVE;
+    }
   }
   // Keep every intermediate (degree 8 in the lengths) far from overflow and underflow.
   const auto in_range = [](double t) { return t > 1e-30 && t < 1e30; };
   if (!(in_range(u1) && in_range(v1) && in_range(w1) && in_range(u2) && in_range(v2) && in_range(w2)))
     return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
 
-  // Stage 2: an X too close to zero for its plain bound is evaluated accurately.
+  // Mirror triangles (a rectangle's two halves): the same X, whose sign is the answer.
+  if (w1 == w2 && ((u1 == u2 && v1 == v2) || (u1 == v2 && v1 == u2))) {
+    if (std::abs(x1.value) <= x1.error) {
+      x1 = accurate_difference_of_squares(u1, v1, w1);
+      if (std::abs(x1.value) <= x1.error) return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
+    }
+    return x1.value > 0 ? POSITIVE : NEGATIVE;
+  }
+
+  // Stage 3: an X too close to zero for its plain bound is evaluated accurately.
   if (std::abs(x1.value) <= x1.error) {
     x1 = accurate_difference_of_squares(u1, v1, w1);
     if (std::abs(x1.value) <= x1.error) return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
   }
   if (std::abs(x2.value) <= x2.error) {
-    // Mirror triangles (a rectangle's two halves): the same X.
-    const bool same_triple = w1 == w2 && ((u1 == u2 && v1 == v2) || (u1 == v2 && v1 == u2));
-    x2 = same_triple ? x1 : accurate_difference_of_squares(u2, v2, w2);
+    x2 = accurate_difference_of_squares(u2, v2, w2);
     if (std::abs(x2.value) <= x2.error) return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
   }
   const bool p1 = x1.value > 0, p2 = x2.value > 0;
   if (p1 == p2) return p1 ? POSITIVE : NEGATIVE;
 
-  // Opposite signs: compare x1^2 D2 with x2^2 D1. With relative errors r of
+  // Opposite signs: y = x1 u2 v2 + x2 u1 v1 as in stage 2, from the accurate
+  // x and their error bounds (the lengths are in 1e-30..1e30 here).
+  {
+    const double y = x1.value * q2 + x2.value * q1;
+    const double bound = (x1.error + 3 * unit_roundoff * std::abs(x1.value)) * q2 +
+                         (x2.error + 3 * unit_roundoff * std::abs(x2.value)) * q1;
+    if (std::abs(y) > 1.001 * bound + 2 * unit_roundoff * std::abs(y)) return y > 0 ? POSITIVE : NEGATIVE;
+  }
+  // Then compare x1^2 D2 with x2^2 D1. With relative errors r of
   // x1, x2 (at most 1e-6) and of d1, d2, the products err by at most
   // (2.1 r_x + r_d + 3u) of themselves; written without divisions.
   double d1, d2, ed1, ed2;

@@ -354,17 +354,12 @@ TEST(DeltaComplex, FromHalfedgesReportsTwoHalfedgesWithTheSameNextInsteadOfWalki
 
 // The bowtie of Bowtie_halfedges with its two border loops joined into one
 // that passes vertex 0 twice, 1 -> 11 -> 9 -> 7 -> 5 -> 3 -> 1 (as a
-// Surface_mesh built with add_face() links them): the halfedges ending at
-// vertex 0 (1, 10, 7, 4) are then one orbit of h -> opposite(next(h)), every
-// local check passes, yet the two faces meet only at vertex 0.
-struct Joined_bowtie_halfedges {
-  std::vector<IT::size_type> next{2, 11, 4, 1, 0, 3, 8, 5, 10, 7, 6, 9};
-  std::vector<IT::size_type> target{1, 0, 2, 1, 0, 2, 3, 0, 4, 3, 0, 4};
-  std::vector<IT::size_type> face;
-  Joined_bowtie_halfedges() {
-    const IT::size_type n = IT::null_index;
-    face = {0, n, 0, n, 0, n, 1, n, 1, n, 1, n};
-  }
+// Surface_mesh built with add_face() links them), by exchanging the next
+// halfedges of 1 and 7, the border halfedges ending at vertex 0: the halfedges
+// ending there (1, 10, 7, 4) are then one orbit of h -> opposite(next(h)),
+// every local check passes, yet the two faces meet only at vertex 0.
+struct Joined_bowtie_halfedges : Bowtie_halfedges {
+  Joined_bowtie_halfedges() { std::swap(next[1], next[7]); }
 };
 
 TEST(DeltaComplex, ABoundaryVertexWhereTwoBorderHalfedgesEndIsRejectedAsNonManifoldEvenInOneOrbit) {

@@ -604,6 +604,110 @@ TEST(Robustness, FlippedDiagonalInDoubleIsWithinItsConditionBoundOfTheExactDiago
   EXPECT_GT(needles, 100);  // the ill-conditioned diamonds were there
 }
 
+TEST(Robustness, FlippedDiagonalOfAParallelogramIsWithinItsConditionBoundOfTheExactDiagonal) {
+  // Parallelograms (two triangles with the same sides, as a rectangle's halves) take the
+  // parallelogram law in double: the same bound as the general formula against the exact diagonal
+  // (CORE::Expr), for nearly rectangular ones (the new diagonal about as long as the old) and for
+  // flat ones (the new diagonal much shorter: the general formula), at scales 2^-40 .. 2^40.
+  namespace I = IT::internal;
+  using Exact = IT::Exact_intrinsic_traits<>;
+  using E = Exact::FT;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int nearly_rectangular = 0, flat = 0;
+  for (int k = 0; k < 1200; ++k) {
+    const double scale = std::ldexp(1.0, int(k % 21) * 4 - 40);
+    // Corner C of the triangle (A, B, C) at angle theta, with sides CA and CB.
+    const double ca = scale * (0.1 + unit(rng)), bc = scale * (0.1 + unit(rng));
+    const double theta = k % 3 == 0 ? std::numbers::pi / 2 * (1 + 1e-9 * (unit(rng) - 0.5))
+                                    : std::numbers::pi * (0.05 + 0.9 * unit(rng));
+    const double ab = std::sqrt(ca * ca + bc * bc - 2 * ca * bc * std::cos(theta));
+    if (!IT::Filtered_intrinsic_traits::strict_triangle_inequality(ab, bc, ca)) continue;
+    // The mirror triangle (B, A, D): AD = BC, DB = CA.
+    const double condition = I::flipped_diagonal_condition(ab, bc, ca, bc, ca);
+    if (!std::isfinite(condition)) continue;
+    const double l = IT::Filtered_intrinsic_traits::flipped_length(ab, bc, ca, bc, ca);
+    const E exact = Exact::flipped_length(E(ab), E(bc), E(ca), E(bc), E(ca));
+    if (2 * l * l >= ab * ab) ++nearly_rectangular;
+    else ++flat;
+    ASSERT_LE(CGAL::abs(E(l) - exact), E(8 * I::unit_roundoff * (1 + condition)) * exact)
+        << std::hexfloat << ab << " " << bc << " " << ca << std::defaultfloat << " condition " << condition;
+  }
+  EXPECT_GT(nearly_rectangular, 500);
+  EXPECT_GT(flat, 100);
+}
+
+TEST(Robustness, ALengthBelowTheHypotenuseHasASquareBelowTheSumOfSquaresAndIsWithinAFewUlpsOfIt) {
+  // internal::double_below_hypotenuse(a, b): l^2 < a^2 + b^2 exactly (rationals), and
+  // l >= sqrt(a^2 + b^2) (1 - 4 epsilon), over lengths 1e-100 .. 1e100 and ratios up to 1e8.
+  using Q = CGAL::Exact_rational;
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (int k = 0; k < 3000; ++k) {
+    const double a = std::pow(10.0, -99.0 + 198.0 * unit(rng)) ;
+    const double b = a * std::pow(10.0, 8 * (unit(rng) - 0.5));
+    if (!(b > 1e-100 && b < 1e100)) continue;
+    const double l = IT::internal::double_below_hypotenuse(a, b);
+    const Q sum = Q(a) * Q(a) + Q(b) * Q(b);
+    ASSERT_LT(Q(l) * Q(l), sum) << std::hexfloat << a << " " << b;
+    ASSERT_GE(Q(l) * Q(l), Q((1 - 4 * eps) * (1 - 4 * eps)) * sum) << std::hexfloat << a << " " << b;
+  }
+}
+
+TEST(Robustness, OnGridsOfRectanglesWithRandomDiagonalsTheDefaultTraitsEndExactlyDelaunayWithLengthsWithinAFewUlps) {
+  // A grid of rectangles (random column widths and row heights), each split by a random diagonal,
+  // lengths rounded from the coordinates: every diagonal is a tie of four cocircular points that
+  // the rounding decides, the case of CAD tessellations. After flip_to_Delaunay every edge passes
+  // the exact test, and every edge (flipped ones included) has the length of the segment between
+  // its two vertices within 32 units of roundoff (exact rationals), whatever the nudges did.
+  using Q = CGAL::Exact_rational;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int flips = 0;
+  for (int g = 0; g < 4; ++g) {
+    const int n = 12;
+    std::vector<double> xs{0}, ys{0};
+    for (int i = 0; i < n; ++i) {
+      xs.push_back(xs.back() + 0.3 + unit(rng));
+      ys.push_back(ys.back() + 0.3 + unit(rng));
+    }
+    std::vector<Point> p;
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) p.emplace_back(xs[i], ys[j]);
+    const auto id = [&](int i, int j) { return j * (n + 1) + i; };
+    const auto d = [&](int u, int v) {
+      const double dx = p[u].x() - p[v].x(), dy = p[u].y() - p[v].y();
+      return std::sqrt(dx * dx + dy * dy);
+    };
+    std::vector<std::array<int, 3>> faces;
+    std::vector<std::array<double, 3>> lengths;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), e = id(i, j + 1);
+        const std::array<std::array<int, 3>, 2> two =
+            unit(rng) < 0.5 ? std::array<std::array<int, 3>, 2>{{{a, b, c}, {a, c, e}}}
+                            : std::array<std::array<int, 3>, 2>{{{a, b, e}, {b, c, e}}};
+        for (const auto& f : two) {
+          faces.push_back(f);
+          lengths.push_back({d(f[0], f[1]), d(f[1], f[2]), d(f[2], f[0])});
+        }
+      }
+    Tri t(faces, lengths);
+    flips += int(t.flip_to_Delaunay());
+    EXPECT_EQ(count_exactly_non_Delaunay(t, true), 0) << "grid " << g;
+    for (const Edge_index e : t.edges()) {
+      const Halfedge_index h = t.halfedge(e);
+      const Point& u = p[t.source(h).idx()];
+      const Point& v = p[t.target(h).idx()];
+      const Q dx = Q(u.x()) - Q(v.x()), dy = Q(u.y()) - Q(v.y()), exact2 = dx * dx + dy * dy;
+      const Q l2 = Q(t.length(e)) * Q(t.length(e));
+      ASSERT_LE(CGAL::abs(l2 - exact2), Q(64 * IT::internal::unit_roundoff) * exact2) << "grid " << g;
+    }
+  }
+  EXPECT_GT(flips, 50);  // the rounding made about half of the diagonals non-Delaunay
+}
+
 TEST(Robustness, DefaultStrictTriangleInequalityIsExactWhenASideEqualsOrNearlyEqualsTheRoundedSumOfTheOthers) {
   // Lengths whose sum rounds onto the third side (or one unit in the last place off it), across
   // binades down to subnormals: the default traits must answer as exact rationals do.

@@ -14,7 +14,9 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -650,6 +652,14 @@ private:
     }
   }
 
+  // Optional hook: a policy that records operations (to replay them) needs to know of this step.
+  void notify_after_make_flipped_edge_Delaunay(Edge_index e) {
+    if constexpr (requires { corr_.after_make_flipped_edge_Delaunay(*this, e); })
+      corr_.after_make_flipped_edge_Delaunay(*this, e);
+    else
+      (void)e;
+  }
+
   // Optional hook after a removal: `f` is the face that now covers the removed
   // vertex's place (the merged face, or for an ear the face across its inner
   // side, null if there is none).
@@ -728,24 +738,49 @@ public:
   /// at most a few units in the last place until it passes. Without this,
   /// both diagonals of a nearly cocircular diamond can fail the test and
   /// Lawson's algorithm would not reach a Delaunay triangulation of the stored
-  /// lengths. Exact constructions need no such step.
+  /// lengths. Exact constructions need no such step. With exact predicates, a
+  /// new diamond of two triangles with the same sides `a`, `b` (a rectangle's
+  /// halves) needs no test: its length is kept if it is certainly below
+  /// `sqrt(a^2 + b^2)`, else, if within 16 epsilon of that, set a few units in
+  /// the last place below it (`internal::double_below_hypotenuse`).
   void make_flipped_edge_Delaunay(Edge_index e) {
     if constexpr (!Traits::has_exact_constructions && std::is_same_v<FT, double>) {
       FT& l = length_[e.idx()];
       const Halfedge_index h = halfedge(e), t = opposite(h);
-      for (int k = 0; k < 16 && !is_Delaunay(e); ++k) {
-        const double shorter = std::nextafter(l, 0.0);
-        if (!Traits::strict_triangle_inequality(shorter, length(next(h)), length(prev(h))) ||
-            !Traits::strict_triangle_inequality(shorter, length(next(t)), length(prev(t))))
-          break;
-        l = shorter;
+      if (!dc_.is_border(h) && !dc_.is_border(t)) {
+        const Halfedge_index hn = next(h), hp = prev(h), tn = next(t), tp = prev(t);
+        if constexpr (Traits::has_exact_predicates) {
+          // A mirror diamond (two triangles with the same sides, as a
+          // rectangle's halves): its Delaunay sign is that of a^2 + b^2 - l^2.
+          // After the flip of a non-Delaunay edge the exact diagonal is below
+          // sqrt(a^2 + b^2); where the rounded one is not certainly below
+          // (nearly cocircular: a rectangle), a length a few units in the last
+          // place lower is, with no test. (No side is e after a flip.)
+          const FT a = length(hn), b = length(hp), c = length(tn), d = length(tp);
+          if (((a == c && b == d) || (a == d && b == c)) && a > 1e-100 && a < 1e100 && b > 1e-100 && b < 1e100 &&
+              l > 0 && l < 1e100 && edge(hn) != e && edge(hp) != e && edge(tn) != e && edge(tp) != e) {
+            const double below = internal::double_below_hypotenuse(a, b);
+            if (l <= below) return notify_after_make_flipped_edge_Delaunay(e);
+            if (l <= below * (1 + 16 * std::numeric_limits<double>::epsilon()) &&
+                Traits::strict_triangle_inequality(below, a, b)) {
+              l = below;
+              return notify_after_make_flipped_edge_Delaunay(e);
+            }
+          }
+        }
+        for (int k = 0; k < 16; ++k) {
+          // Read again each round: a side may be e itself in a Delta-complex.
+          const FT a = length(hn), b = length(hp), c = length(tn), d = length(tp);
+          if (Traits::delaunay_sign(a, b, l, c, d) != NEGATIVE) break;
+          // The next double towards zero (l is positive and finite).
+          const double shorter = std::bit_cast<double>(std::bit_cast<std::uint64_t>(l) - 1);
+          if (!Traits::strict_triangle_inequality(shorter, a, b) || !Traits::strict_triangle_inequality(shorter, c, d))
+            break;
+          l = shorter;
+        }
       }
-    } else {
-      (void)e;
     }
-    // Optional hook: a policy that records operations (to replay them) needs to know of this step.
-    if constexpr (requires { corr_.after_make_flipped_edge_Delaunay(*this, e); })
-      corr_.after_make_flipped_edge_Delaunay(*this, e);
+    notify_after_make_flipped_edge_Delaunay(e);
   }
 
   /// Intrinsic mollification (Sharp & Crane 2020): adds the smallest

@@ -13,7 +13,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <type_traits>
 #include <utility>
@@ -118,12 +120,30 @@ NT flipped_diagonal(const NT& ab, const NT& bc, const NT& ca, const NT& ad, cons
 // Its error is of the order of flipped_diagonal()'s in double (measured on random diamonds
 // up to aspect 1e6: smaller on average, at most about 2u (1 + condition)).
 inline double flipped_diagonal_of_doubles(double ab, double bc, double ca, double ad, double db) {
+  if (ca == db && bc == ad) {
+    // A parallelogram (a rectangle split by a diagonal, common in CAD meshes):
+    // AB^2 + CD^2 = 2 (CA^2 + BC^2). With CD^2 >= AB^2 / 2 the cancellation
+    // costs little: the error is at most about 9u of CD^2, 4.5u of CD.
+    const double ab2 = ab * ab, cd2 = 2 * (ca * ca + bc * bc) - ab2;
+    if (cd2 >= 0.5 * ab2 && ab2 < 1e300) return std::sqrt(cd2);
+  }
   const double n = (ca - bc) * (ca + bc) - (ad - db) * (ad + db);
   const double m =
       std::sqrt(sixteen_area_squared_Kahan(ab, bc, ca)) + std::sqrt(sixteen_area_squared_Kahan(ab, ad, db));
   const double r = 1 / (2 * ab);
   const double dx = n * r, dy = m * r;
   return std::sqrt(dx * dx + dy * dy);
+}
+
+// A double l with l^2 < a^2 + b^2 exactly, a few units in the last place below
+// sqrt(a^2 + b^2), for a, b in 1e-100..1e100. With u the unit roundoff:
+// s = a*a + b*b rounded is at most (a^2 + b^2)(1 + u)^2, s (1 - 4u) rounded
+// at most (a^2 + b^2)(1 - u), its rounded square root r at most
+// sqrt(that)(1 + u), and one step down takes off more than u r.
+inline double double_below_hypotenuse(double a, double b) {
+  const double s = a * a + b * b;
+  const double r = std::sqrt(s * (1 - 2 * std::numeric_limits<double>::epsilon()));
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1);  // the next double below r > 0
 }
 
 // Whether each corner of a triangle of sides l0, l1, l2 (corner k opposite

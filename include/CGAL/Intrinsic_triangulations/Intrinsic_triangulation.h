@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -347,7 +348,8 @@ public:
   /// The number of edges that are not locally Delaunay, ignoring constrained edges.
   size_type number_of_non_Delaunay_edges() const {
     size_type n = 0;
-    for_each_non_Delaunay_edge([this](Edge_index e) { return is_constrained(e); }, [&n](Edge_index) { ++n; });
+    test_candidate_edges([this](Edge_index e) { return is_constrained(e); },
+                         [&n](Edge_index, bool non_Delaunay) { n += non_Delaunay; });
     return n;
   }
   /// Whether every unconstrained edge is locally Delaunay.
@@ -699,12 +701,21 @@ public:
     // unless a flip changed its diamond meanwhile (it is then a side of the
     // flipped diamond, marked for a test).
     enum : unsigned char { not_queued, queued_to_test, queued_non_Delaunay };
-    std::vector<Edge_index> stack;
     std::vector<unsigned char> state(dc_.edge_capacity(), not_queued);
-    for_each_non_Delaunay_edge(is_fixed, [&](Edge_index e) {
-      stack.push_back(e);
-      state[e.idx()] = queued_non_Delaunay;
-    });
+    std::vector<Edge_index> stack;
+    {
+      // Seeded without a branch on the outcome (a coin toss for the nearly
+      // cocircular diagonals of CAD meshes).
+      const auto found = std::make_unique_for_overwrite<size_type[]>(dc_.edge_capacity());
+      std::size_t seeded = 0;
+      test_candidate_edges(is_fixed, [&](Edge_index e, bool non_Delaunay) {
+        found[seeded] = e.idx();
+        seeded += non_Delaunay;
+        state[e.idx()] = static_cast<unsigned char>(non_Delaunay * queued_non_Delaunay);
+      });
+      stack.reserve(seeded + 64);
+      for (std::size_t i = 0; i < seeded; ++i) stack.push_back(Edge_index(found[i]));
+    }
     std::size_t flips = 0;
     const std::size_t bound = 1000 * (std::size_t(number_of_edges()) + 10);
     while (!stack.empty()) {
@@ -759,11 +770,11 @@ public:
           const FT a = length(hn), b = length(hp), c = length(tn), d = length(tp);
           if (((a == c && b == d) || (a == d && b == c)) && a > 1e-100 && a < 1e100 && b > 1e-100 && b < 1e100 &&
               l > 0 && l < 1e100 && edge(hn) != e && edge(hp) != e && edge(tn) != e && edge(tp) != e) {
+            // (below passes the triangle inequality whenever l <= below does.)
             const double below = internal::double_below_hypotenuse(a, b);
-            if (l <= below) return notify_after_make_flipped_edge_Delaunay(e);
             if (l <= below * (1 + 16 * std::numeric_limits<double>::epsilon()) &&
                 Traits::strict_triangle_inequality(below, a, b)) {
-              l = below;
+              l = std::min(l, below);  // without a branch: for a rectangle, a coin toss
               return notify_after_make_flipped_edge_Delaunay(e);
             }
           }
@@ -877,6 +888,14 @@ private:
   // is most of flip_to_Delaunay on nearly Delaunay inputs.
   template <class IsFixed, class Found>
   void for_each_non_Delaunay_edge(const IsFixed& is_fixed, const Found& found) const {
+    test_candidate_edges(is_fixed, [&](Edge_index e, bool non_Delaunay) {
+      if (non_Delaunay) found(e);
+    });
+  }
+  // The scan's work: calls `tested(e, non_Delaunay)` for each live, unfixed
+  // edge that the pass over the faces did not find Delaunay.
+  template <class IsFixed, class Tested>
+  void test_candidate_edges(const IsFixed& is_fixed, const Tested& tested) const {
     const size_type ne = dc_.edge_capacity();
     std::vector<unsigned char> acute_opposite;
     if constexpr (std::is_same_v<FT, double>) {
@@ -893,12 +912,23 @@ private:
         acute_opposite[h2.idx()] = acute[2];
       }
     }
-    for (size_type e = 0; e < ne; ++e) {
-      if constexpr (std::is_same_v<FT, double>)
-        if (acute_opposite[2 * std::size_t(e)] && acute_opposite[2 * std::size_t(e) + 1]) continue;
+    const auto test = [&](size_type e) {
       const Edge_index ei(e);
-      if (dc_.is_removed(ei) || is_fixed(ei)) continue;
-      if (!is_Delaunay(ei)) found(ei);
+      if (dc_.is_removed(ei) || is_fixed(ei)) return;
+      tested(ei, !is_Delaunay(ei));
+    };
+    if constexpr (std::is_same_v<FT, double>) {
+      // The edges left to test, listed without a branch (on CAD meshes
+      // they alternate irregularly with the edges the marks settle).
+      const auto candidates = std::make_unique_for_overwrite<size_type[]>(ne);
+      size_type n = 0;
+      for (size_type e = 0; e < ne; ++e) {
+        candidates[n] = e;
+        n += !(acute_opposite[2 * std::size_t(e)] & acute_opposite[2 * std::size_t(e) + 1]);
+      }
+      for (size_type i = 0; i < n; ++i) test(candidates[i]);
+    } else {
+      for (size_type e = 0; e < ne; ++e) test(e);
     }
   }
 

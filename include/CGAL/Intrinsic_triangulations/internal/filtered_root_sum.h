@@ -242,7 +242,9 @@ inline Sign filtered_root_sum_sign(double u1, double v1, double w1, double u2, d
       x1 = accurate_difference_of_squares(u1, v1, w1);
       if (std::abs(x1.value) <= x1.error) return exact_root_sum_sign(u1, v1, w1, u2, v2, w2);
     }
-    return x1.value > 0 ? POSITIVE : NEGATIVE;
+    // x1 is not zero. From its sign bit, not a comparison that the compiler
+    // would turn into a branch: on CAD meshes this outcome is a coin toss.
+    return static_cast<Sign>(1 - 2 * int(std::signbit(x1.value)));
   }
 
   // Stage 3: an X too close to zero for its plain bound is evaluated accurately.

@@ -78,7 +78,7 @@ public:
                                       std::vector<size_type> face,
                                       const std::vector<size_type>& face_halfedge = {}) {
     return assemble(number_of_vertices, number_of_faces, std::move(next), std::move(target), std::move(face),
-                    face_halfedge, true);
+                    face_halfedge, Array_checks::all);
   }
 
   /// Same as `from_halfedges()` for arrays known to be consistent, as those
@@ -95,7 +95,7 @@ public:
                                                  std::vector<size_type> face,
                                                  const std::vector<size_type>& face_halfedge = {}) {
     return assemble(number_of_vertices, number_of_faces, std::move(next), std::move(target), std::move(face),
-                    face_halfedge, false);
+                    face_halfedge, Array_checks::consistent);
   }
 
   /// Same as `from_consistent_halfedges()` for the arrays of a valid halfedge
@@ -115,23 +115,9 @@ public:
   static Delta_complex from_checked_halfedges(size_type number_of_vertices, size_type number_of_faces,
                                               std::vector<size_type> next, std::vector<size_type> target,
                                               std::vector<size_type> face, std::vector<size_type> face_halfedge) {
-    Delta_complex c;
-    const std::size_t nh = next.size();
-    if (nh % 2 != 0 || target.size() != nh || face.size() != nh || face_halfedge.size() != number_of_faces)
-      throw Invalid_connectivity("halfedge arrays of inconsistent sizes");
-    if (number_of_faces == 0) throw Invalid_connectivity("the triangulation has no face");
-    c.next_ = std::move(next);
-    c.target_ = std::move(target);
-    c.face_ = std::move(face);
-    c.f_halfedge_ = std::move(face_halfedge);
-    c.v_halfedge_.assign(number_of_vertices, null_index);
-    for (size_type f = 0; f < number_of_faces; ++f)
-      if (c.f_halfedge_[f] == null_index) throw Invalid_connectivity("face " + std::to_string(f) + " has no halfedge");
-    c.set_vertex_halfedges();
-    for (size_type v = 0; v < number_of_vertices; ++v)
-      if (c.v_halfedge_[v] == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
-    CGAL_precondition_code(c.require_every_vertex_in_one_fan();)
-    return c;
+    if (face_halfedge.size() != number_of_faces) throw Invalid_connectivity("one halfedge per face is needed");
+    return assemble(number_of_vertices, number_of_faces, std::move(next), std::move(target), std::move(face),
+                    std::move(face_halfedge), Array_checks::checked);
   }
 
   /// @}
@@ -511,46 +497,73 @@ public:
   /// @}
 
 private:
+  // What assemble() checks of the arrays: everything (from_halfedges), all
+  // but the chaining of `next` in each face (from_consistent_halfedges), or,
+  // for arrays whose indices the caller checked (from_checked_halfedges),
+  // none of the per-halfedge checks and the fans only under CGAL's
+  // preconditions.
+  enum class Array_checks { all, consistent, checked };
+
   static Delta_complex assemble(size_type number_of_vertices, size_type number_of_faces,
                                 std::vector<size_type> next, std::vector<size_type> target, std::vector<size_type> face,
-                                const std::vector<size_type>& face_halfedge, bool check_consistency) {
+                                std::vector<size_type> face_halfedge, Array_checks checks) {
     Delta_complex c;
     const std::size_t nh = next.size();
     if (nh % 2 != 0 || target.size() != nh || face.size() != nh)
       throw Invalid_connectivity("halfedge arrays of inconsistent sizes");
+    if (!face_halfedge.empty() && face_halfedge.size() != number_of_faces)
+      throw Invalid_connectivity("one halfedge per face is needed");
     if (number_of_faces == 0) throw Invalid_connectivity("the triangulation has no face");
     c.next_ = std::move(next);
     c.target_ = std::move(target);
     c.face_ = std::move(face);
     c.v_halfedge_.assign(number_of_vertices, null_index);
-    c.f_halfedge_.assign(number_of_faces, null_index);
-    for (size_type h = 0; h < nh; ++h) {
-      const size_type n = c.next_[h], v = c.target_[h], f = c.face_[h];
-      if (n >= nh || v >= number_of_vertices || (f != null_index && f >= number_of_faces))
-        throw Invalid_connectivity("halfedge " + std::to_string(h) + " has an index out of range");
-      if (check_consistency && (c.face_[n] != f || c.target_[n ^ 1u] != v))
-        throw Invalid_connectivity("halfedge " + std::to_string(h) + ": next is not its successor in its face");
-      if (f == null_index && c.face_[h ^ 1u] == null_index)
-        throw Invalid_connectivity("edge " + std::to_string(h / 2) + " is in no face");
-      if (f != null_index) {
-        if (check_consistency && c.next_[c.next_[n]] != h)
-          throw Invalid_connectivity("face " + std::to_string(f) + " is not a triangle");
-        if (face_halfedge.empty()) c.f_halfedge_[f] = h;
-      }
+    if (checks == Array_checks::checked) {
+      c.f_halfedge_ = std::move(face_halfedge);
+    } else {
+      c.f_halfedge_.assign(number_of_faces, null_index);
+      c.check_halfedge_indices(number_of_vertices, number_of_faces, face_halfedge, checks == Array_checks::all);
     }
     c.set_vertex_halfedges();
-    if (!face_halfedge.empty()) {
-      if (face_halfedge.size() != number_of_faces) throw Invalid_connectivity("one halfedge per face is needed");
-      for (size_type f = 0; f < number_of_faces; ++f) {
-        if (face_halfedge[f] >= nh || c.face_[face_halfedge[f]] != f)
-          throw Invalid_connectivity("face " + std::to_string(f) + ": its halfedge is not in it");
-        c.f_halfedge_[f] = face_halfedge[f];
-      }
-    }
     for (size_type f = 0; f < number_of_faces; ++f)
       if (c.f_halfedge_[f] == null_index) throw Invalid_connectivity("face " + std::to_string(f) + " has no halfedge");
-    c.require_every_vertex_in_one_fan();
+    if (checks == Array_checks::checked) {
+      for (size_type v = 0; v < number_of_vertices; ++v)
+        if (c.v_halfedge_[v] == null_index) throw_vertex_in_no_face(v);
+      CGAL_precondition_code(c.require_every_vertex_in_one_fan();)
+    } else {
+      c.require_every_vertex_in_one_fan();
+    }
     return c;
+  }
+
+  // The per-halfedge checks of assemble() (ranges, edges in no face and, with
+  // `chaining`, that `next` chains each face as a triangle), installing each
+  // face's halfedge: `face_halfedge[f]` if given (checked to be in f), else
+  // one of its halfedges.
+  void check_halfedge_indices(size_type number_of_vertices, size_type number_of_faces,
+                              const std::vector<size_type>& face_halfedge, bool chaining) {
+    const size_type nh = halfedge_capacity();
+    for (size_type h = 0; h < nh; ++h) {
+      const size_type n = next_[h], v = target_[h], f = face_[h];
+      if (n >= nh || v >= number_of_vertices || (f != null_index && f >= number_of_faces))
+        throw Invalid_connectivity("halfedge " + std::to_string(h) + " has an index out of range");
+      if (chaining && (face_[n] != f || target_[n ^ 1u] != v))
+        throw Invalid_connectivity("halfedge " + std::to_string(h) + ": next is not its successor in its face");
+      if (f == null_index && face_[h ^ 1u] == null_index)
+        throw Invalid_connectivity("edge " + std::to_string(h / 2) + " is in no face");
+      if (f != null_index) {
+        if (chaining && next_[next_[n]] != h)
+          throw Invalid_connectivity("face " + std::to_string(f) + " is not a triangle");
+        if (face_halfedge.empty()) f_halfedge_[f] = h;
+      }
+    }
+    if (face_halfedge.empty()) return;
+    for (size_type f = 0; f < number_of_faces; ++f) {
+      if (face_halfedge[f] >= nh || face_[face_halfedge[f]] != f)
+        throw Invalid_connectivity("face " + std::to_string(f) + ": its halfedge is not in it");
+      f_halfedge_[f] = face_halfedge[f];
+    }
   }
 
   void set_triangle(size_type f, size_type a, size_type b, size_type c) {
@@ -654,12 +667,13 @@ private:
     for (const size_type h : border) v_halfedge_[target_[h]] = h;
     // Each vertex now has its smallest border halfedge: any other one differs.
     for (const size_type h : border)
-      if (v_halfedge_[target_[h]] != h) throw_pinched_boundary_vertex(target_[h]);
+      if (v_halfedge_[target_[h]] != h)
+        throw Invalid_connectivity("non-manifold vertex " + std::to_string(target_[h]) +
+                                   " (several boundary halfedges end at it: fans of faces that meet only there)");
   }
 
-  [[noreturn]] static void throw_pinched_boundary_vertex(size_type v) {
-    throw Invalid_connectivity("non-manifold vertex " + std::to_string(v) +
-                               " (several boundary halfedges end at it: fans of faces that meet only there)");
+  [[noreturn]] static void throw_vertex_in_no_face(size_type v) {
+    throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
   }
 
   // Throws unless every vertex has a halfedge and exactly one fan. The
@@ -674,7 +688,7 @@ private:
     bool ok = true;
     for (size_type v = 0; v < nv && ok; ++v) {
       const size_type h0 = v_halfedge_[v];
-      if (h0 == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
+      if (h0 == null_index) throw_vertex_in_no_face(v);
       size_type h = h0;
       do {
         if (budget == 0) { ok = false; break; }
@@ -688,7 +702,7 @@ private:
     std::vector<size_type> incoming(nv, 0);
     for (size_type h = 0; h < nh; ++h) ++incoming[target_[h]];
     for (size_type v = 0; v < nv; ++v)
-      if (v_halfedge_[v] == null_index) throw Invalid_connectivity("vertex " + std::to_string(v) + " is in no face");
+      if (v_halfedge_[v] == null_index) throw_vertex_in_no_face(v);
     const size_type bad = first_vertex_with_several_fans(incoming);
     if (bad == null_index)  // only if `next` breaks the preconditions of from_consistent_halfedges()
       throw Invalid_connectivity("the next halfedges do not form one fan around each vertex");

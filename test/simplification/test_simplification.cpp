@@ -267,6 +267,42 @@ TEST(Simplification, FlatGridTrackedPointsMatchTheirPlanarPositions) {
   EXPECT_EQ(removed.size(), res.removed_vertices);
 }
 
+TEST(Simplification, ReplayOfTheFlipsOfFlipToDelaunayOnRectanglesGivesTheSameLengthsBitForBit) {
+  // flip_to_Delaunay flips and settles each new diagonal in one step; the replay goes through the
+  // public flip_unchecked() and make_flipped_edge_Delaunay(). On rectangles of random sizes (a
+  // tie for each diagonal, decided by the rounding, and the clamp of the new diagonals) both must
+  // give the same lengths, bit for bit.
+  Mesh m;
+  std::vector<Mesh::Vertex_index> v;
+  const int n = 14;
+  std::vector<double> xs{0}, ys{0};
+  for (int i = 1; i < n; ++i) {
+    xs.push_back(xs.back() + 0.4 + 0.6 * std::abs(std::sin(1.3 * i)));
+    ys.push_back(ys.back() + 0.4 + 0.6 * std::abs(std::cos(0.7 * i)));
+  }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) v.push_back(m.add_vertex(Kernel::Point_3(xs[i], ys[j], 0)));
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i) {
+      const auto a = v[j * n + i], b = v[j * n + i + 1], c = v[(j + 1) * n + i + 1], d = v[(j + 1) * n + i];
+      if ((i * 7 + j * 3) % 5 < 2) { m.add_face(a, b, c); m.add_face(a, c, d); }
+      else { m.add_face(a, b, d); m.add_face(b, c, d); }
+    }
+  Tri t(m);
+  t.correspondence().record_history(true);
+  const std::size_t flips = t.flip_to_Delaunay();
+  EXPECT_GT(flips, 20u);
+  EXPECT_EQ(t.number_of_non_Delaunay_edges(), 0u);
+  Tri r(m);
+  t.correspondence().history().replay(r);
+  ASSERT_EQ(r.complex().edge_capacity(), t.complex().edge_capacity());
+  for (const IT::Edge_index e : t.edges()) {
+    EXPECT_EQ(r.length(e), t.length(e));
+    EXPECT_EQ(r.source(r.halfedge(e)), t.source(t.halfedge(e)));
+    EXPECT_EQ(r.target(r.halfedge(e)), t.target(t.halfedge(e)));
+  }
+}
+
 TEST(Simplification, ReplayOfTheHistoryRebuildsTheSameTriangulation) {
   const Mesh m = bumpy_sphere(2);
   Tri t(m);

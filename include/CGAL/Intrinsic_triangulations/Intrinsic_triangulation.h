@@ -390,17 +390,26 @@ public:
   }
 
   /// Flips `e` without checking. \pre `can_flip(e)`.
-  void flip_unchecked(Edge_index e) {
+  void flip_unchecked(Edge_index e) { flip_reading_sides(e); }
+
+private:
+  // flip_unchecked(e); returns the lengths of the new diamond's sides
+  // next(h), prev(h), next(t), prev(t) (h = halfedge(e), t its opposite), as
+  // read before the flip.
+  std::array<FT, 4> flip_reading_sides(Edge_index e) {
     const Halfedge_index h = halfedge(e), t = opposite(h);
-    const FT l = Traits::flipped_length(length(h), length(next(h)), length(prev(h)), length(next(t)),
-                                        length(prev(t)));
+    const FT bc = length(next(h)), ca = length(prev(h)), ad = length(next(t)), db = length(prev(t));
+    const FT l = Traits::flipped_length(length(h), bc, ca, ad, db);
     const bool ill_conditioned = flip_needs_length_from_input(e);
     corr_.before_flip(*this, e);
     dc_.flip(e);
     length_[e.idx()] = l;
     corr_.after_flip(*this, e);
     if (ill_conditioned) take_length_from_input(e);
+    return {ca, ad, db, bc};
   }
+
+public:
 
   /// Inserts a vertex at the point of barycentric coordinates `(b0,b1,b2)`
   /// (with respect to `source(halfedge(f))`, `target(halfedge(f))` and the
@@ -730,8 +739,7 @@ public:
       // which exceed pi. Inexact predicates can disagree with each other.
       if constexpr (!Traits::has_exact_predicates)
         if (!is_strictly_convex(e)) continue;
-      flip_unchecked(e);
-      make_flipped_edge_Delaunay(e);
+      settle_flipped_length(e, flip_reading_sides(e));
       if (++flips > bound) throw Non_termination("flip_to_Delaunay exceeded " + std::to_string(bound) + " flips");
       const Halfedge_index h = halfedge(e), t = opposite(h);
       for (const Halfedge_index g : {next(h), prev(h), next(t), prev(t)}) {
@@ -754,46 +762,58 @@ public:
   /// halves) needs no test: its length is kept if it is certainly below
   /// `sqrt(a^2 + b^2)`, else, if within 16 epsilon of that, set a few units in
   /// the last place below it (`internal::double_below_hypotenuse`).
+  /// \pre `e` was just flipped: no side of its diamond is `e` itself.
   void make_flipped_edge_Delaunay(Edge_index e) {
     if constexpr (!Traits::has_exact_constructions && std::is_same_v<FT, double>) {
-      FT& l = length_[e.idx()];
       const Halfedge_index h = halfedge(e), t = opposite(h);
       if (!dc_.is_border(h) && !dc_.is_border(t)) {
         const Halfedge_index hn = next(h), hp = prev(h), tn = next(t), tp = prev(t);
-        if constexpr (Traits::has_exact_predicates) {
-          // A mirror diamond (two triangles with the same sides, as a
-          // rectangle's halves): its Delaunay sign is that of a^2 + b^2 - l^2.
-          // After the flip of a non-Delaunay edge the exact diagonal is below
-          // sqrt(a^2 + b^2); where the rounded one is not certainly below
-          // (nearly cocircular: a rectangle), a length a few units in the last
-          // place lower is, with no test. (No side is e after a flip.)
-          const FT a = length(hn), b = length(hp), c = length(tn), d = length(tp);
-          if (((a == c && b == d) || (a == d && b == c)) && a > 1e-100 && a < 1e100 && b > 1e-100 && b < 1e100 &&
-              l > 0 && l < 1e100 && edge(hn) != e && edge(hp) != e && edge(tn) != e && edge(tp) != e) {
-            // (below passes the triangle inequality whenever l <= below does.)
-            const double below = internal::double_below_hypotenuse(a, b);
-            if (l <= below * (1 + 16 * std::numeric_limits<double>::epsilon()) &&
-                Traits::strict_triangle_inequality(below, a, b)) {
-              l = std::min(l, below);  // without a branch: for a rectangle, a coin toss
-              return notify_after_make_flipped_edge_Delaunay(e);
-            }
-          }
-        }
-        for (int k = 0; k < 16; ++k) {
-          // Read again each round: a side may be e itself in a Delta-complex.
-          const FT a = length(hn), b = length(hp), c = length(tn), d = length(tp);
-          if (Traits::delaunay_sign(a, b, l, c, d) != NEGATIVE) break;
-          // The next double towards zero (l is positive and finite).
-          const double shorter = std::bit_cast<double>(std::bit_cast<std::uint64_t>(l) - 1);
-          if (!Traits::strict_triangle_inequality(shorter, a, b) || !Traits::strict_triangle_inequality(shorter, c, d))
-            break;
-          l = shorter;
-        }
+        CGAL_precondition(edge(hn) != e && edge(hp) != e && edge(tn) != e && edge(tp) != e);
+        return settle_flipped_length(e, {length(hn), length(hp), length(tn), length(tp)});
       }
     }
     notify_after_make_flipped_edge_Delaunay(e);
   }
 
+private:
+  // make_flipped_edge_Delaunay(e), given the lengths of the sides next(h),
+  // prev(h), next(t), prev(t) of its diamond (h = halfedge(e), t its opposite).
+  void settle_flipped_length(Edge_index e, const std::array<FT, 4>& side) {
+    if constexpr (!Traits::has_exact_constructions && std::is_same_v<FT, double>) {
+      FT& l = length_[e.idx()];
+      const FT a = side[0], b = side[1], c = side[2], d = side[3];
+      if constexpr (Traits::has_exact_predicates) {
+        // A mirror diamond (two triangles with the same sides, as a
+        // rectangle's halves): its Delaunay sign is that of a^2 + b^2 - l^2.
+        // After the flip of a non-Delaunay edge the exact diagonal is below
+        // sqrt(a^2 + b^2); where the rounded one is not certainly below
+        // (nearly cocircular: a rectangle), a length a few units in the last
+        // place lower is, with no test. (below passes the triangle inequality
+        // whenever l <= below does.)
+        if (((a == c && b == d) || (a == d && b == c)) && a > 1e-100 && a < 1e100 && b > 1e-100 && b < 1e100 &&
+            l > 0 && l < 1e100) {
+          const double below = internal::double_below_hypotenuse(a, b);
+          if (l <= below * (1 + 16 * std::numeric_limits<double>::epsilon()) &&
+              Traits::strict_triangle_inequality(below, a, b)) {
+            l = std::min(l, below);  // without a branch: for a rectangle, a coin toss
+            return notify_after_make_flipped_edge_Delaunay(e);
+          }
+        }
+      }
+      for (int k = 0; k < 16 && Traits::delaunay_sign(a, b, l, c, d) == NEGATIVE; ++k) {
+        // The next double towards zero (l is positive and finite).
+        const double shorter = std::bit_cast<double>(std::bit_cast<std::uint64_t>(l) - 1);
+        if (!Traits::strict_triangle_inequality(shorter, a, b) || !Traits::strict_triangle_inequality(shorter, c, d))
+          break;
+        l = shorter;
+      }
+    } else {
+      (void)side;
+    }
+    notify_after_make_flipped_edge_Delaunay(e);
+  }
+
+public:
   /// Intrinsic mollification (Sharp & Crane 2020): adds the smallest
   /// `epsilon >= 0` to every length such that every corner has
   /// `l_ij + l_jk - l_ki >= delta`, with `delta = relative_delta * mean length`.

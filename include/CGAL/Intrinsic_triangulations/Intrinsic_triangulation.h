@@ -410,7 +410,6 @@ private:
   }
 
 public:
-
   /// Inserts a vertex at the point of barycentric coordinates `(b0,b1,b2)`
   /// (with respect to `source(halfedge(f))`, `target(halfedge(f))` and the
   /// third corner; normalized here) strictly inside `f`. Returns it.
@@ -898,22 +897,16 @@ private:
     }
   }
 
-  // Calls `found(e)` for every live edge, in index order, that is not
-  // `is_fixed(e)` and not locally Delaunay. With double lengths, an edge whose
-  // two opposite angles are certainly acute (u^2 + v^2 - w^2 above its
-  // rounding error bound) is Delaunay for any correct predicate: a pass over
-  // the faces marks the halfedges whose opposite angle is certainly acute
-  // (three lengths read per face, where a pass over the edges reads five per
-  // edge), and only the other edges go through the traits' predicate. The scan
-  // is most of flip_to_Delaunay on nearly Delaunay inputs.
-  template <class IsFixed, class Found>
-  void for_each_non_Delaunay_edge(const IsFixed& is_fixed, const Found& found) const {
-    test_candidate_edges(is_fixed, [&](Edge_index e, bool non_Delaunay) {
-      if (non_Delaunay) found(e);
-    });
-  }
-  // The scan's work: calls `tested(e, non_Delaunay)` for each live, unfixed
-  // edge that the pass over the faces did not find Delaunay.
+  // The scan: calls `tested(e, non_Delaunay)`, in index order, for every live
+  // edge that is not `is_fixed(e)` and that it cannot settle without the
+  // traits' predicate; the edges it skips are locally Delaunay. With double
+  // lengths, an edge whose two opposite angles are certainly acute
+  // (u^2 + v^2 - w^2 above its rounding error bound) is Delaunay for any
+  // correct predicate: a pass over the faces marks the halfedges whose
+  // opposite angle is certainly acute (three lengths read per face, where a
+  // pass over the edges reads five per edge), and only the other edges go
+  // through the predicate. The scan is most of flip_to_Delaunay on nearly
+  // Delaunay inputs.
   template <class IsFixed, class Tested>
   void test_candidate_edges(const IsFixed& is_fixed, const Tested& tested) const {
     const size_type ne = dc_.edge_capacity();

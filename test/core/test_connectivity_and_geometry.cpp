@@ -14,6 +14,7 @@
 #include <CGAL/Intrinsic_triangulations/Delta_complex.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Laplacian.h>
+#include <CGAL/Intrinsic_triangulations/internal/sqrt_in_place.h>
 
 #include <CGAL/CORE_Expr.h>
 #include <CGAL/Simple_cartesian.h>
@@ -24,7 +25,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -736,6 +739,42 @@ TEST(DeltaComplex, RandomOperationSequencesKeepTheComplexValidAndTheEulerCharact
 // ===========================================================================
 // Intrinsic_triangulation: geometry from lengths
 // ===========================================================================
+
+TEST(IntrinsicGeometry, PackedSquareRootsEqualStdSqrtBitForBit) {
+  // internal::sqrt_in_place (packed instructions where the processor has them, for the lengths
+  // of a new triangulation) against std::sqrt one value at a time: every count 0..19 (the packs'
+  // tails), aligned and unaligned starts, random magnitudes 2^-1000..2^1000, zero, subnormals,
+  // the largest double, infinity and NaN.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> mantissa(1, 2);
+  int values = 0;
+  for (std::size_t n = 0; n < 20; ++n)
+    for (std::size_t offset = 0; offset < 2; ++offset)
+      for (int rep = 0; rep < 40; ++rep) {
+        std::vector<double> x(n + offset);
+        for (double& v : x) switch (rng() % 8) {
+            case 0: v = 0; break;
+            case 1: v = std::numeric_limits<double>::denorm_min() * double(rng() % 100000 + 1); break;
+            case 2: v = std::numeric_limits<double>::max(); break;
+            case 3: v = std::numeric_limits<double>::infinity(); break;
+            case 4: v = std::numeric_limits<double>::quiet_NaN(); break;
+            default: v = std::ldexp(mantissa(rng), int(rng() % 2001) - 1000);
+          }
+        std::vector<double> y = x;
+        IT::internal::sqrt_in_place(y.data() + offset, n);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+          const double expected = i < offset ? x[i] : std::sqrt(x[i]);
+          if (std::isnan(expected)) {
+            ASSERT_TRUE(std::isnan(y[i])) << "n " << n << " i " << i;
+          } else {
+            ASSERT_EQ(std::bit_cast<std::uint64_t>(y[i]), std::bit_cast<std::uint64_t>(expected))
+                << std::hexfloat << x[i] << " n " << n << " i " << i;
+          }
+          ++values;
+        }
+      }
+  EXPECT_GT(values, 15000);
+}
 
 TEST(IntrinsicGeometry, NeedleTriangleAreasMatchAnExactComputation) {
   // Kahan's formula against the exact area sqrt((a+b+c)(-a+b+c)(a-b+c)(a+b-c))/4 in CORE::Expr.

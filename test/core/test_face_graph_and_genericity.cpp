@@ -42,7 +42,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -338,6 +340,27 @@ TEST(Genericity, SurfaceMeshAndPolyhedronWithThreeKernelsGiveTheSameLengths) {
       }
     }
   }
+}
+
+TEST(Genericity, DoubleLengthsFromPointsAreTheSquareRootsOfTheRoundedSquaredDistancesBitForBit) {
+  // Both double models take every length as std::sqrt of (dx^2 + dy^2) + dz^2 rounded in double
+  // (the square roots are taken in packs where the processor allows: the same IEEE roots),
+  // whatever the point type; 7 x 7 cells make 161 edges, an odd count: the packs' tail is read too.
+  const Soup s = bumpy_soup(7);
+  const auto check = [&](const auto& t, const char* what) {
+    for (const Edge_index e : t.edges()) {
+      const Halfedge_index h = t.halfedge(e);
+      const double expected = s.distance(int(t.source(h).idx()), int(t.target(h).idx()));
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(double(t.length(e))), std::bit_cast<std::uint64_t>(expected))
+          << what << " edge " << e.idx();
+    }
+  };
+  const auto sm = make_mesh<CGAL::Surface_mesh<SC::Point_3>>(s);
+  const auto ph = make_mesh<CGAL::Polyhedron_3<Epick>>(s);
+  ASSERT_EQ(num_edges(sm), 161u);
+  check(Tri(sm), "Surface_mesh, default traits");
+  check(IT::Intrinsic_triangulation<IT::Double_intrinsic_traits>(sm), "Surface_mesh, double traits");
+  check(Tri(ph), "Polyhedron_3, default traits");
 }
 
 TEST(Genericity, SurfaceMeshIndicesCarryOverToTheTriangulation) {

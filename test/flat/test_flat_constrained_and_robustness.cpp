@@ -742,6 +742,41 @@ TEST(Robustness, DefaultStrictTriangleInequalityIsExactWhenASideEqualsOrNearlyEq
   EXPECT_GT(checked, 35000);
 }
 
+TEST(Robustness, ConstructionAcceptsAFaceExactlyWhenItsLengthsPassTheStrictTriangleInequality) {
+  // The constructor's check of every face (a pass over the faces from the rounded sums, then the
+  // traits' exact test where it was not certain): a face whose side equals, or is one unit in the
+  // last place off, the rounded sum of the other two is accepted exactly when the exact rational
+  // inequalities hold, in a strip of good faces (the failing face is the one named).
+  using Q = CGAL::Exact_rational;
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> mantissa(0.5, 2);
+  int accepted = 0, rejected = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const double y = std::ldexp(mantissa(rng), int(rng() % 80) - 40);
+    const double z = k % 2 ? std::ldexp(mantissa(rng), int(rng() % 80) - 40) : y * std::ldexp(mantissa(rng), -int(rng() % 60));
+    const double sum = y + z;
+    const double x = k % 3 == 0 ? sum : std::nextafter(sum, k % 3 == 1 ? 0.0 : 1e300);
+    const bool exact = Q(x) < Q(y) + Q(z) && Q(y) < Q(z) + Q(x) && Q(z) < Q(x) + Q(y);
+    // Three faces in a strip, the middle one (face 1) with the tested sides; its neighbours are
+    // equilateral-ish on the shared sides y and z.
+    const std::vector<std::array<int, 3>> faces{{0, 1, 2}, {1, 3, 2}, {3, 4, 2}};
+    const std::vector<std::array<double, 3>> lengths{{y, y, y}, {x, z, y}, {z, z, z}};
+    // Face 1 = (1, 3, 2): sides 1-3 = x, 3-2 = z, 2-1 = y; face 0 shares 1-2 (y), face 2 shares 3-2 (z).
+    try {
+      const Tri t(faces, lengths);
+      EXPECT_TRUE(exact) << std::hexfloat << x << " " << y << " " << z;
+      EXPECT_EQ(t.number_of_faces(), 3u);
+      ++accepted;
+    } catch (const IT::Invalid_geometry& error) {
+      EXPECT_FALSE(exact) << std::hexfloat << x << " " << y << " " << z;
+      EXPECT_NE(std::string(error.what()).find("face 1 "), std::string::npos) << error.what();
+      ++rejected;
+    }
+  }
+  EXPECT_GT(accepted, 1000);
+  EXPECT_GT(rejected, 1000);
+}
+
 TEST(Robustness, DoublePredicatesLeaveANonDelaunayEdgeThatTheDefaultTraitsFlip) {
   Double_tri dbl = diamond<Double_tri>(nearly_cocircular);
   Tri flt = diamond<Tri>(nearly_cocircular);

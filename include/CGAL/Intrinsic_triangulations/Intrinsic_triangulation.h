@@ -9,6 +9,7 @@
 #include <CGAL/Intrinsic_triangulations/concepts.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/build_from_face_graph.h>
+#include <CGAL/Intrinsic_triangulations/internal/sqrt_in_place.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Simple_cartesian.h>
@@ -127,7 +128,13 @@ public:
   explicit Intrinsic_triangulation(const FaceGraph& g,
                                    const NamedParameters& np = parameters::default_values(),
                                    Geometry_check check = Geometry_check::strict) {
-    auto arrays = internal::read_face_graph<FT>(g, np, [](const FT& x) { return Traits::sqrt(x); });
+    auto arrays = internal::read_face_graph<FT>(g, np, [](std::vector<FT>& x) {
+      // The double models' sqrt is std::sqrt: the packed form gives the same values.
+      if constexpr (std::is_base_of_v<internal::Double_length_constructions, Traits>)
+        internal::sqrt_in_place(x.data(), x.size());
+      else
+        for (FT& v : x) v = Traits::sqrt(v);
+    });
     dc_ = Delta_complex::from_checked_halfedges(arrays.number_of_vertices, arrays.number_of_faces,
                                                 std::move(arrays.next), std::move(arrays.target),
                                                 std::move(arrays.face), std::move(arrays.face_halfedge));
@@ -348,8 +355,9 @@ public:
   /// The number of edges that are not locally Delaunay, ignoring constrained edges.
   size_type number_of_non_Delaunay_edges() const {
     size_type n = 0;
+    std::vector<unsigned char> acute_opposite;
     test_candidate_edges([this](Edge_index e) { return is_constrained(e); },
-                         [&n](Edge_index, bool non_Delaunay) { n += non_Delaunay; });
+                         [&n](Edge_index, bool non_Delaunay) { n += non_Delaunay; }, acute_opposite);
     return n;
   }
   /// Whether every unconstrained edge is locally Delaunay.
@@ -711,6 +719,17 @@ public:
     enum : unsigned char { not_queued, queued_to_test, queued_non_Delaunay };
     std::vector<unsigned char> state(dc_.edge_capacity(), not_queued);
     std::vector<Edge_index> stack;
+    // The scan's marks of certainly acute opposite angles (double lengths),
+    // kept current through the flips (only the two new faces change): a side
+    // of a flipped diamond with both marks is Delaunay for any correct
+    // predicate and is not queued. On CAD meshes nearly every side is.
+    std::vector<unsigned char> acute_opposite;
+    const auto certainly_Delaunay = [&acute_opposite](Edge_index e) -> bool {
+      if constexpr (std::is_same_v<FT, double>)
+        return acute_opposite[2 * std::size_t(e.idx())] & acute_opposite[2 * std::size_t(e.idx()) + 1];
+      else
+        return false;
+    };
     {
       // Seeded without a branch on the outcome (a coin toss for the nearly
       // cocircular diagonals of CAD meshes).
@@ -720,7 +739,7 @@ public:
         found[seeded] = e.idx();
         seeded += non_Delaunay;
         state[e.idx()] = static_cast<unsigned char>(non_Delaunay * queued_non_Delaunay);
-      });
+      }, acute_opposite);
       stack.reserve(seeded + 64);
       for (std::size_t i = 0; i < seeded; ++i) stack.push_back(Edge_index(found[i]));
     }
@@ -731,19 +750,35 @@ public:
       stack.pop_back();
       const bool known_non_Delaunay = state[e.idx()] == queued_non_Delaunay;
       state[e.idx()] = not_queued;
-      if (!known_non_Delaunay && (is_fixed(e) || is_Delaunay(e))) continue;
+      if (!known_non_Delaunay && (is_fixed(e) || certainly_Delaunay(e) || is_Delaunay(e))) continue;
       if (!dc_.is_flippable(e)) continue;
       // With exact predicates a non-Delaunay diamond is strictly convex: its
       // angles at the ends of e sum to 2 pi minus the two opposite angles,
       // which exceed pi. Inexact predicates can disagree with each other.
       if constexpr (!Traits::has_exact_predicates)
         if (!is_strictly_convex(e)) continue;
-      settle_flipped_length(e, flip_reading_sides(e));
+      const std::array<FT, 4> side = flip_reading_sides(e);
+      settle_flipped_length(e, side);
       if (++flips > bound) throw Non_termination("flip_to_Delaunay exceeded " + std::to_string(bound) + " flips");
       const Halfedge_index h = halfedge(e), t = opposite(h);
-      for (const Halfedge_index g : {next(h), prev(h), next(t), prev(t)}) {
+      const std::array<Halfedge_index, 4> sides{next(h), prev(h), next(t), prev(t)};
+      if constexpr (std::is_same_v<FT, double>) {
+        const FT l = length_[e.idx()];
+        const auto in_h = internal::certainly_acute_corners(l, side[0], side[1]);
+        const auto in_t = internal::certainly_acute_corners(l, side[2], side[3]);
+        acute_opposite[h.idx()] = in_h[0];
+        acute_opposite[sides[0].idx()] = in_h[1];
+        acute_opposite[sides[1].idx()] = in_h[2];
+        acute_opposite[t.idx()] = in_t[0];
+        acute_opposite[sides[2].idx()] = in_t[1];
+        acute_opposite[sides[3].idx()] = in_t[2];
+      }
+      for (const Halfedge_index g : sides) {
         unsigned char& sg = state[edge(g).idx()];
-        if (sg == not_queued) stack.push_back(edge(g));
+        if (sg == not_queued) {
+          if (certainly_Delaunay(edge(g))) continue;
+          stack.push_back(edge(g));
+        }
         sg = queued_to_test;
       }
     }
@@ -907,10 +942,11 @@ private:
   // pass over the edges reads five per edge), and only the other edges go
   // through the predicate. The scan is most of flip_to_Delaunay on nearly
   // Delaunay inputs.
+  // With double lengths, `acute_opposite` receives the marks (per halfedge).
   template <class IsFixed, class Tested>
-  void test_candidate_edges(const IsFixed& is_fixed, const Tested& tested) const {
+  void test_candidate_edges(const IsFixed& is_fixed, const Tested& tested,
+                            std::vector<unsigned char>& acute_opposite) const {
     const size_type ne = dc_.edge_capacity();
-    std::vector<unsigned char> acute_opposite;
     if constexpr (std::is_same_v<FT, double>) {
       acute_opposite.assign(2 * std::size_t(ne), 0);
       const size_type nf = dc_.face_capacity();
@@ -967,7 +1003,8 @@ private:
     // inequality has positive finite sides: with the strict check, the pass
     // over the edges is needed only to name a bad edge when a face fails.
     if (check == Geometry_check::strict) {
-      const Face_index bad = first_face_violating_triangle_inequality();
+      const Face_index bad =
+          every_face_certainly_strict() ? Face_index() : first_face_violating_triangle_inequality();
       if (bad == Face_index()) {
         corr_.on_build(*this);
         return;
@@ -991,6 +1028,29 @@ private:
       if (!(length(e) > FT(0)))
         throw Invalid_geometry("zero-length edge between vertices " + std::to_string(source(halfedge(e)).idx()) +
                                " and " + std::to_string(target(halfedge(e)).idx()));
+    }
+  }
+  // With the double models: whether every live face certainly passes the
+  // strict triangle inequality, from the rounded sums (a side below the
+  // rounded sum of the other two is below their exact sum), without a branch
+  // per face. The double models' test agrees (it is the same for plain
+  // double); false only means "not certain" for the default model. Other
+  // models: false.
+  bool every_face_certainly_strict() const {
+    if constexpr (std::is_base_of_v<internal::Double_length_constructions, Traits>) {
+      bool ok = true;
+      const size_type nf = dc_.face_capacity();
+      for (size_type f = 0; f < nf; ++f) {
+        const Face_index fi(f);
+        if (dc_.is_removed(fi)) continue;
+        const Halfedge_index h0 = halfedge(fi), h1 = next(h0), h2 = next(h1);
+        const double a = length_[h0.idx() / 2], b = length_[h1.idx() / 2], c = length_[h2.idx() / 2];
+        ok &= (a > 0) & (b > 0) & (c > 0) & (a < b + c) & (b < c + a) & (c < a + b) &
+              (a + b + c < std::numeric_limits<double>::infinity());
+      }
+      return ok;
+    } else {
+      return false;
     }
   }
   // The first live face whose lengths violate the strict triangle inequality, or a null index.

@@ -73,10 +73,10 @@ FT coordinate_to(const NT& x) {
   }
 }
 
-// The length between two points of any kernel (2D or 3D), computed in FT from
-// the coordinates: exactly rounded once for double, exact for exact types.
-template <class FT, class Point, class Sqrt>
-FT point_distance(const Point& p, const Point& q, const Sqrt& sqrt_) {
+// The squared length between two points of any kernel (2D or 3D), computed
+// in FT from the coordinates: rounded for double, exact for exact types.
+template <class FT, class Point>
+FT squared_point_distance(const Point& p, const Point& q) {
   constexpr int dim = Ambient_dimension<Point>::value;
   using Coordinate = std::decay_t<decltype(p.cartesian(0))>;
   if constexpr (std::is_same_v<FT, double> && std::is_floating_point_v<Coordinate>) {
@@ -87,7 +87,7 @@ FT point_distance(const Point& p, const Point& q, const Sqrt& sqrt_) {
       const double d = double(p.cartesian(i)) - double(q.cartesian(i));
       s += d * d;
     }
-    return sqrt_(s);
+    return s;
   }
   else {
     FT s(0);
@@ -95,7 +95,7 @@ FT point_distance(const Point& p, const Point& q, const Sqrt& sqrt_) {
       const FT d = coordinate_to<FT>(p.cartesian(i)) - coordinate_to<FT>(q.cartesian(i));
       s = s + d * d;
     }
-    return sqrt_(s);
+    return s;
   }
 }
 
@@ -111,9 +111,11 @@ struct Face_graph_arrays {
 // graph, as CGAL::is_valid_halfedge_graph checks; faces that are not
 // triangles are reported); triangulation vertex i is the
 // vertex of index i of the graph's (initialized) vertex index map, face f
-// likewise, and edge e the e-th edge of edges(g).
-template <class FT, class FaceGraph, class NamedParameters, class Sqrt>
-Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters& np, const Sqrt& sqrt_) {
+// likewise, and edge e the e-th edge of edges(g). The lengths are the square
+// roots of the squared distances, taken by `sqrt_all(std::vector<FT>&)` in
+// place, all at once (the square roots of doubles go faster in packs).
+template <class FT, class FaceGraph, class NamedParameters, class SqrtAll>
+Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters& np, const SqrtAll& sqrt_all) {
   using parameters::choose_parameter;
   using parameters::get_parameter;
   const auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point), get_const_property_map(vertex_point, g));
@@ -231,10 +233,11 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
     for (const auto& e : edges(g)) {
       const auto h0 = halfedge(e, g);
       const std::size_t ei = same_numbering ? k : edge_of[get(him, h0)];
-      out.lengths[ei] = point_distance<FT>(get(vpm, source(h0, g)), get(vpm, target(h0, g)), sqrt_);
+      out.lengths[ei] = squared_point_distance<FT>(get(vpm, source(h0, g)), get(vpm, target(h0, g)));
       ++k;
     }
   }
+  sqrt_all(out.lengths);
   out.face_halfedge.assign(nf, null_index);
   for (const auto& f : faces(g)) {
     const std::size_t fi = get(fim, f);

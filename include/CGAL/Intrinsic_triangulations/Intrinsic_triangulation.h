@@ -15,9 +15,8 @@
 #include <CGAL/Simple_cartesian.h>
 
 #include <array>
-#include <bit>
 #include <cmath>
-#include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -835,8 +834,7 @@ private:
         }
       }
       for (int k = 0; k < 16 && Traits::delaunay_sign(a, b, l, c, d) == NEGATIVE; ++k) {
-        // The next double towards zero (l is positive and finite).
-        const double shorter = std::bit_cast<double>(std::bit_cast<std::uint64_t>(l) - 1);
+        const double shorter = internal::next_double_below(l);  // l is positive and finite
         if (!Traits::strict_triangle_inequality(shorter, a, b) || !Traits::strict_triangle_inequality(shorter, c, d))
           break;
         l = shorter;

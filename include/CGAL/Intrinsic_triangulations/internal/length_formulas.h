@@ -135,6 +135,10 @@ inline double flipped_diagonal_of_doubles(double ab, double bc, double ca, doubl
   return std::sqrt(dx * dx + dy * dy);
 }
 
+// The next double below x, for a positive finite x (one step of the bit
+// pattern: cheaper than std::nextafter, which handles every case).
+inline double next_double_below(double x) { return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) - 1); }
+
 // A double l with l^2 < a^2 + b^2 exactly, a few units in the last place below
 // sqrt(a^2 + b^2), for a, b in 1e-100..1e100. With u the unit roundoff:
 // s = a*a + b*b rounded is at most (a^2 + b^2)(1 + u)^2, s (1 - 4u) rounded
@@ -143,7 +147,7 @@ inline double flipped_diagonal_of_doubles(double ab, double bc, double ca, doubl
 inline double double_below_hypotenuse(double a, double b) {
   const double s = a * a + b * b;
   const double r = std::sqrt(s * (1 - 2 * std::numeric_limits<double>::epsilon()));
-  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(r) - 1);  // the next double below r > 0
+  return next_double_below(r);  // r > 0
 }
 
 // Whether each corner of a triangle of sides l0, l1, l2 (corner k opposite

@@ -9,13 +9,17 @@
 //             the same with Exact_intrinsic_traits<CORE::Expr>
 // each --repeat times (default 7), interleaved (one run of every method, then
 // the next round, starting with a different method each round), after
-// --warmup untimed rounds (default 1), and prints Markdown tables of the
+// --warmup untimed rounds (default 1), with more rounds until every method's
+// timed runs add up to --min-time ms of CPU time (default 200: a small mesh
+// is timed over hundreds of runs, so that a burst of load on the shared
+// machine moves its medians little) or one method's to ten times that, and
+// prints Markdown tables of the
 // medians in ms: CPU time of the benchmark thread (CLOCK_THREAD_CPUTIME_ID,
 // the robust number on a shared machine) and wall-clock time; then flips, an
 // exact Delaunay check of the filtered and double results, and min-max.
 //
 // Usage:
-//   bench_corpus_runner [--repeat N] [--warmup N] [--exact] [--exact-max-faces N]
+//   bench_corpus_runner [--repeat N] [--warmup N] [--min-time MS] [--exact] [--exact-max-faces N]
 //                       [--methods filtered,double,cgal,exact] [--filter-stats]
 //                       [--breakdown] [--no-loop-bunny] [--no-checks]
 //                       [--meshes-dir DIR] [--all DIR] [mesh ...]
@@ -191,6 +195,7 @@ std::size_t exact_non_Delaunay_edges(const Tri& t) {
 struct Options {
   int repeat = 7;
   int warmup = 1;
+  double min_time_ms = 200;
   bool exact = false;
   std::size_t exact_max_faces = 20000;
   bool filter_stats = false;
@@ -203,8 +208,8 @@ struct Options {
 
 [[noreturn]] void usage(const char* argv0, int code) {
   std::cerr << "usage: " << argv0
-            << " [--repeat N] [--warmup N] [--exact] [--exact-max-faces N] [--filter-stats] [--breakdown]\n"
-               "       [--no-loop-bunny] [--no-checks] [--methods filtered,double,cgal,exact]\n"
+            << " [--repeat N] [--warmup N] [--min-time MS] [--exact] [--exact-max-faces N] [--filter-stats]\n"
+               "       [--breakdown] [--no-loop-bunny] [--no-checks] [--methods filtered,double,cgal,exact]\n"
                "       [--meshes-dir DIR] [--all DIR] [mesh ...]\n";
   std::exit(code);
 }
@@ -216,6 +221,7 @@ struct Row {
   std::vector<std::vector<double>> wall_times;  // per method, wall-clock time
   std::vector<std::size_t> flips;
   std::vector<std::string> errors;
+  int rounds = 0;  // timed rounds
   std::optional<std::size_t> double_non_Delaunay, filtered_non_Delaunay;
   Filter_counts stats;
   // --breakdown: build only, flips only (filtered, double), CGAL's mesh copy only
@@ -253,6 +259,7 @@ int main(int argc, char** argv) {
     };
     if (a == "--repeat") opt.repeat = std::max(1, std::stoi(value()));
     else if (a == "--warmup") opt.warmup = std::max(0, std::stoi(value()));
+    else if (a == "--min-time") opt.min_time_ms = std::max(0.0, std::stod(value()));
     else if (a == "--exact") opt.exact = true;
     else if (a == "--exact-max-faces") opt.exact_max_faces = std::stoul(value());
     else if (a == "--filter-stats") opt.filter_stats = true;
@@ -318,7 +325,24 @@ int main(int argc, char** argv) {
       return !(opt.exact && k == exact_index && row.faces > opt.exact_max_faces);
     };
     std::cerr << "[runner] " << row.mesh << " (" << row.faces << " faces)" << std::flush;
-    for (int r = -opt.warmup; r < opt.repeat; ++r) {
+    // At least --repeat rounds, then more until every method has --min-time
+    // ms of timed runs, or one has ten times that (a slow method does not
+    // run for the fast ones), at most 100000 rounds.
+    const auto enough = [&](int r) {
+      if (r < opt.repeat) return false;
+      if (r >= 100000) return true;
+      bool all = true;
+      for (std::size_t k = 0; k < methods.size(); ++k) {
+        if (!enabled(k) || !row.errors[k].empty()) continue;
+        double total = 0;
+        for (const double t : row.times[k]) total += t;
+        if (total >= 10 * opt.min_time_ms) return true;
+        all = all && total >= opt.min_time_ms;
+      }
+      return all;
+    };
+    int dots = 0;
+    for (int r = -opt.warmup; !enough(r); ++r) {
       const std::size_t first = std::size_t(r + opt.warmup) % methods.size();
       for (std::size_t j = 0; j < methods.size(); ++j) {
         const std::size_t k = (first + j) % methods.size();
@@ -331,7 +355,11 @@ int main(int argc, char** argv) {
           row.wall_times[k].push_back(o.wall_ms);
         }
       }
-      std::cerr << '.' << std::flush;
+      if (r >= 0) row.rounds = r + 1;
+      if (dots < 40) {
+        std::cerr << '.' << std::flush;
+        ++dots;
+      }
     }
     std::cerr << "\n";
     // Untimed: exact check of the results of the double and filtered kernels.
@@ -411,8 +439,9 @@ int main(int argc, char** argv) {
 
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M", std::localtime(&start));
-  std::cout << "Build + flip_to_Delaunay (mesh reading excluded), medians of " << opt.repeat
-            << " interleaved runs after " << opt.warmup << " warm-up round(s), ms. " << date << ", "
+  std::cout << "Build + flip_to_Delaunay (mesh reading excluded), medians of at least " << opt.repeat
+            << " interleaved runs, more until each method has " << opt.min_time_ms
+            << " ms of runs or one has ten times that (the runs column), after " << opt.warmup << " warm-up round(s), ms. " << date << ", "
             << std::thread::hardware_concurrency() << " hardware threads, load average " << load_before
             << " (start) / " << load_average() << " (end), " << (end - start) << " s.\n\n";
   std::cout << "CPU time of the benchmark thread:\n\n";
@@ -422,10 +451,10 @@ int main(int argc, char** argv) {
   std::cout << "\n| mesh | flips filtered | flips double |";
   if (opt.exact) std::cout << " flips exact |";
   std::cout << " non-Delaunay edges left, exact check: filtered | double | CPU min-max filtered | min-max double | "
-               "min-max CGAL |\n";
+               "min-max CGAL | runs |\n";
   std::cout << "|---|---:|---:|";
   if (opt.exact) std::cout << "---:|";
-  std::cout << "---:|---:|---:|---:|---:|\n";
+  std::cout << "---:|---:|---:|---:|---:|---:|\n";
   const auto range = [&](const Row& row, std::size_t k) -> std::string {
     if (row.times[k].empty()) return "—";
     const auto [lo, hi] = std::minmax_element(row.times[k].begin(), row.times[k].end());
@@ -440,7 +469,7 @@ int main(int argc, char** argv) {
     if (opt.exact) std::cout << " " << flips(exact_index) << " |";
     std::cout << " " << (row.filtered_non_Delaunay ? std::to_string(*row.filtered_non_Delaunay) : "—") << " | "
               << (row.double_non_Delaunay ? std::to_string(*row.double_non_Delaunay) : "—") << " | "
-              << range(row, 0) << " | " << range(row, 1) << " | " << range(row, 2) << " |\n";
+              << range(row, 0) << " | " << range(row, 1) << " | " << range(row, 2) << " | " << row.rounds << " |\n";
   }
 
   bool any_error = false;

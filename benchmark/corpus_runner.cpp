@@ -7,8 +7,10 @@
 //   CGAL IDT  CGAL::Heat_method_3::Intrinsic_Delaunay_triangulation_3<Mesh>(mesh)
 //   exact     (with --exact, on meshes of at most --exact-max-faces faces)
 //             the same with Exact_intrinsic_traits<CORE::Expr>
-// each --repeat times (default 7), interleaved (one run of every method, then
-// the next round, starting with a different method each round), after
+// each --repeat times (default 7), interleaved (one run of every method per
+// round, the rounds taking every order of the methods in turn, so that each
+// method follows each other one equally often: a run right after CGAL's IDT
+// was measured up to 15% slower on bunny00 than after one of ours), after
 // --warmup untimed rounds (default 1), with more rounds until every method's
 // timed runs add up to --min-time ms of CPU time (default 200: a small mesh
 // is timed over hundreds of runs, so that a burst of load on the shared
@@ -56,6 +58,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -342,10 +345,10 @@ int main(int argc, char** argv) {
       return all;
     };
     int dots = 0;
-    for (int r = -opt.warmup; !enough(r); ++r) {
-      const std::size_t first = std::size_t(r + opt.warmup) % methods.size();
-      for (std::size_t j = 0; j < methods.size(); ++j) {
-        const std::size_t k = (first + j) % methods.size();
+    std::vector<std::size_t> order(methods.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    for (int r = -opt.warmup; !enough(r); ++r, std::next_permutation(order.begin(), order.end())) {
+      for (const std::size_t k : order) {
         if (!enabled(k) || !row.errors[k].empty()) continue;
         const Outcome o = methods[k].run(*m);
         if (!o.error.empty()) { row.errors[k] = o.error; continue; }

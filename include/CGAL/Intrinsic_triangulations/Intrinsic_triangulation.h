@@ -725,7 +725,7 @@ public:
     std::vector<unsigned char> acute_opposite;
     const auto certainly_Delaunay = [&acute_opposite](Edge_index e) -> bool {
       if constexpr (std::is_same_v<FT, double>)
-        return acute_opposite[2 * std::size_t(e.idx())] & acute_opposite[2 * std::size_t(e.idx()) + 1];
+        return both_opposite_angles_marked(acute_opposite, e.idx());
       else
         return false;
     };
@@ -756,23 +756,17 @@ public:
       // which exceed pi. Inexact predicates can disagree with each other.
       if constexpr (!Traits::has_exact_predicates)
         if (!is_strictly_convex(e)) continue;
-      const std::array<FT, 4> side = flip_reading_sides(e);
-      settle_flipped_length(e, side);
+      const std::array<FT, 4> side_length = flip_reading_sides(e);
+      settle_flipped_length(e, side_length);
       if (++flips > bound) throw Non_termination("flip_to_Delaunay exceeded " + std::to_string(bound) + " flips");
       const Halfedge_index h = halfedge(e), t = opposite(h);
-      const std::array<Halfedge_index, 4> sides{next(h), prev(h), next(t), prev(t)};
+      const std::array<Halfedge_index, 4> side{next(h), prev(h), next(t), prev(t)};
       if constexpr (std::is_same_v<FT, double>) {
         const FT l = length_[e.idx()];
-        const auto in_h = internal::certainly_acute_corners(l, side[0], side[1]);
-        const auto in_t = internal::certainly_acute_corners(l, side[2], side[3]);
-        acute_opposite[h.idx()] = in_h[0];
-        acute_opposite[sides[0].idx()] = in_h[1];
-        acute_opposite[sides[1].idx()] = in_h[2];
-        acute_opposite[t.idx()] = in_t[0];
-        acute_opposite[sides[2].idx()] = in_t[1];
-        acute_opposite[sides[3].idx()] = in_t[2];
+        mark_acute_corners(acute_opposite, {h, side[0], side[1]}, {l, side_length[0], side_length[1]});
+        mark_acute_corners(acute_opposite, {t, side[2], side[3]}, {l, side_length[2], side_length[3]});
       }
-      for (const Halfedge_index g : sides) {
+      for (const Halfedge_index g : side) {
         unsigned char& sg = state[edge(g).idx()];
         if (sg == not_queued) {
           if (certainly_Delaunay(edge(g))) continue;
@@ -952,11 +946,8 @@ private:
         const Face_index fi(f);
         if (dc_.is_removed(fi)) continue;
         const Halfedge_index h0 = halfedge(fi), h1 = next(h0), h2 = next(h1);
-        const auto acute = internal::certainly_acute_corners(length_[h0.idx() / 2], length_[h1.idx() / 2],
-                                                             length_[h2.idx() / 2]);
-        acute_opposite[h0.idx()] = acute[0];
-        acute_opposite[h1.idx()] = acute[1];
-        acute_opposite[h2.idx()] = acute[2];
+        mark_acute_corners(acute_opposite, {h0, h1, h2}, {length_[h0.idx() / 2], length_[h1.idx() / 2],
+                                                          length_[h2.idx() / 2]});
       }
     }
     const auto test = [&](size_type e) {
@@ -971,12 +962,26 @@ private:
       size_type n = 0;
       for (size_type e = 0; e < ne; ++e) {
         candidates[n] = e;
-        n += !(acute_opposite[2 * std::size_t(e)] & acute_opposite[2 * std::size_t(e) + 1]);
+        n += !both_opposite_angles_marked(acute_opposite, e);
       }
       for (size_type i = 0; i < n; ++i) test(candidates[i]);
     } else {
       for (size_type e = 0; e < ne; ++e) test(e);
     }
+  }
+
+  // The scan's marks (double lengths): acute_opposite[h] says that the angle
+  // opposite h in its face is certainly acute. Marks the halfedges h of a
+  // face, of lengths l.
+  static void mark_acute_corners(std::vector<unsigned char>& acute_opposite, const std::array<Halfedge_index, 3>& h,
+                                 const std::array<double, 3>& l) {
+    const std::array<bool, 3> acute = internal::certainly_acute_corners(l[0], l[1], l[2]);
+    for (int k = 0; k < 3; ++k) acute_opposite[h[k].idx()] = acute[k];
+  }
+  // Whether both angles opposite edge e are marked: e is then Delaunay for
+  // any correct predicate.
+  static bool both_opposite_angles_marked(const std::vector<unsigned char>& acute_opposite, size_type e) {
+    return acute_opposite[2 * std::size_t(e)] & acute_opposite[2 * std::size_t(e) + 1];
   }
 
   void grow_edge_data() {

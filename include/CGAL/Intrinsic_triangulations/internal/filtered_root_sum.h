@@ -22,6 +22,7 @@
 // inequality), for the cosine form.
 
 #include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
+#include <CGAL/Intrinsic_triangulations/internal/processor_features.h>
 
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Mpzf.h>
@@ -110,24 +111,17 @@ inline Approximate_value accurate_difference_of_squares_with(double u, double v,
 // Builds without a hardware fma for x86-64 (the default flags) choose at run
 // time: the fma instruction, where the processor has it, is about four times
 // cheaper than Dekker's product.
-#if !(defined(__FMA__) || defined(FP_FAST_FMA)) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#if !(defined(__FMA__) || defined(FP_FAST_FMA)) && defined(CGAL_INTRINSIC_TRIANGULATIONS_RUN_TIME_FEATURES)
 #define CGAL_INTRINSIC_TRIANGULATIONS_FMA_AT_RUN_TIME 1
 __attribute__((target("fma"))) inline Approximate_value accurate_difference_of_squares_by_fma(double u, double v,
                                                                                             double w) {
   return accurate_difference_of_squares_with<true>(u, v, w);
 }
-inline bool processor_has_fma() {
-  static const bool has = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("fma") != 0;
-  }();
-  return has;
-}
 #endif
 
 inline Approximate_value accurate_difference_of_squares(double u, double v, double w) {
 #ifdef CGAL_INTRINSIC_TRIANGULATIONS_FMA_AT_RUN_TIME
-  if (processor_has_fma()) return accurate_difference_of_squares_by_fma(u, v, w);
+  if (processor_features().fma) return accurate_difference_of_squares_by_fma(u, v, w);
 #endif
   return accurate_difference_of_squares_with<build_has_fma>(u, v, w);
 }

@@ -12,10 +12,12 @@
 // IEEE square roots like the scalar one: the results are the same, bit for
 // bit (NaN stays NaN; the callers pass no negative value).
 
+#include <CGAL/Intrinsic_triangulations/internal/processor_features.h>
+
 #include <cmath>
 #include <cstddef>
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#ifdef CGAL_INTRINSIC_TRIANGULATIONS_RUN_TIME_FEATURES
 #include <immintrin.h>
 #define CGAL_INTRINSIC_TRIANGULATIONS_PACKED_SQRT 1
 #endif
@@ -25,7 +27,7 @@ namespace Intrinsic_triangulations {
 namespace internal {
 
 #ifdef CGAL_INTRINSIC_TRIANGULATIONS_PACKED_SQRT
-// SSE2 is part of x86-64; the wider forms are chosen at run time.
+// SSE2 is part of x86-64; the wider AVX form is chosen at run time.
 inline void sqrt_in_place_sse2(double* x, std::size_t n) {
   std::size_t i = 0;
   for (; i + 2 <= n; i += 2) _mm_storeu_pd(x + i, _mm_sqrt_pd(_mm_loadu_pd(x + i)));
@@ -36,21 +38,13 @@ __attribute__((target("avx"))) inline void sqrt_in_place_avx(double* x, std::siz
   for (; i + 4 <= n; i += 4) _mm256_storeu_pd(x + i, _mm256_sqrt_pd(_mm256_loadu_pd(x + i)));
   for (; i < n; ++i) x[i] = std::sqrt(x[i]);
 }
-// Whether this processor has AVX (four square roots at once). (The eight of
-// AVX-512 would save little more, and GCC 12 warns in its load intrinsic.)
-inline bool processor_has_avx() {
-  static const bool has = [] {
-    __builtin_cpu_init();
-    return __builtin_cpu_supports("avx") != 0;
-  }();
-  return has;
-}
 #endif
 
 // x[i] = std::sqrt(x[i]) for i in [0, n).
 inline void sqrt_in_place(double* x, std::size_t n) {
 #ifdef CGAL_INTRINSIC_TRIANGULATIONS_PACKED_SQRT
-  if (processor_has_avx()) return sqrt_in_place_avx(x, n);
+  // (The eight at once of AVX-512 would save little more, and GCC 12 warns in its load intrinsic.)
+  if (processor_features().avx) return sqrt_in_place_avx(x, n);
   sqrt_in_place_sse2(x, n);
 #else
   for (std::size_t i = 0; i < n; ++i) x[i] = std::sqrt(x[i]);

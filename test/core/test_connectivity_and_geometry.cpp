@@ -462,6 +462,44 @@ TEST(DeltaComplex, AcceptsMultipleEdgesAndAnInteriorDegreeTwoVertex) {
   expect_handshake_and_prev_next(c);
 }
 
+TEST(DeltaComplex, TheRangesAroundAVertexFollowNextAroundTargetOnceAroundAndMeetALoopTwice) {
+  // The folded triangle (0,0,1): vertex 0 carries the boundary loop e0 and the doubled side e1.
+  const Delta_complex c(2, {{0, 0, 1}}, {{0, 1, 1}}, 2);
+  for (const Vertex_index v : c.vertices()) {
+    std::vector<Halfedge_index> walked;  // the oracle: the plain walk by next_around_target
+    Halfedge_index h = c.halfedge(v);
+    do { walked.push_back(h); h = c.next_around_target(h); } while (h != c.halfedge(v));
+    std::vector<Halfedge_index> ranged;
+    for (const Halfedge_index g : c.halfedges_around_target(v)) ranged.push_back(g);
+    EXPECT_EQ(ranged, walked);
+    EXPECT_EQ(ranged.size(), c.degree(v));
+    std::size_t k = 0;
+    for (const Vertex_index u : c.vertices_around_target(v)) EXPECT_EQ(u, c.source(walked[k++]));
+    EXPECT_EQ(k, walked.size());
+    k = 0;
+    for (const Face_index f : c.faces_around_target(v)) EXPECT_EQ(f, c.face(walked[k++]));
+    EXPECT_EQ(k, walked.size());
+    for (const Halfedge_index g : c.halfedges_around_target(v)) EXPECT_EQ(c.target(g), v);
+  }
+  // Vertex 0: its border halfedge first, and the loop e0 met at both of its ends.
+  std::vector<Halfedge_index> at0;
+  for (const Halfedge_index g : c.halfedges_around_target(Vertex_index(0u))) at0.push_back(g);
+  EXPECT_TRUE(c.is_border(at0.front()));
+  EXPECT_EQ(std::count_if(at0.begin(), at0.end(), [](Halfedge_index g) { return Delta_complex::edge(g) == Edge_index(0u); }),
+            2);
+  std::size_t null_faces = 0;
+  for (const Face_index f : c.faces_around_target(Vertex_index(0u))) null_faces += !f.is_valid();
+  EXPECT_EQ(null_faces, 1u);
+  // From any incoming halfedge, the same cycle rotated.
+  for (const Halfedge_index start : at0) {
+    std::vector<Halfedge_index> from;
+    for (const Halfedge_index g : c.halfedges_around_target(start)) from.push_back(g);
+    std::vector<Halfedge_index> rotated = at0;
+    std::rotate(rotated.begin(), std::find(rotated.begin(), rotated.end(), start), rotated.end());
+    EXPECT_EQ(from, rotated);
+  }
+}
+
 // ===========================================================================
 // Delta_complex: local operations
 // ===========================================================================

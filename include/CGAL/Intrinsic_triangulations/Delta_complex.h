@@ -164,9 +164,7 @@ public:
   /// The number of edge ends at `v` (a loop counts twice).
   size_type degree(Vertex_index v) const {
     size_type d = 0;
-    const Halfedge_index h0 = halfedge(v);
-    Halfedge_index h = h0;
-    do { ++d; h = next_around_target(h); } while (h != h0);
+    for ([[maybe_unused]] const Halfedge_index h : halfedges_around_target(v)) ++d;
     return d;
   }
 
@@ -237,6 +235,35 @@ public:
   Iterator_range<Face_iterator> faces() const {
     return {Face_iterator(0, face_capacity(), Live_face{this}),
             Face_iterator(face_capacity(), face_capacity(), Live_face{this})};
+  }
+
+  /// Iterator over the halfedges ending at a vertex (see `halfedges_around_target()`).
+  using Halfedge_around_target_iterator = internal::Around_target_iterator<Delta_complex, internal::Halfedge_itself>;
+  /// Iterator over the sources of the halfedges ending at a vertex.
+  using Vertex_around_target_iterator = internal::Around_target_iterator<Delta_complex, internal::Source_of_halfedge>;
+  /// Iterator over the faces of the halfedges ending at a vertex.
+  using Face_around_target_iterator = internal::Around_target_iterator<Delta_complex, internal::Face_of_halfedge>;
+
+  /// The halfedges ending at `target(h)`, once around from `h`, each followed
+  /// by `next_around_target()` of it. A loop at the vertex appears twice (once
+  /// per end), so the range has `degree()` elements.
+  Iterator_range<Halfedge_around_target_iterator> halfedges_around_target(Halfedge_index h) const {
+    return {Halfedge_around_target_iterator(this, h, false), Halfedge_around_target_iterator(this, h, true)};
+  }
+  /// The halfedges ending at `v`, from `halfedge(v)` (the border one on the boundary).
+  Iterator_range<Halfedge_around_target_iterator> halfedges_around_target(Vertex_index v) const {
+    return halfedges_around_target(halfedge(v));
+  }
+  /// The neighbours of `v`: the source of each halfedge of `halfedges_around_target(v)`
+  /// (with repetitions for multiple edges and loops).
+  Iterator_range<Vertex_around_target_iterator> vertices_around_target(Vertex_index v) const {
+    return {Vertex_around_target_iterator(this, halfedge(v), false),
+            Vertex_around_target_iterator(this, halfedge(v), true)};
+  }
+  /// The face of each halfedge of `halfedges_around_target(v)`: the corners at
+  /// `v` (a null face for the border halfedge of a boundary vertex).
+  Iterator_range<Face_around_target_iterator> faces_around_target(Vertex_index v) const {
+    return {Face_around_target_iterator(this, halfedge(v), false), Face_around_target_iterator(this, halfedge(v), true)};
   }
 
   /// @}

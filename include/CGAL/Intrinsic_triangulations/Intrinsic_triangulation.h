@@ -240,6 +240,16 @@ public:
   bool is_boundary(Vertex_index v) const { return dc_.is_border(v); }
   /// The degree of `v` (a loop counts twice).
   size_type degree(Vertex_index v) const { return dc_.degree(v); }
+  /// See `Delta_complex::next_around_target()`.
+  Halfedge_index next_around_target(Halfedge_index h) const { return dc_.next_around_target(h); }
+  /// See `Delta_complex::halfedges_around_target()`: the halfedges ending at `v`.
+  auto halfedges_around_target(Vertex_index v) const { return dc_.halfedges_around_target(v); }
+  /// The halfedges ending at `target(h)`, once around from `h`.
+  auto halfedges_around_target(Halfedge_index h) const { return dc_.halfedges_around_target(h); }
+  /// See `Delta_complex::vertices_around_target()`: the neighbours of `v`.
+  auto vertices_around_target(Vertex_index v) const { return dc_.vertices_around_target(v); }
+  /// See `Delta_complex::faces_around_target()`: the faces at `v` (null for a border corner).
+  auto faces_around_target(Vertex_index v) const { return dc_.faces_around_target(v); }
 
   /// @}
 

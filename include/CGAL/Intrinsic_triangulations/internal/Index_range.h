@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <iterator>
+#include <utility>
 
 namespace CGAL {
 namespace Intrinsic_triangulations {
@@ -36,6 +37,52 @@ private:
   void skip() { while (i_ < n_ && !live_(i_)) ++i_; }
   size_type i_ = 0, n_ = 0;
   Is_live live_{};
+};
+
+
+// Iterates once around a vertex over the halfedges that end there, from a
+// given one, each step `h -> opposite(next(h))` (clockwise seen from the
+// outside; from a border halfedge into the interior). `Complex` needs
+// `next_around_target()`. A loop at the vertex is met twice, once per end.
+// `Value` maps each halfedge to what the range yields (the halfedge itself,
+// its source, its face).
+template <class Complex, class Value>
+class Around_target_iterator {
+public:
+  using iterator_category = std::forward_iterator_tag;
+  using value_type = decltype(std::declval<Value>()(std::declval<const Complex&>(), Halfedge_index()));
+  using difference_type = std::ptrdiff_t;
+  using pointer = const value_type*;
+  using reference = value_type;
+
+  Around_target_iterator() = default;
+  Around_target_iterator(const Complex* c, Halfedge_index h, bool done) : c_(c), h_(h), done_(done) {}
+
+  value_type operator*() const { return Value{}(*c_, h_); }
+  Halfedge_index halfedge() const { return h_; }
+  Around_target_iterator& operator++() {
+    h_ = c_->next_around_target(h_);
+    done_ = true;
+    return *this;
+  }
+  Around_target_iterator operator++(int) { Around_target_iterator t(*this); ++*this; return t; }
+  bool operator==(const Around_target_iterator& o) const { return h_ == o.h_ && done_ == o.done_; }
+  bool operator!=(const Around_target_iterator& o) const { return !(*this == o); }
+
+private:
+  const Complex* c_ = nullptr;
+  Halfedge_index h_{};
+  bool done_ = false;  // past the first halfedge: meeting it again ends the walk
+};
+
+struct Halfedge_itself {
+  template <class Complex> Halfedge_index operator()(const Complex&, Halfedge_index h) const { return h; }
+};
+struct Source_of_halfedge {
+  template <class Complex> Vertex_index operator()(const Complex& c, Halfedge_index h) const { return c.source(h); }
+};
+struct Face_of_halfedge {
+  template <class Complex> Face_index operator()(const Complex& c, Halfedge_index h) const { return c.face(h); }
 };
 
 } // namespace internal

@@ -10,17 +10,12 @@ resolved at compile time: a policy that does nothing costs nothing. The C++20
 concept `CGAL::Intrinsic_triangulations::CorrespondencePolicy` checks the
 syntax below. `Tri` is the triangulation type.
 
-Optional hooks, called only when the policy defines them (detected at compile
-time; the concept does not require them): `before_scale_vertex(t, v, factor)`
-and `after_scale_vertex(t, v, factor)` around
-`Intrinsic_triangulation::scale_vertex()`, `before_split_edge(t, h, s)` before
-`Intrinsic_triangulation::split_edge(h, s)` (`h` the halfedge given to it,
-`s` the parameter along `h` from its source; called after the arguments were
-checked, so the split does happen), `after_remove_vertex(t, v, f)` after
-a vertex removal (`f` the face now covering the removed vertex's place: the
-merged face, or for an ear the face across its inner side), and
-`after_make_flipped_edge_Delaunay(t, e)` at the end of
-`Intrinsic_triangulation::make_flipped_edge_Delaunay()`.
+The required hooks are the six below; the optional hooks, listed once in
+their own section, are called only when the policy defines them (detected at
+compile time with `requires`, so that a policy pays only for what it uses).
+Every hook is called after the operation's arguments were checked: the
+operation does happen, except that `before_remove_vertex_flips()` may throw to
+refuse a removal before anything changed.
 
 \cgalHasModelsBegin
 \cgalHasModels{CGAL::Intrinsic_triangulations::No_correspondence}
@@ -50,19 +45,32 @@ public:
   /// Called only when the policy has them (checked at compile time).
   /// @{
 
-  /// Called by `insert_in_face(f, b)` once its arguments are checked, before
-  /// the connectivity changes; `b` are the normalized barycentric coordinates
-  /// (with respect to `source(halfedge(f))`, `target(halfedge(f))` and the third corner).
+  /// Called by `insert_in_face(f, b)` before the connectivity changes; `b` are
+  /// the normalized barycentric coordinates (with respect to
+  /// `source(halfedge(f))`, `target(halfedge(f))` and the third corner).
   void before_insert_in_face(const Tri& t, Face_index f, const std::array<FT, 3>& b);
-  /// Called by `split_edge(h, param)` once its arguments are checked, before
-  /// the connectivity changes; `param` runs from `source(h)`.
+  /// Called by `split_edge(h, param)` before the connectivity changes; `h` is
+  /// the halfedge given to it and `param` runs from `source(h)`.
   void before_split_edge(const Tri& t, Halfedge_index h, const FT& param);
   /// Called when `remove_vertex(v)` starts, before any flip. May throw (for
-  /// instance `Invalid_argument` for a vertex the policy cannot remove), then
+  /// instance `Invalid_argument` for a vertex the policy cannot remove); then
   /// nothing has changed.
   void before_remove_vertex_flips(const Tri& t, Vertex_index v);
+  /// Called after vertex `v` was removed; `f` is the face now covering its
+  /// place: the merged face, or for an ear the face across its inner side
+  /// (null if there is none).
+  void after_remove_vertex(const Tri& t, Vertex_index v, Face_index f);
+  /// Called by `scale_vertex(v, factor)` once it has checked that every face
+  /// at `v` stays valid, before the lengths change.
+  void before_scale_vertex(const Tri& t, Vertex_index v, const FT& factor);
+  /// Called by `scale_vertex(v, factor)` after the lengths at `v` changed.
+  void after_scale_vertex(const Tri& t, Vertex_index v, const FT& factor);
   /// Called after `mollify()` changed the lengths.
   void after_mollify(const Tri& t);
+  /// Called at the end of `make_flipped_edge_Delaunay(e)` (also when
+  /// `flip_to_Delaunay()` settles a flipped edge), so that a policy recording
+  /// the operations can replay the lengths it chose.
+  void after_make_flipped_edge_Delaunay(const Tri& t, Edge_index e);
   /// Called (floating-point lengths only) at the end of a flip of a nearly
   /// degenerate diamond, whose new diagonal the rounded lengths determine
   /// poorly (`flipped_diagonal_condition` above 10^4): the length of the new

@@ -374,6 +374,35 @@ TEST(Simplification, BoundaryVerticesAreRemovedAndTotalCurvatureKept) {
   EXPECT_EQ(check_prolongation(IT::prolongation_matrix(t)), "");
 }
 
+// The policies' concepts accept the package's models and a user's minimal
+// ones, and refuse types that lack a member or return the wrong kind of value.
+struct Minimal_stop { bool operator()(double, std::size_t, std::size_t) const { return true; } };
+struct Stop_without_counts { bool operator()(double) const { return true; } };
+struct Cost_returning_a_string { std::string operator()(const Tri&, IT::Vertex_index) const { return {}; } };
+struct Visitor_without_on_skipped {
+  void on_started(const Tri&) {}
+  void on_selected(const Tri&, IT::Vertex_index, double) {}
+  void on_removed(const Tri&, IT::Vertex_index) {}
+  void on_finished(const Tri&) {}
+};
+struct Counting_visitor : S::Default_visitor {
+  int removed = 0;
+  template <class T> void on_removed(const T&, IT::Vertex_index) { ++removed; }
+};
+static_assert(S::SimplificationStopPredicate<S::Stop_at_vertex_count>);
+static_assert(S::SimplificationStopPredicate<S::Stop_at_vertex_ratio>);
+static_assert(S::SimplificationStopPredicate<S::Stop_at_cost>);
+static_assert(S::SimplificationStopPredicate<Minimal_stop>);
+static_assert(!S::SimplificationStopPredicate<Stop_without_counts>);
+static_assert(S::SimplificationVisitor<S::Default_visitor, Tri>);
+static_assert(S::SimplificationVisitor<Counting_visitor, Tri>);
+static_assert(!S::SimplificationVisitor<Visitor_without_on_skipped, Tri>);
+using Simplifier_view = IT::internal::Simplifier<Tri>;  // the Context that simplify() hands to a cost
+static_assert(S::SimplificationCost<S::Curvature_cost, Simplifier_view>);
+static_assert(S::SimplificationCost<S::Area_cost, Simplifier_view>);
+static_assert(S::SimplificationCost<S::Mixed_cost<>, Simplifier_view>);
+static_assert(!S::SimplificationCost<Cost_returning_a_string, Tri>);
+
 TEST(Simplification, CostsAndStopPredicates) {
   const Mesh m = bumpy_sphere(2);
   {

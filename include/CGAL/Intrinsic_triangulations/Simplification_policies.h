@@ -7,6 +7,7 @@
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <limits>
 #include <numbers>
@@ -184,6 +185,33 @@ struct Default_visitor {
   template <class Tri> void on_skipped(const Tri&, Vertex_index, Skip_reason) {}
   /// Called once at the end.
   template <class Tri> void on_finished(const Tri&) {}
+};
+
+/// \ingroup PkgIntrinsicTriangulationsConcepts
+/// The cost of removing a vertex, given the simplifier's view `Context` of the
+/// triangulation (the concept page `SimplificationCost`).
+template <class C, class Context>
+concept SimplificationCost = requires(const C& c, const Context& ctx, Vertex_index v) {
+  { c(ctx, v) } -> std::convertible_to<double>;
+};
+
+/// \ingroup PkgIntrinsicTriangulationsConcepts
+/// When `simplify()` stops (the concept page `SimplificationStopPredicate`).
+template <class S>
+concept SimplificationStopPredicate = requires(const S& s, double cost, std::size_t n) {
+  { s(cost, n, n) } -> std::convertible_to<bool>;
+};
+
+/// \ingroup PkgIntrinsicTriangulationsConcepts
+/// What `simplify()` reports as it goes, for the triangulation `Tri` (the
+/// concept page `SimplificationVisitor`).
+template <class V, class Tri>
+concept SimplificationVisitor = requires(V& vis, const Tri& t, Vertex_index v, double cost, Skip_reason r) {
+  { vis.on_started(t) };
+  { vis.on_selected(t, v, cost) };
+  { vis.on_removed(t, v) };
+  { vis.on_skipped(t, v, r) };
+  { vis.on_finished(t) };
 };
 
 } // namespace Simplification

@@ -8,17 +8,20 @@
 #include <concepts>
 
 /// \file concepts.h
-/// The C++20 concepts of the package. Their documentation in CGAL's form is
-/// in `doc/concepts.md`.
+/// The C++20 concepts of the core: the traits and the correspondence policy.
+/// Each checks the syntax of the required members; their meaning, and the
+/// optional members, are documented once, in the concept pages of
+/// `doc/Concepts/` (the manual's Concepts group). The concepts of the
+/// simplification's policies are beside their models, in
+/// `Simplification_policies.h`.
 
 namespace CGAL {
 namespace Intrinsic_triangulations {
 
 /// \ingroup PkgIntrinsicTriangulationsConcepts
-///
 /// The number traits of an intrinsic triangulation: the length type and every
-/// predicate and construction computed from edge lengths. See
-/// `doc/concepts.md` for the semantics of each member.
+/// predicate and construction computed from edge lengths (the concept page
+/// `IntrinsicTriangulationTraits`).
 template <class T>
 concept IntrinsicTriangulationTraits = requires(const typename T::FT& x, double d) {
   typename T::FT;
@@ -36,27 +39,9 @@ concept IntrinsicTriangulationTraits = requires(const typename T::FT& x, double 
 };
 
 /// \ingroup PkgIntrinsicTriangulationsConcepts
-///
-/// A correspondence policy: told of every local operation of the
-/// triangulation `Tri`, through the hooks below, so that it can keep its own
-/// data (integer coordinates, signposts, an operation log) current. The hooks
-/// are static in the sense of compile-time dispatch: no virtual call.
-///
-/// Optional hooks, called only when the policy defines them (detected at
-/// compile time, so that older policies stay models):
-/// `before_scale_vertex(t, v, factor)` and `after_scale_vertex(t, v, factor)`
-/// around `Intrinsic_triangulation::scale_vertex()`,
-/// `before_split_edge(t, h, s)` before `Intrinsic_triangulation::split_edge(h, s)`
-/// (`h` the halfedge given to it, `s` the parameter along `h` from its source),
-/// `after_remove_vertex(t, v, f)` after a vertex removal (`f`: the face now
-/// covering the removed vertex's place), and
-/// `after_make_flipped_edge_Delaunay(t, e)` at the end of
-/// `Intrinsic_triangulation::make_flipped_edge_Delaunay()`.
-/// More optional hooks:
-/// `before_insert_in_face(t, f, b)` (normalized barycentric coordinates `b`),
-/// `before_split_edge(t, h, param)`, `before_remove_vertex_flips(t, v)`, `after_mollify(t)` and
-/// `length_on_input(t, e)` (a better length for an edge made by an ill-conditioned flip)
-/// (see `doc/Concepts/CorrespondencePolicy.h`).
+/// A correspondence policy of the triangulation `Tri`: told of every local
+/// operation through hooks resolved at compile time (the concept page
+/// `CorrespondencePolicy`, which also lists the optional hooks).
 template <class P, class Tri>
 concept CorrespondencePolicy =
     requires(P& p, const Tri& t, typename Tri::Edge_index e, typename Tri::Vertex_index v,

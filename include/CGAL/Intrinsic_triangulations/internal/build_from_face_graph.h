@@ -226,8 +226,7 @@ Face_graph_arrays<FT> read_face_graph(const FaceGraph& g, const NamedParameters&
   const auto ours = [&](const auto& h) -> size_type { return same_numbering ? identity(h) : through_table(h); };
   out.lengths.resize(ne);
   // The lengths in a loop of their own: reading the points is a random access
-  // per edge end, and a short loop body lets many of them be in flight at once
-  // (measured on armadillo.off: the whole reading 1.98 -> 1.35-1.55 ms).
+  // per edge end, and a short loop body lets many of them be in flight at once.
   {
     std::size_t k = 0;
     for (const auto& e : edges(g)) {

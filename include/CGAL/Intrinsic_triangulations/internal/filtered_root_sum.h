@@ -59,8 +59,8 @@ inline constexpr bool build_has_fma = false;
 // a * b = hi + lo exactly, barring overflow and underflow (the callers keep
 // the lengths within 1e-30..1e30): with `HardwareFma`, one fma; otherwise
 // Dekker's product on Veltkamp's split, inline (std::fma without hardware
-// support is a library call: on the blade mesh the error-free squares were
-// then the largest part of the predicate's time). Both give the same result.
+// support is a library call, too slow for the predicate's hot path). Both
+// give the same result.
 template <bool HardwareFma = build_has_fma>
 inline void exact_product(double a, double b, double& hi, double& lo) {
   hi = a * b;

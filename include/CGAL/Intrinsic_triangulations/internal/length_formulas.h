@@ -117,8 +117,9 @@ NT flipped_diagonal(const NT& ab, const NT& bc, const NT& ca, const NT& ad, cons
 // laid out with AB on the x-axis, 2|AB| (x_C - x_D) = (|CA|^2 - |BC|^2) -
 // (|AD|^2 - |DB|^2), where the |AB|^2 of the two abscissae cancels before
 // any rounding, and 2|AB| (y_C - y_D) is the sum of 4 times the two areas.
-// Its error is of the order of flipped_diagonal()'s in double (measured on random diamonds
-// up to aspect 1e6: smaller on average, at most about 2u (1 + condition)).
+// Its error is of the order of flipped_diagonal()'s in double, about
+// 2u (1 + condition) at most (the Robustness tests of the flipped diagonal
+// check 8u (1 + condition) against exact arithmetic).
 inline double flipped_diagonal_of_doubles(double ab, double bc, double ca, double ad, double db) {
   if (ca == db && bc == ad) {
     // A parallelogram (a rectangle split by a diagonal, common in CAD meshes):

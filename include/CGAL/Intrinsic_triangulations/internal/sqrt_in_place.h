@@ -5,9 +5,8 @@
 
 // The square roots of many doubles at once (the lengths of a new
 // triangulation from its squared lengths). A loop of std::sqrt is bound by
-// the throughput of the scalar square root (measured here, on AMD EPYC:
-// 2.2 ns per value; the packed instructions take 1.1 ns per value two at a
-// time, 0.54 four at a time), and the compiler cannot
+// the throughput of the scalar square root, which the packed instructions
+// multiply by two or four, and the compiler cannot
 // vectorize it itself while sqrt may set errno. The packed instructions are
 // IEEE square roots like the scalar one: the results are the same, bit for
 // bit (NaN stays NaN; the callers pass no negative value).

@@ -141,12 +141,8 @@ CGAL_IT_TEMPLATE Halfedge_index halfedge(Vertex_index v, const CGAL_IT_GRAPH& g)
 CGAL_IT_TEMPLATE Halfedge_index halfedge(Face_index f, const CGAL_IT_GRAPH& g) { return g.halfedge(f); }
 CGAL_IT_TEMPLATE Face_index face(Halfedge_index h, const CGAL_IT_GRAPH& g) { return g.face(h); }
 CGAL_IT_TEMPLATE std::pair<Halfedge_index, bool> halfedge(Vertex_index u, Vertex_index v, const CGAL_IT_GRAPH& g) {
-  const Halfedge_index h0 = g.halfedge(v);
-  Halfedge_index h = h0;
-  do {
+  for (const Halfedge_index h : g.halfedges_around_target(v))
     if (g.source(h) == u) return {h, true};
-    h = g.complex().next_around_target(h);
-  } while (h != h0);
   return {Halfedge_index(), false};
 }
 CGAL_IT_TEMPLATE std::pair<Edge_index, bool> edge(Vertex_index u, Vertex_index v, const CGAL_IT_GRAPH& g) {

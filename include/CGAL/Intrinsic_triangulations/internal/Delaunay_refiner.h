@@ -155,12 +155,8 @@ private:
   bool is_segment(Edge_index e) const { return t_.is_boundary(e) || t_.is_constrained(e); }
   bool is_segment_vertex(Vertex_index v) const {
     if (t_.is_boundary(v)) return true;
-    const Halfedge_index h0 = t_.halfedge(v);
-    Halfedge_index h = h0;
-    do {
+    for (const Halfedge_index h : t_.halfedges_around_target(v))
       if (t_.is_constrained(Tri::edge(h))) return true;
-      h = t_.complex().next_around_target(h);
-    } while (h != h0);
     return false;
   }
   std::size_t insertions() const {
@@ -214,16 +210,13 @@ private:
       if (v.idx() < chain_.size() && chain_[v.idx()][0] != null_index) out.push_back(chain_[v.idx()]);
       return out;
     }
-    const Halfedge_index h0 = t_.halfedge(v);
-    Halfedge_index h = h0;
-    do {
+    for (const Halfedge_index h : t_.halfedges_around_target(v)) {
       if (is_segment(Tri::edge(h))) {
         const Vertex_index w = t_.source(h);
         if (t_.is_input_vertex(w)) out.push_back(sorted(v.idx(), w.idx()));
         else if (w.idx() < chain_.size() && chain_[w.idx()][0] != null_index) out.push_back(chain_[w.idx()]);
       }
-      h = t_.complex().next_around_target(h);
-    } while (h != h0);
+    }
     return out;
   }
   static std::array<size_type, 2> sorted(size_type a, size_type b) { return {(std::min)(a, b), (std::max)(a, b)}; }
@@ -240,12 +233,8 @@ private:
   }
   void touch_star(Vertex_index v) {
     if (t_.complex().is_removed(v)) return;
-    const Halfedge_index h0 = t_.halfedge(v);
-    Halfedge_index h = h0;
-    do {
-      if (t_.face(h).is_valid()) touched_.push_back(t_.face(h));
-      h = t_.complex().next_around_target(h);
-    } while (h != h0);
+    for (const Face_index f : t_.faces_around_target(v))
+      if (f.is_valid()) touched_.push_back(f);
   }
   void flip_around_new_vertex(Vertex_index v) {
     flipper_.push_link_of(v);
@@ -335,12 +324,7 @@ private:
   // Removes an inserted vertex and restores the Delaunay property around it.
   bool remove_free_vertex(Vertex_index v) {
     std::vector<Vertex_index> ring;
-    const Halfedge_index h0 = t_.halfedge(v);
-    Halfedge_index h = h0;
-    do {
-      ring.push_back(t_.source(h));
-      h = t_.complex().next_around_target(h);
-    } while (h != h0);
+    for (const Vertex_index u : t_.vertices_around_target(v)) ring.push_back(u);
     if (!remove_flat_vertex(t_, v, stats_.flips)) {
       for (const Vertex_index u : ring) flipper_.push_edges_around(u);  // remove_vertex may have flipped
       stats_.flips += flipper_.run(touched_);
@@ -390,10 +374,8 @@ private:
     };
     // The star of v, laid out around the origin.
     {
-      const Halfedge_index h0 = t_.halfedge(v);
-      Halfedge_index h = h0;
       double beta = 0;
-      do {
+      for (const Halfedge_index h : t_.halfedges_around_target(v)) {
         const Face_index f = t_.face(h);
         if (f.is_valid() && !visited_[f.idx()]) {
           const double corner = t_.corner_angle(h);
@@ -409,8 +391,7 @@ private:
           queue.push_back(it);
           beta -= corner;
         }
-        h = t_.complex().next_around_target(h);
-      } while (h != h0);
+      }
     }
     const std::size_t max_faces = 4096;
     for (std::size_t i = 0; i < queue.size() && queue.size() < max_faces; ++i) {

@@ -109,12 +109,8 @@ struct Correspondence_access {
       for (const Halfedge_index a : {l.halfedge, Delta_complex::opposite(l.halfedge)})
         if (!in.is_border(a)) out.push_back(in.face(a));
     } else {
-      const Halfedge_index h0 = in.halfedge(l.vertex);
-      Halfedge_index h = h0;
-      do {
-        if (!in.is_border(h)) out.push_back(in.face(h));
-        h = in.next_around_target(h);
-      } while (h != h0);
+      for (const Face_index f : in.faces_around_target(l.vertex))
+        if (f.is_valid()) out.push_back(f);
     }
   }
 

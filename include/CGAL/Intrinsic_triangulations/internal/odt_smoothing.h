@@ -53,12 +53,8 @@ private:
   bool is_segment(Edge_index e) const { return t_.is_boundary(e) || t_.is_constrained(e); }
   bool is_segment_vertex(Vertex_index v) const {
     if (t_.is_boundary(v)) return true;
-    const Halfedge_index h0 = t_.halfedge(v);
-    Halfedge_index h = h0;
-    do {
+    for (const Halfedge_index h : t_.halfedges_around_target(v))
       if (t_.is_constrained(Tri::edge(h))) return true;
-      h = t_.complex().next_around_target(h);
-    } while (h != h0);
     return false;
   }
   static double orient(const P& a, const P& b, const P& c) {

@@ -8,7 +8,7 @@
 /// The 3D points of a common subdivision on its input mesh, and writing it
 /// into a MutableFaceGraph. Included by `Common_subdivision.h`.
 
-#include <CGAL/Intrinsic_triangulations/Common_subdivision.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision_complex.h>
 
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 

@@ -8,6 +8,11 @@
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation_traits.h>
 #include <CGAL/Intrinsic_triangulations/Surface_point.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/Coordinate_state.h>
+#include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/arc_walk.h>
+#include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/flip_and_removal_updates.h>
+#include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/locate_on_input.h>
+#include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/trace_over_input.h>
 #include <CGAL/Intrinsic_triangulations/internal/normal_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/internal/normal_coordinates_geometry.h>
 
@@ -83,7 +88,7 @@ namespace Intrinsic_triangulations {
 /// \tparam Traits the traits of the triangulation.
 /// \cgalModels `CorrespondencePolicy`
 template <class Traits>
-class Integer_coordinates {
+class Integer_coordinates : private internal::Integer_coordinates_state<typename Traits::FT> {
 public:
   /// The length type.
   using FT = typename Traits::FT;
@@ -115,24 +120,8 @@ public:
   template <class Tri> void on_build(const Tri& t) {
     input_ = t.complex();
     input_length_.assign(t.lengths().begin(), t.lengths().end());
+    this->record_input_directions();
     const size_type nv = input_.vertex_capacity();
-    dir_offset_.assign(nv + 1, 0);
-    dir_.clear();
-    dir_.reserve(input_.halfedge_capacity());
-    dir_index_.assign(input_.halfedge_capacity(), -1);
-    for (size_type v = 0; v < nv; ++v) {
-      dir_offset_[v] = static_cast<size_type>(dir_.size());
-      if (input_.is_removed(Vertex_index(v))) continue;
-      const Halfedge_index first = Delta_complex::opposite(input_.halfedge(Vertex_index(v)));
-      Halfedge_index g = first;
-      do {
-        dir_index_[g] = static_cast<std::int32_t>(dir_.size() - dir_offset_[v]);
-        dir_.push_back(g);
-        if (input_.is_border(g)) break;
-        g = Delta_complex::opposite(input_.prev(g));
-      } while (g != first);
-    }
-    dir_offset_[nv] = static_cast<size_type>(dir_.size());
     const size_type ne = input_.edge_capacity();
     n_.assign(ne, -1);
     shared_.assign(ne, null_index);
@@ -146,7 +135,9 @@ public:
   }
 
   /// Computes the coordinates of the flipped diagonal (from the old diamond).
-  template <class Tri, class E> void before_flip(const Tri& t, E e) { update_flip(t.complex(), Edge_index(e)); }
+  template <class Tri, class E> void before_flip(const Tri& t, E e) {
+    internal::update_flip(state(), t.complex(), Edge_index(e));
+  }
   /// Nothing: `before_flip` did the work.
   template <class Tri, class E> void after_flip(const Tri&, E) {}
 
@@ -194,53 +185,7 @@ public:
   }
   /// Keeps the coordinates valid across the removal (degree three, or a boundary vertex).
   template <class Tri, class V> void before_remove_vertex(const Tri& t, V v) {
-    const Delta_complex& dc = t.complex();
-    crossing_total_ = -1;
-    const Vertex_index x(v);
-    if (dc.is_border(x)) {
-      if (dc.degree(x) == 2) {
-        // An ear (x, v, y): with v inserted on the boundary, x, v and y are aligned
-        // (flat up to rounding) and the side x -> y, which becomes a boundary edge,
-        // runs along the input boundary edge that x -> v and v -> y ran along.
-        const Halfedge_index b_in = dc.halfedge(x), b_out = dc.next(b_in);
-        const Halfedge_index side = dc.next(Delta_complex::opposite(b_in));
-        const Halfedge_index along = shared_input_halfedge(b_in);
-        n_[side.idx() / 2] = -1;
-        shared_[side.idx() / 2] = (side.idx() & 1u) ? (along.idx() ^ 1u) : along.idx();
-        r_[side] = r_[b_in];
-        r_[Delta_complex::opposite(side)] = r_[Delta_complex::opposite(b_out)];
-        return;
-      }
-      // The boundary edges x-v and v-y merge into the edge of halfedge(v): the
-      // interior halfedge v->x becomes y->x and takes the roundabout of y->v.
-      const Halfedge_index b_in = dc.halfedge(x), b_out = dc.next(b_in);
-      const Halfedge_index i_in = Delta_complex::opposite(b_out);
-      const Halfedge_index a2 = Delta_complex::opposite(dc.next(i_in));
-      const Halfedge_index o_in = dc.next(a2);
-      r_[o_in] = r_[i_in];
-      return;
-    }
-    // An interior vertex on an input edge whose two directions run along two
-    // edges of one of its faces (v -> a and v -> b): then a, v, b are aligned
-    // (the face is flat, only possible through rounded lengths) and after the
-    // removal the input edge runs along the side a -> b, which becomes shared.
-    if (nd(x) != 2) return;
-    const Halfedge_index in0 = dc.halfedge(x);
-    Halfedge_index in = in0;
-    do {
-      const Halfedge_index o = dc.next(in);               // v -> a
-      const Halfedge_index back = dc.next(dc.next(o));    // b -> v
-      if (n_[o.idx() / 2] < 0 && n_[back.idx() / 2] < 0) {
-        const Halfedge_index side = dc.next(o);           // a -> b
-        const Halfedge_index along = Delta_complex::opposite(shared_input_halfedge(o));  // a -> v direction
-        n_[side.idx() / 2] = -1;
-        shared_[side.idx() / 2] = (side.idx() & 1u) ? (along.idx() ^ 1u) : along.idx();
-        r_[side] = r_[Delta_complex::opposite(o)];
-        r_[Delta_complex::opposite(side)] = r_[back];
-        return;
-      }
-      in = dc.next_around_target(in);
-    } while (in != in0);
+    internal::update_before_remove_vertex(state(), t.complex(), Vertex_index(v));
   }
 
   /// @}
@@ -272,27 +217,15 @@ public:
     return g.is_valid() ? Edge_index(g) : Edge_index();
   }
   /// The input halfedge that intrinsic halfedge `h` runs along (same direction), or null.
-  Halfedge_index shared_input_halfedge(Halfedge_index h) const {
-    const size_type g = shared_[h.idx() / 2];
-    if (g == null_index) return Halfedge_index();
-    return Halfedge_index((h.idx() & 1u) ? (g ^ 1u) : g);
-  }
+  Halfedge_index shared_input_halfedge(Halfedge_index h) const { return State::shared_input_halfedge(h); }
   /// Where intrinsic vertex `v` lies on the input.
   const Location& vertex_location(Vertex_index v) const { return loc_[v.idx()]; }
   /// The number of input directions at intrinsic vertex `v` (see the class documentation).
-  std::int64_t number_of_input_directions(Vertex_index v) const {
-    const Location& l = loc_[v.idx()];
-    if (l.is_vertex()) return std::int64_t(dir_offset_[l.vertex.idx() + 1] - dir_offset_[l.vertex.idx()]);
-    return l.is_edge() ? 2 : 0;
-  }
+  std::int64_t number_of_input_directions(Vertex_index v) const { return State::number_of_input_directions(v); }
   /// Input direction `m` at intrinsic vertex `v`, as the input halfedge leaving
   /// `v` that way (for a vertex on an input edge, the halfedge of that edge
   /// pointing that way). \pre `0 <= m < number_of_input_directions(v)`.
-  Halfedge_index input_direction(Vertex_index v, std::int64_t m) const {
-    const Location& l = loc_[v.idx()];
-    if (l.is_vertex()) return dir_[dir_offset_[l.vertex.idx()] + static_cast<size_type>(m)];
-    return m == 0 ? l.halfedge : Delta_complex::opposite(l.halfedge);
-  }
+  Halfedge_index input_direction(Vertex_index v, std::int64_t m) const { return State::input_direction(v, m); }
   /// The index of input halfedge `g` among the input directions at its source
   /// (an input vertex).
   std::int64_t input_direction_index(Halfedge_index g) const { return dir_index_[g.idx()]; }
@@ -317,10 +250,7 @@ public:
   /// faces in the plane with the input lengths and intersecting the straight
   /// segment between the ends with the laid-out input edges.
   template <class Tri> Intrinsic_edge_trace trace(const Tri& t, Halfedge_index h) const {
-    Intrinsic_edge_trace tr;
-    internal::Trace_geometry<FT> g;
-    trace_with_layout(t, h, tr, g);
-    return tr;
+    return internal::trace_over_input<Intrinsic_edge_trace>(state(), t, h);
   }
 
   /// The length of intrinsic edge `e` measured on the input: the distance
@@ -421,10 +351,15 @@ public:
   /// @}
 
 private:
+  using State = internal::Integer_coordinates_state<FT>;
   using Vec = internal::Vec2<FT>;
   using Face_layout = internal::Laid_out_face<FT>;
   using Counts = internal::Face_counts;
   using Region = internal::Face_region;
+  using Face_point_data = internal::Face_point_data<FT>;
+  using State::input_, State::input_length_, State::dir_index_, State::n_, State::r_, State::shared_, State::loc_,
+      State::ndir_, State::crossing_total_;
+  using State::nd, State::wrap, State::counts, State::shared01, State::refresh_direction_counts, State::grow;
 
   // A new vertex this close to an input edge (relative: barycentric coordinate in
   // its input face, or parameter along the split edge) is put on that edge, by
@@ -455,296 +390,24 @@ private:
     std::array<std::int64_t, 3> r_v_corner{};
   };
 
-  std::int64_t npos(Edge_index e) const { const std::int64_t x = n_[e.idx()]; return x < 0 ? 0 : x; }
-  std::int64_t nd(Vertex_index v) const { return ndir_[v.idx()]; }
-  std::int64_t wrap(std::int64_t r, Vertex_index v) const {
-    const std::int64_t d = nd(v);
-    if (d <= 0) return 0;
-    r %= d;
-    return r < 0 ? r + d : r;
-  }
-  // r + k for a roundabout r in range and 0 <= k <= the number of directions: no division.
-  std::int64_t advance(std::int64_t r, std::int64_t k, Vertex_index v) const {
-    if (k == 0) return r;
-    const std::int64_t d = ndir_[v.idx()];
-    if (d <= 0) return 0;
-    r += k;
-    while (r >= d) r -= d;
-    return r;
-  }
-  Counts counts(const Delta_complex& dc, Halfedge_index h0) const {
-    const Halfedge_index h1 = dc.next(h0), h2 = dc.next(h1);
-    return Counts::from(n_[h0.idx() / 2], n_[h1.idx() / 2], n_[h2.idx() / 2]);
-  }
-  std::int64_t shared01(Halfedge_index h) const { return n_[h.idx() / 2] < 0 ? 1 : 0; }
+  const State& state() const { return *this; }
+  State& state() { return *this; }
 
-  void refresh_direction_counts() {
-    ndir_.resize(loc_.size());
-    for (std::size_t v = 0; v < loc_.size(); ++v) ndir_[v] = number_of_input_directions(Vertex_index(size_type(v)));
-  }
-
-  void grow(const Delta_complex& dc) {
-    crossing_total_ = -1;
-    ndir_.resize(dc.vertex_capacity(), 0);
-    n_.resize(dc.edge_capacity(), 0);
-    shared_.resize(dc.edge_capacity(), null_index);
-    r_.resize(dc.halfedge_capacity(), 0);
-    loc_.resize(dc.vertex_capacity());
-  }
-
-  // The closed-form flip: T1 = (i,j,k) = face(h), T2 = (j,i,l) = face(twin).
-  void update_flip(const Delta_complex& dc, Edge_index e) {
-    const Halfedge_index h = Delta_complex::halfedge(e), t = Delta_complex::opposite(h);
-    const Halfedge_index h2 = dc.next(dc.next(h)), t2 = dc.next(dc.next(t));
-    const Counts A = counts(dc, h), B = counts(dc, t);
-    // Along ij from i: T1 has c_i = A.c[0], then A.e[2] fans from k; T2 has B.c[1], then B.e[2] fans from l.
-    const std::int64_t a1 = A.c[0], ek = A.e[2], a2 = B.c[1], el = B.e[2];
-    const std::int64_t overlap = (std::min)(a1 + ek, a2 + el) - (std::max)(a1, a2);
-    std::int64_t nkl;
-    if (overlap > 0) {
-      nkl = -1;
-    } else {
-      nkl = A.c[2] + A.e[0] + A.e[1] + B.c[2] + B.e[0] + B.e[1] + (std::max)(std::int64_t(0), a1 - a2 - el) +
-            (std::max)(std::int64_t(0), a2 - a1 - ek) + (n_[e.idx()] < 0 ? 1 : 0);
-    }
-    const Vertex_index k = dc.source(h2), l = dc.source(t2);
-    // k -> l: after k -> i (h2), the k-fans reaching ij before the l-part (positions < a2).
-    const std::int64_t r_kl =
-        advance(r_[h2], shared01(h2) + (std::max)(std::int64_t(0), (std::min)(a1 + ek, a2) - a1), k);
-    // l -> k: after l -> j (t2), the l-fans reaching ij beyond the k-part (positions >= a1 + ek).
-    const std::int64_t r_lk =
-        advance(r_[t2], shared01(t2) + (std::max)(std::int64_t(0), a2 + el - (std::max)(a2, a1 + ek)), l);
-    if (nkl > std::numeric_limits<std::int32_t>::max())
-      throw Intrinsic_error("Integer_coordinates: a normal coordinate exceeds 2^31 - 1");
-    n_[e.idx()] = static_cast<std::int32_t>(nkl);
-    crossing_total_ = -1;
-    // After the flip, halfedge h runs l -> k and t runs k -> l.
-    r_[h] = static_cast<std::int32_t>(r_lk);
-    r_[t] = static_cast<std::int32_t>(r_kl);
-    shared_[e.idx()] = nkl < 0 ? (input_direction(k, r_kl) ^ 1u) : null_index;
-  }
-
-  // Whether an arc walk of `steps` steps can only be an endless one (inconsistent
-  // coordinates): an input edge passes each crossing once, so a walk is bounded by
-  // the number of crossings. That number costs a pass over all edges and changes
-  // with every operation, so it is computed only once a walk gets long: computing
-  // it for every walk made each insertion with integer coordinates O(E).
-  bool walk_too_long(const Delta_complex& dc, std::int64_t steps) const {
-    if (steps < 1024) return false;
-    if (crossing_total_ < 0) {
-      std::int64_t total = 0;
-      for (const Edge_index e : dc.edges()) total += npos(e);
-      crossing_total_ = total;
-    }
-    return steps >= crossing_total_ + 8;
-  }
-
-  // Follows the input edge through crossing p of x into face(x) up to the vertex where it ends.
+  // The parts in internal/Integer_coordinates/, under the names the operations use.
   Halfedge_index follow_arc(const Delta_complex& dc, Halfedge_index x, std::int64_t p) const {
-    if (dc.is_border(x)) {
-      const std::int64_t n = npos(Delta_complex::edge(x));
-      return Delta_complex::opposite(follow_arc(dc, Delta_complex::opposite(x), n - 1 - p));
-    }
-    for (std::int64_t step = 0; !walk_too_long(dc, step); ++step) {
-      const Counts F = counts(dc, x);
-      if (p < 0 || p >= F.n[0]) throw Intrinsic_error("Integer_coordinates: crossing index out of range");
-      const Halfedge_index nx = dc.next(x), px = dc.next(nx);
-      if (p < F.c[0]) {
-        x = Delta_complex::opposite(px);
-      } else if (p < F.c[0] + F.e[2]) {
-        const Vertex_index k = dc.source(px);
-        const std::int64_t m = wrap(r_[px] + shared01(px) + (p - F.c[0]), k);
-        if (nd(k) <= 0) throw Intrinsic_error("Integer_coordinates: an arc ends at a vertex without input directions");
-        return Delta_complex::opposite(input_direction(k, m));
-      } else {
-        const std::int64_t from_j = F.n[0] - 1 - p;
-        x = Delta_complex::opposite(nx);
-        p = F.n[1] - 1 - from_j;
-      }
-      if (dc.is_border(x)) throw Intrinsic_error("Integer_coordinates: an arc reaches the boundary");
-    }
-    throw Intrinsic_error("Integer_coordinates: an arc does not end (inconsistent coordinates)");
+    return internal::follow_arc(state(), dc, x, p);
   }
-
-  // The input face of the wedge right after intrinsic halfedge h at its source (h not shared),
-  // as the input halfedge leaving the source vertex into that face (null for a face location).
-  Halfedge_index wedge_halfedge(const Delta_complex& dc, Halfedge_index h) const {
-    const Vertex_index v = dc.source(h);
-    const std::int64_t d = nd(v);
-    if (d == 0) return Halfedge_index();
-    return input_direction(v, wrap(r_[h] - 1, v));
-  }
-
-  // Position of intrinsic vertex v (source of h if at_source, else target) in the laid-out input face L.
-  Vec vertex_position(const Delta_complex& dc, Halfedge_index h, bool at_source, const Face_layout& L) const {
-    const Halfedge_index hv = at_source ? h : Delta_complex::opposite(h);
-    const Vertex_index v = dc.source(hv);
-    const Location& l = loc_[v.idx()];
-    if (l.is_face()) {
-      if (l.face != L.face) throw Intrinsic_error("Integer_coordinates: a vertex location is not in the traced face");
-      return l.barycentric[0] * L.corner[0] + l.barycentric[1] * L.corner[1] + l.barycentric[2] * L.corner[2];
-    }
-    // The input direction that opens the wedge of hv: a side of L leaving v.
-    const Halfedge_index w = wedge_halfedge(dc, hv);
-    const int k = L.index_of(w);
-    if (k < 0) throw Intrinsic_error("Integer_coordinates: a vertex is not on the traced face");
-    if (l.is_vertex()) return L.corner[k];
-    // On an input edge: w is g or opposite(g); the point at its parameter along w.
-    const FT tw = (w == l.halfedge) ? l.t : FT(1) - l.t;
-    return (FT(1) - tw) * L.corner[k] + tw * L.corner[(k + 1) % 3];
-  }
-
-  // The input face where the intrinsic halfedge h starts (h not shared, no crossing needed).
-  Face_index start_face(const Delta_complex& dc, Halfedge_index h) const {
-    const Vertex_index v = dc.source(h);
-    const Location& l = loc_[v.idx()];
-    if (l.is_face()) return l.face;
-    return input_.face(wedge_halfedge(dc, h));
-  }
-
   template <class Tri>
   void trace_with_layout(const Tri& t, Halfedge_index h, Intrinsic_edge_trace& tr,
                          internal::Trace_geometry<FT>& geo) const {
-    const Delta_complex& dc = t.complex();
-    tr.halfedge = h;
-    tr.source = loc_[dc.source(h).idx()];
-    tr.target = loc_[dc.target(h).idx()];
-    tr.crossings.clear();
-    geo.faces.clear();
-    const std::int64_t n = n_[h.idx() / 2];
-    if (n < 0) {
-      tr.shared_input_halfedge = shared_input_halfedge(h);
-      return;
-    }
-    tr.crossings.resize(std::size_t(n));
-    for (std::int64_t p = 0; p < n; ++p) tr.crossings[p].input_halfedge = follow_arc(dc, h, p);
-    Face_layout L = internal::lay_out_face<FT>(input_, input_length_, start_face(dc, h));
-    if (n > 0 && input_.face(tr.crossings[0].input_halfedge) != L.face)
-      throw Intrinsic_error("Integer_coordinates: the first crossing is not on the start face");
-    geo.S = vertex_position(dc, h, true, L);
-    geo.faces.push_back(L);
-    for (std::int64_t p = 0; p < n; ++p) {
-      const Halfedge_index g = tr.crossings[p].input_halfedge;
-      const int k = geo.faces.back().index_of(g);
-      if (k < 0) throw Intrinsic_error("Integer_coordinates: consecutive crossings do not share an input face");
-      geo.faces.push_back(internal::unfold_across<FT>(input_, input_length_, geo.faces.back(), g, k));
-    }
-    geo.T = vertex_position(dc, h, false, geo.faces.back());
-    const Vec d = geo.T - geo.S;
-    for (std::int64_t p = 0; p < n; ++p) {
-      const Face_layout& F = geo.faces[std::size_t(p)];
-      const int k = F.index_of(tr.crossings[p].input_halfedge);
-      const Vec A = F.corner[k], B = F.corner[(k + 1) % 3];
-      const Vec ab = B - A;
-      const FT den = cross(d, ab);
-      FT u = den == FT(0) ? FT(0) : cross(A - geo.S, ab) / den;
-      FT w = den == FT(0) ? FT(0) : cross(A - geo.S, d) / den;
-      tr.crossings[p].t_intrinsic = clamp01(u);
-      tr.crossings[p].t_input = clamp01(w);
-    }
+    internal::trace_with_layout(state(), t, h, tr, geo);
   }
-  static FT clamp01(const FT& x) { return x < FT(0) ? FT(0) : (x > FT(1) ? FT(1) : x); }
-
-  // The input face and position of a point given in the frame of the intrinsic halfedge
-  // `side` (X = S + alpha (T - S) + beta perp(T - S)), in the piece of its trace after m crossings.
-  template <class Tri>
-  Location locate_near_side(const Tri& t, Halfedge_index side, std::int64_t m, const FT& alpha, const FT& beta) const {
-    Intrinsic_edge_trace tr;
-    internal::Trace_geometry<FT> geo;
-    trace_with_layout(t, side, tr, geo);
-    Face_layout L;
-    if (tr.shared_input_halfedge.is_valid()) {
-      const Halfedge_index g = tr.shared_input_halfedge;
-      L = internal::lay_out_face<FT>(input_, input_length_, input_.face(g));
-      const int k = L.index_of(g);
-      const FT t0 = param_along(t.complex().source(side), g, true);
-      const FT t1 = param_along(t.complex().target(side), g, false);
-      geo.S = (FT(1) - t0) * L.corner[k] + t0 * L.corner[(k + 1) % 3];
-      geo.T = (FT(1) - t1) * L.corner[k] + t1 * L.corner[(k + 1) % 3];
-    } else {
-      L = geo.faces[std::size_t(m)];
-    }
-    const Vec d = geo.T - geo.S;
-    const Vec X = geo.S + alpha * d + beta * perp(d);
-    std::array<FT, 3> b = L.barycentric(X);
-    FT s(0);
-    for (FT& x : b) { if (x < FT(0)) x = FT(0); s = s + x; }
-    for (FT& x : b) x = x / s;
-    return Location::in_face(L.face, b);
-  }
-
-  // The parameter along input halfedge g of intrinsic vertex v lying on g's edge (or at an
-  // end: the source end when at_source, which decides for a loop).
   FT param_along(Vertex_index v, Halfedge_index g, bool at_source) const {
-    const Location& l = loc_[v.idx()];
-    if (l.is_edge()) return l.halfedge == g ? l.t : FT(1) - l.t;
-    if (input_.source(g) == input_.target(g)) return at_source ? FT(0) : FT(1);
-    return l.vertex == input_.source(g) ? FT(0) : FT(1);
+    return internal::param_along(state(), v, g, at_source);
   }
-
-  struct Face_point_data {
-    Location location;
-    Region region;
-    Counts counts;
-  };
-
-  // Region of the point of normalized barycentric coordinates b in intrinsic face f, and its input location.
   template <class Tri>
-  Face_point_data locate_in_face(const Tri& t, Face_index f, std::array<FT, 3> b) const {
-    const Delta_complex& dc = t.complex();
-    const FT s = b[0] + b[1] + b[2];
-    for (FT& x : b) x = x / s;
-    const std::array<Halfedge_index, 3> hs{dc.halfedge(f), dc.next(dc.halfedge(f)), dc.next(dc.next(dc.halfedge(f)))};
-    Face_point_data out;
-    out.counts = counts(dc, hs[0]);
-    const Counts& F = out.counts;
-    // The intrinsic layout of f and the point.
-    const FT l0 = t.length(hs[0]);
-    std::array<Vec, 3> P{Vec{FT(0), FT(0)}, Vec{l0, FT(0)}, Vec{}};
-    P[2] = internal::apex_left(P[0], P[1], l0, t.length(hs[2]), t.length(hs[1]));
-    const Vec X = b[0] * P[0] + b[1] * P[1] + b[2] * P[2];
-    for (int k = 0; k < 3; ++k)
-      if (b[k] == FT(1)) { out.location = loc_[dc.source(hs[k]).idx()]; out.region.corner = -2; return out; }
-    // Crossing points of the sides, from their traces.
-    std::array<std::vector<Vec>, 3> Q;
-    for (int k = 0; k < 3; ++k) {
-      if (F.n[k] == 0) continue;
-      const Intrinsic_edge_trace tr = trace(t, hs[k]);
-      for (const Crossing& c : tr.crossings)
-        Q[k].push_back((FT(1) - c.t_intrinsic) * P[k] + c.t_intrinsic * P[(k + 1) % 3]);
-    }
-    const auto sgn = [](const FT& x) { return x > FT(0) ? 1 : (x < FT(0) ? -1 : 0); };
-    Region r;
-    for (int k = 0; k < 3 && r.corner < 0; ++k) {
-      std::int64_t beyond = 0;
-      for (std::int64_t a = 0; a < F.c[k]; ++a) {
-        const Vec A = Q[k][std::size_t(a)], B = Q[(k + 2) % 3][std::size_t(F.n[(k + 2) % 3] - 1 - a)];
-        const int sx = sgn(cross(B - A, X - A)), sc = sgn(cross(B - A, P[k] - A));
-        if (sx != sc) ++beyond;
-      }
-      if (beyond < F.c[k]) { r.corner = k; r.level = beyond; }
-    }
-    if (r.corner < 0 && F.fan >= 0) {
-      const int k = F.fan, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-      std::int64_t sub = 0;
-      for (std::int64_t q = 0; q < F.e[k]; ++q) {
-        const Vec A = Q[k1][std::size_t(F.c[k1] + q)];
-        const int sx = sgn(cross(A - P[k], X - P[k])), s2 = sgn(cross(A - P[k], P[k2] - P[k]));
-        if (sx == s2) ++sub;
-      }
-      r.sub = sub;
-    }
-    out.region = r;
-    // The side and interval of that region; X in the frame of the side.
-    int side = 0;
-    std::int64_t m = F.c[0];
-    if (r.corner >= 0) { side = r.corner; m = r.level; }
-    else if (F.fan >= 0) { side = (F.fan + 1) % 3; m = F.c[side] + r.sub; }
-    const Vec A = P[side], B = P[(side + 1) % 3], ab = B - A;
-    const FT ab2 = dot(ab, ab);
-    const FT alpha = dot(X - A, ab) / ab2, beta = cross(ab, X - A) / ab2;
-    out.location = locate_near_side(t, hs[side], m, alpha, beta);
-    return out;
+  Face_point_data locate_in_face(const Tri& t, Face_index f, const std::array<FT, 3>& b) const {
+    return internal::locate_in_face<Intrinsic_edge_trace>(state(), t, f, b);
   }
 
   template <class Tri> void prepare_insert_in_face(const Tri& t, Face_index f, const std::array<FT, 3>& b);
@@ -758,22 +421,7 @@ private:
 
   template <class Tri> void finish_split(const Tri& t, Vertex_index v, Edge_index cont);
 
-  Delta_complex input_;
-  std::vector<FT> input_length_;
-  std::vector<size_type> dir_offset_;
-  std::vector<Halfedge_index> dir_;
-  // Stored in 32 bits (values are computed in 64): half the memory traffic of
-  // building and flipping; update_flip() refuses a normal coordinate beyond 2^31 - 1.
-  std::vector<std::int32_t> dir_index_;
-  std::vector<std::int32_t> n_;
-  std::vector<std::int32_t> r_;
-  std::vector<size_type> shared_;
-  std::vector<Location> loc_;
-  std::vector<std::int64_t> ndir_;  // number_of_input_directions per intrinsic vertex
   Pending pending_;
-  // Sum of the crossings (a bound on the length of an arc walk); -1 when unknown.
-  // A cache: const traces fill it, so concurrent traces need external synchronization.
-  mutable std::int64_t crossing_total_ = -1;
 };
 
 } // namespace Intrinsic_triangulations

@@ -421,7 +421,7 @@ public:
   /// @}
 
 private:
-  using Vec = internal::Vec2<FT>;
+  using Vec = internal::Vector_2<FT>;
   using Face_layout = internal::Laid_out_face<FT>;
   using Counts = internal::Face_counts;
   using Region = internal::Face_region;
@@ -701,7 +701,7 @@ private:
     // The intrinsic layout of f and the point.
     const FT l0 = t.length(hs[0]);
     std::array<Vec, 3> P{Vec{FT(0), FT(0)}, Vec{l0, FT(0)}, Vec{}};
-    P[2] = internal::apex_left(P[0], P[1], l0, t.length(hs[2]), t.length(hs[1]));
+    P[2] = internal::apex_left_of<internal::Base_frame::stored_length>(P[0], P[1], l0, t.length(hs[2]), t.length(hs[1]));
     const Vec X = b[0] * P[0] + b[1] * P[1] + b[2] * P[2];
     for (int k = 0; k < 3; ++k)
       if (b[k] == FT(1)) { out.location = loc_[dc.source(hs[k]).idx()]; out.region.corner = -2; return out; }

@@ -8,6 +8,7 @@
 #include <CGAL/Intrinsic_triangulations/No_correspondence.h>
 #include <CGAL/Intrinsic_triangulations/concepts.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
 #include <CGAL/Intrinsic_triangulations/internal/build_from_face_graph.h>
 #include <CGAL/Intrinsic_triangulations/internal/sqrt_in_place.h>
 
@@ -334,8 +335,8 @@ public:
   /// the origin, `target(halfedge(f))` on the positive x axis.
   std::array<Point_2, 3> layout_face(Face_index f) const {
     const auto l = side_lengths(f);
-    const auto c = internal::apex_position(l[0], l[2], l[1], true);
-    return {Point_2(FT(0), FT(0)), Point_2(l[0], FT(0)), Point_2(c.first, c.second)};
+    const auto c = internal::face_layout(l[0], l[1], l[2]);
+    return {Point_2(c[0].x, c[0].y), Point_2(c[1].x, c[1].y), Point_2(c[2].x, c[2].y)};
   }
   /// A layout of the diamond of interior edge `e`: `source(halfedge(e))` at the
   /// origin, `target(halfedge(e))` on the positive x axis, the apex of
@@ -343,9 +344,8 @@ public:
   std::array<Point_2, 4> layout_diamond(Edge_index e) const {
     const Halfedge_index h = halfedge(e), t = opposite(h);
     const FT& l = length(h);
-    const auto c = internal::apex_position(l, length(prev(h)), length(next(h)), true);
-    const auto d = internal::apex_position(l, length(next(t)), length(prev(t)), false);
-    return {Point_2(FT(0), FT(0)), Point_2(l, FT(0)), Point_2(c.first, c.second), Point_2(d.first, d.second)};
+    const auto c = internal::diamond_layout(l, length(prev(h)), length(next(h)), length(next(t)), length(prev(t)));
+    return {Point_2(c[0].x, c[0].y), Point_2(c[1].x, c[1].y), Point_2(c[2].x, c[2].y), Point_2(c[3].x, c[3].y)};
   }
 
   /// @}
@@ -921,9 +921,9 @@ private:
   // types keep the barycentric form, whose expression has no nested square root.
   static FT distance_from_point(const std::array<FT, 3>& b, int k, const std::array<FT, 3>& l) {
     if constexpr (std::is_floating_point_v<FT>) {
-      const std::pair<FT, FT> c2 = internal::apex_position(l[0], l[2], l[1], true);
-      const FT x = b[1] * l[0] + b[2] * c2.first, y = b[2] * c2.second;
-      const FT cx = k == 0 ? FT(0) : (k == 1 ? l[0] : c2.first), cy = k == 2 ? c2.second : FT(0);
+      const internal::Vector_2<FT> c2 = internal::apex_above_base(l[0], l[2], l[1]);
+      const FT x = b[1] * l[0] + b[2] * c2.x, y = b[2] * c2.y;
+      const FT cx = k == 0 ? FT(0) : (k == 1 ? l[0] : c2.x), cy = k == 2 ? c2.y : FT(0);
       const FT dx = x - cx, dy = y - cy;
       return Traits::sqrt(dx * dx + dy * dy);
     } else {

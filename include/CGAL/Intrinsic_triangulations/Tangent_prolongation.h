@@ -7,7 +7,9 @@
 #include <CGAL/Intrinsic_triangulations/Prolongation.h>
 #include <CGAL/Intrinsic_triangulations/Tracked_points.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
-#include <CGAL/Intrinsic_triangulations/internal/point_layout.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/Vector_2.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/barycentric.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
 
 #include <Eigen/Sparse>
 
@@ -74,16 +76,17 @@ namespace internal {
 // (its layout: source(halfedge(f)) at the origin, target on the +x axis).
 template <class Tri>
 class Face_unfolding {
+  using Point = Vector_2<double>;
+
 public:
   Face_unfolding(const Tri& t, Face_index start) : t_(t) {
     const auto l = sides(start);
-    const Point2 c = apex_in_frame(l[0], l[2], l[1]);
-    add(start, {Point2{0, 0}, Point2{l[0], 0}, c});
+    add(start, face_layout(l[0], l[1], l[2]));
   }
 
   // The corners (in the order of halfedge(f)) of f in the layout, unfolding
   // breadth-first up to `limit` faces; false if f was not reached.
-  bool corners(Face_index f, std::array<Point2, 3>& out, std::size_t limit = 256) {
+  bool corners(Face_index f, std::array<Point, 3>& out, std::size_t limit = 256) {
     while (true) {
       for (std::size_t k = 0; k < faces_.size(); ++k)
         if (faces_[k] == f) { out = corners_[k]; return true; }
@@ -98,7 +101,7 @@ private:
     return {len(h), len(t_.next(h)), len(t_.prev(h))};
   }
   double len(Halfedge_index h) const { return Tri::Traits_type::to_double(t_.length(h)); }
-  void add(Face_index f, const std::array<Point2, 3>& c) { faces_.push_back(f); corners_.push_back(c); }
+  void add(Face_index f, const std::array<Point, 3>& c) { faces_.push_back(f); corners_.push_back(c); }
   bool seen(Face_index f) const {
     for (const Face_index g : faces_)
       if (g == f) return true;
@@ -113,10 +116,11 @@ private:
       const Face_index g = t_.face(o);
       if (seen(g)) continue;
       // h runs corners_[k][i] -> corners_[k][(i+1)%3]; o runs back, its apex left of it.
-      const Point2 ps = corners_[k][(i + 1) % 3], pt = corners_[k][i];
-      const Point2 apex = apex_on(ps, pt, len(o), len(t_.next(o)), len(t_.prev(o)));
+      const Point ps = corners_[k][(i + 1) % 3], pt = corners_[k][i];
+      const Point apex =
+          apex_left_of<Base_frame::measured_direction_or_x_axis>(ps, pt, len(o), len(t_.prev(o)), len(t_.next(o)));
       const Halfedge_index hg = t_.halfedge(g);
-      std::array<Point2, 3> c;
+      std::array<Point, 3> c;
       if (hg == o) c = {ps, pt, apex};
       else if (hg == t_.next(o)) c = {pt, apex, ps};
       else c = {apex, ps, pt};
@@ -126,7 +130,7 @@ private:
 
   const Tri& t_;
   std::vector<Face_index> faces_;
-  std::vector<std::array<Point2, 3>> corners_;
+  std::vector<std::array<Point, 3>> corners_;
   std::size_t next_ = 0;
 };
 
@@ -190,10 +194,6 @@ tangent_prolongation_matrix(const Intrinsic_triangulation<Traits, Tracked_points
   const Eigen::Index rows = Eigen::Index(tp.number_of_input_vertices());
   std::vector<Eigen::Triplet<std::complex<double>>> trip;
   trip.reserve(3 * std::size_t(rows));
-  const auto at = [](const std::array<internal::Point2, 3>& c, const std::array<double, 3>& b) {
-    return internal::Point2{b[0] * c[0].x + b[1] * c[1].x + b[2] * c[2].x,
-                            b[0] * c[0].y + b[1] * c[1].y + b[2] * c[2].y};
-  };
   for (Eigen::Index i = 0; i < rows; ++i) {
     const Surface_location l = tp.location(std::size_t(i));
     // The face holding the input vertex (for a live vertex, the face of its reference halfedge) and the
@@ -210,20 +210,20 @@ tangent_prolongation_matrix(const Intrinsic_triangulation<Traits, Tracked_points
       b = l.bary;
     }
     internal::Face_unfolding<Tri> unfolding(t, f);
-    std::array<internal::Point2, 3> cf;
+    std::array<internal::Vector_2<double>, 3> cf;
     unfolding.corners(f, cf);
-    const internal::Point2 p = at(cf, b);
+    const internal::Vector_2<double> p = internal::point_at(cf, b);
     const Surface_location lr = tp.location(refs.point[std::size_t(i)]);
-    std::array<internal::Point2, 3> cr;
+    std::array<internal::Vector_2<double>, 3> cr;
     if (!lr.face.is_valid() || !unfolding.corners(lr.face, cr))
       throw Invalid_argument("tangent_prolongation_matrix: the reference point of input vertex " +
                              std::to_string(i) + " is too far from it");
-    const internal::Point2 q = at(cr, lr.bary);
+    const internal::Vector_2<double> q = internal::point_at(cr, lr.bary);
     const double gamma = std::atan2(q.y - p.y, q.x - p.x);
     Halfedge_index h = t.halfedge(f);
     for (int k = 0; k < 3; ++k, h = t.next(h)) {
       if (!(b[k] > 0)) continue;
-      const internal::Point2 from = cf[k], to = cf[(k + 1) % 3];
+      const internal::Vector_2<double> from = cf[k], to = cf[(k + 1) % 3];
       const double beta = std::atan2(to.y - from.y, to.x - from.x);
       const double phi = internal::frame_angle(t, h);
       trip.emplace_back(i, col[t.source(h).idx()], std::polar(b[k], beta - phi - gamma));

@@ -6,7 +6,9 @@
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
 #include <CGAL/Intrinsic_triangulations/Operation_log.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
-#include <CGAL/Intrinsic_triangulations/internal/point_layout.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/Vector_2.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/barycentric.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
 
 #include <algorithm>
 #include <array>
@@ -67,6 +69,13 @@ struct Surface_location {
 ///
 /// \cgalModels `CorrespondencePolicy`
 class Tracked_points {
+  // A position in a layout of faces.
+  using Point = internal::Vector_2<double>;
+  // The apex left of P -> Q (stored length `base`), at distance to_P from P and to_Q from Q.
+  static Point apex_left_of(Point P, Point Q, double base, double to_P, double to_Q) {
+    return internal::apex_left_of<internal::Base_frame::measured_direction_or_x_axis>(P, Q, base, to_P, to_Q);
+  }
+
 public:
   /// \name Points
   /// @{
@@ -149,9 +158,8 @@ public:
   template <class Tri> void before_flip(const Tri& t, Edge_index e) {
     const Halfedge_index h = t.halfedge(e), o = t.opposite(h);
     const double l = len(t, h);
-    const auto c = internal::apex_in_frame(l, len(t, t.prev(h)), len(t, t.next(h)));
-    const auto d = internal::apex_in_frame(l, len(t, t.next(o)), len(t, t.prev(o)));
-    diamond_ = {internal::Point2{0, 0}, internal::Point2{l, 0}, c, internal::Point2{d.x, -d.y}};
+    diamond_ =
+        internal::diamond_layout(l, len(t, t.prev(h)), len(t, t.next(h)), len(t, t.next(o)), len(t, t.prev(o)));
     scratch_.clear();
     // Face of h: h (a->b), next (b->c), prev (c->a); face of o: o (b->a), next (a->d), prev (d->b).
     take_face_points(t, h, diamond_[0], diamond_[1], diamond_[2]);
@@ -194,9 +202,8 @@ public:
     const Halfedge_index h0 = t.halfedge(f), h1 = t.halfedge(f1), h2 = t.halfedge(f2);
     const Halfedge_index b_to_v = t.next(h0), v_to_a = t.next(b_to_v);
     const double l01 = len(t, h0);
-    const internal::Point2 a{0, 0}, b{l01, 0};
-    const internal::Point2 c = internal::apex_in_frame(l01, len(t, h2), len(t, h1));
-    const internal::Point2 pv = internal::apex_in_frame(l01, len(t, v_to_a), len(t, b_to_v));
+    const auto [a, b, c] = internal::face_layout(l01, len(t, h1), len(t, h2));
+    const Point pv = internal::apex_above_base(l01, len(t, v_to_a), len(t, b_to_v));
     scratch_.clear();
     take_points_with_corners(f.idx(), a, b, c);
     place_points(t, std::array{f, f1, f2}, std::array{h0, h1, h2},
@@ -213,14 +220,11 @@ public:
     const double s = Tri::Traits_type::to_double(param), tk = h_border ? 1 - s : s;
     const double l = len(t, kept);
     // kept runs a -> b with apex c; o runs b -> a with apex d (below the x axis).
-    const internal::Point2 a{0, 0}, b{l, 0}, n{tk * l, 0};
-    const internal::Point2 c = internal::apex_in_frame(l, len(t, t.prev(kept)), len(t, t.next(kept)));
+    const auto [a, b, c] = internal::face_layout(l, len(t, t.next(kept)), len(t, t.prev(kept)));
+    const Point n{tk * l, 0};
     split_other_interior_ = !t.complex().is_border(o);
-    internal::Point2 d{0, 0};
-    if (split_other_interior_) {
-      const internal::Point2 up = internal::apex_in_frame(l, len(t, t.next(o)), len(t, t.prev(o)));
-      d = {up.x, -up.y};
-    }
+    Point d{0, 0};
+    if (split_other_interior_) d = internal::apex_below_base(l, len(t, t.next(o)), len(t, t.prev(o)));
     split_sides_ = {kept, t.next(kept), o, split_other_interior_ ? t.next(o) : o,
                     split_other_interior_ ? t.prev(o) : o};
     split_corners_ = {std::array{a, n, c}, std::array{b, c, n}, std::array{a, d, n}, std::array{d, b, n}};
@@ -253,11 +257,11 @@ public:
     const Halfedge_index in0 = t.halfedge(v);
     if (!t.is_boundary(v)) {
       // Fan u0 -> v, u1 -> v, u2 -> v: each face (u_k, v, u_{k+1}) laid out on the previous one.
-      internal::Point2 pu{0, 0};
-      const internal::Point2 pv{len(t, in0), 0};
+      Point pu{0, 0};
+      const Point pv{len(t, in0), 0};
       Halfedge_index in = in0;
       for (int k = 0; k < 3; ++k) {
-        const internal::Point2 apex = internal::apex_on(pu, pv, len(t, in), len(t, t.next(in)), len(t, t.prev(in)));
+        const Point apex = apex_left_of(pu, pv, len(t, in), len(t, t.prev(in)), len(t, t.next(in)));
         take_face_points(t, in, pu, pv, apex);
         remember_target(t.next(t.next(in)), pu);  // side y_k -> u_k
         pu = apex;
@@ -267,15 +271,14 @@ public:
     } else if (t.degree(v) == 2) {
       // Ear: b_in (x -> v) border; its face is (v -> x, x -> y, y -> v), then the face across x -> y.
       const Halfedge_index vx = t.opposite(in0), side = t.next(vx), across = t.opposite(side);
-      const internal::Point2 px{0, 0}, py{len(t, side), 0};
-      const internal::Point2 pv = internal::apex_in_frame(len(t, side), len(t, vx), len(t, t.next(side)));
+      const Point px{0, 0}, py{len(t, side), 0};
+      const Point pv = internal::apex_above_base(len(t, side), len(t, vx), len(t, t.next(side)));
       take_face_points(t, side, px, py, pv);
       take_vertex(v, pv);
       remember_target(side, py);
       remember_target(vx, px);
       if (!t.complex().is_border(across)) {
-        const internal::Point2 q = internal::apex_on(py, px, len(t, across), len(t, t.next(across)),
-                                                     len(t, t.prev(across)));
+        const Point q = apex_left_of(py, px, len(t, across), len(t, t.prev(across)), len(t, t.next(across)));
         remember_target(across, px);
         remember_target(t.next(across), q);
         remember_target(t.prev(across), py);
@@ -283,9 +286,9 @@ public:
     } else {
       // Boundary vertex of degree three: faces (y, v, w) with a1 = v -> w, and (w, v, x).
       const Halfedge_index b_out = t.next(in0), i_in = t.opposite(b_out), a1 = t.next(i_in), a2 = t.opposite(a1);
-      const internal::Point2 pv{0, 0}, pw{len(t, a1), 0};
-      const internal::Point2 py = internal::apex_on(pv, pw, len(t, a1), len(t, t.next(a1)), len(t, t.prev(a1)));
-      const internal::Point2 px = internal::apex_on(pw, pv, len(t, a2), len(t, t.next(a2)), len(t, t.prev(a2)));
+      const Point pv{0, 0}, pw{len(t, a1), 0};
+      const Point py = apex_left_of(pv, pw, len(t, a1), len(t, t.prev(a1)), len(t, t.next(a1)));
+      const Point px = apex_left_of(pw, pv, len(t, a2), len(t, t.prev(a2)), len(t, t.next(a2)));
       take_face_points(t, a1, pv, pw, py);
       take_face_points(t, a2, pw, pv, px);
       take_vertex(v, pv);
@@ -304,16 +307,15 @@ public:
       throw Invalid_argument("tracked points: removed the last face of a component");
     }
     const Halfedge_index h = t.halfedge(f);
-    const std::array<internal::Point2, 3> c{corner_position(t.prev(h)), corner_position(h),
-                                             corner_position(t.next(h))};
-    place_points(t, std::array{f}, std::array{h}, std::array<std::array<internal::Point2, 3>, 1>{c}, 1);
+    const std::array<Point, 3> c{corner_position(t.prev(h)), corner_position(h), corner_position(t.next(h))};
+    place_points(t, std::array{f}, std::array{h}, std::array<std::array<Point, 3>, 1>{c}, 1);
   }
 
   /// @}
 
 private:
-  struct Taken { size_type point; internal::Point2 pos; };
-  struct Corner { size_type halfedge; internal::Point2 pos; };
+  struct Taken { size_type point; Point pos; };
+  struct Corner { size_type halfedge; Point pos; };
 
   template <class Tri> static double len(const Tri& t, Halfedge_index h) {
     return Tri::Traits_type::to_double(t.length(h));
@@ -340,36 +342,34 @@ private:
 
   // Takes the points of face(g), whose halfedge g runs from P to Q with apex A.
   template <class Tri>
-  void take_face_points(const Tri& t, Halfedge_index g, internal::Point2 P, internal::Point2 Q,
-                        internal::Point2 A) {
+  void take_face_points(const Tri& t, Halfedge_index g, Point P, Point Q, Point A) {
     const Face_index f = t.face(g);
     if (head_[f.idx()] == null_index) return;
     // Corners in the order of halfedge(f): sources of hf, next(hf), prev(hf).
     const Halfedge_index hf = t.halfedge(f);
-    std::array<internal::Point2, 3> c;
+    std::array<Point, 3> c;
     if (hf == g) c = {P, Q, A};
     else if (hf == t.next(g)) c = {Q, A, P};
     else c = {A, P, Q};
     take_points_with_corners(f.idx(), c[0], c[1], c[2]);
   }
-  void take_points_with_corners(size_type f, internal::Point2 c0, internal::Point2 c1, internal::Point2 c2) {
+  void take_points_with_corners(size_type f, Point c0, Point c1, Point c2) {
     for (size_type p = head_[f]; p != null_index;) {
       const size_type nx = next_[p];
-      const auto& b = bary_[p];
-      scratch_.push_back({p, {b[0] * c0.x + b[1] * c1.x + b[2] * c2.x, b[0] * c0.y + b[1] * c1.y + b[2] * c2.y}});
+      scratch_.push_back({p, internal::point_at(std::array{c0, c1, c2}, bary_[p])});
       face_[p] = null_index;
       p = nx;
     }
     head_[f] = null_index;
   }
-  void take_vertex(Vertex_index v, internal::Point2 pos) {
+  void take_vertex(Vertex_index v, Point pos) {
     if (v.idx() < input_vertices_ && face_[v.idx()] == null_index) scratch_.push_back({v.idx(), pos});
   }
-  void remember_target(Halfedge_index h, internal::Point2 pos) { corners_.push_back({h.idx(), pos}); }
-  internal::Point2 corner_position(Halfedge_index h) const {
+  void remember_target(Halfedge_index h, Point pos) { corners_.push_back({h.idx(), pos}); }
+  Point corner_position(Halfedge_index h) const {
     for (const Corner& c : corners_)
       if (c.halfedge == h.idx()) return c.pos;
-    return corners_.empty() ? internal::Point2{0, 0} : corners_.front().pos;  // not reached for valid removals
+    return corners_.empty() ? Point{0, 0} : corners_.front().pos;  // not reached for valid removals
   }
 
   // Puts each taken point into the candidate face (one of `n`) where its
@@ -377,7 +377,7 @@ private:
   // order of halfedge(face) which must equal the given halfedges.
   template <class Tri, std::size_t N>
   void place_points(const Tri& t, std::array<Face_index, N> faces, std::array<Halfedge_index, N> sides,
-                    std::array<std::array<internal::Point2, 3>, N> corners, std::size_t n) {
+                    std::array<std::array<Point, 3>, N> corners, std::size_t n) {
     // Rotate each candidate's corners to the order of halfedge(face).
     for (std::size_t k = 0; k < n; ++k) {
       const Halfedge_index hf = t.halfedge(faces[k]);
@@ -391,11 +391,9 @@ private:
     bool any_usable = false;
     for (std::size_t k = 0; k < n; ++k) {
       const auto& [p, q, r] = corners[k];
-      const double d = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
-      const auto sq = [](internal::Point2 u, internal::Point2 w) {
-        return (u.x - w.x) * (u.x - w.x) + (u.y - w.y) * (u.y - w.y);
-      };
-      const double longest = (std::max)({sq(p, q), sq(q, r), sq(r, p)});
+      const double d = internal::twice_signed_area(p, q, r);
+      const double longest = (std::max)(
+          {internal::squared_distance(p, q), internal::squared_distance(q, r), internal::squared_distance(r, p)});
       usable[k] = std::abs(d) > 1e-10 * longest;
       any_usable = any_usable || usable[k];
     }
@@ -405,12 +403,12 @@ private:
       double best_min = -std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < n; ++k) {
         if (any_usable && !usable[k]) continue;
-        const auto b = internal::barycentric(tk.pos, corners[k][0], corners[k][1], corners[k][2]);
+        const auto b = internal::barycentric_or_nearest_corner(corners[k], tk.pos);
         const double m = (std::min)({b[0], b[1], b[2]});
         if (m > best_min) { best_min = m; best = k; best_b = b; }
         if (m >= 0) break;
       }
-      bary_[tk.point] = internal::clamp_to_simplex(best_b);
+      bary_[tk.point] = internal::clamp_to_simplex_or_centroid(best_b);
       link(tk.point, faces[best].idx());
     }
     scratch_.clear();
@@ -421,9 +419,9 @@ private:
   std::vector<size_type> next_, prev_;          // per point: intrusive list of its face
   std::vector<size_type> head_;                 // per face: first point
   std::size_t input_vertices_ = 0;
-  std::array<internal::Point2, 4> diamond_{};
+  std::array<Point, 4> diamond_{};
   std::array<Halfedge_index, 5> split_sides_{};
-  std::array<std::array<internal::Point2, 3>, 4> split_corners_{};
+  std::array<std::array<Point, 3>, 4> split_corners_{};
   bool split_other_interior_ = false;
   std::vector<Taken> scratch_;
   std::vector<Corner> corners_;

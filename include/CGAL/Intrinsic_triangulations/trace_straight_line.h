@@ -4,7 +4,9 @@
 #define CGAL_INTRINSIC_TRIANGULATIONS_TRACE_STRAIGHT_LINE_H
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
-#include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/Vector_2.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/barycentric.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
 
 #include <array>
 #include <cmath>
@@ -78,25 +80,12 @@ Trace_result trace_straight_line(const Tri& t, Face_index f, const std::array<do
                                  const std::array<double, 2>& direction, double distance, IsBlocking&& is_blocking,
                                  std::size_t max_steps = 0) {
   using Traits = typename Tri::Traits_type;
-  using P = std::array<double, 2>;
+  using P = internal::Vector_2<double>;
   const auto len = [&](Halfedge_index h) { return Traits::to_double(t.length(h)); };
-  const auto cross = [](const P& a, const P& b) { return a[0] * b[1] - a[1] * b[0]; };
-  const auto sub = [](const P& a, const P& b) { return P{a[0] - b[0], a[1] - b[1]}; };
-  // The corner of a triangle left of the directed base (a -> b), at distances
-  // to_a and to_b from a and b; base_length is the stored length of the base.
-  const auto apex_left = [&](const P& a, const P& b, double base_length, double to_a, double to_b) {
-    const P d = sub(b, a);
-    const double n = std::hypot(d[0], d[1]);
-    const P u{d[0] / n, d[1] / n}, w{-u[1], u[0]};
-    const auto xy = internal::apex_position(base_length, to_a, to_b, true);
-    return P{a[0] + xy.first * u[0] + xy.second * w[0], a[1] + xy.first * u[1] + xy.second * w[1]};
-  };
-  const auto barycentric_in = [&](const std::array<P, 3>& c, const P& x) {
-    const double area = cross(sub(c[1], c[0]), sub(c[2], c[0]));
-    std::array<double, 3> b{cross(sub(c[1], x), sub(c[2], x)) / area, cross(sub(c[2], x), sub(c[0], x)) / area, 0};
-    b[2] = 1 - b[0] - b[1];
-    return b;
-  };
+  // An unfolded face's apex is placed along the measured direction of its base.
+  constexpr auto frame = internal::Base_frame::measured_direction;
+  constexpr auto formula = internal::Barycentric_formula::areas_at_point_over_face;
+  const auto as_array = [](const P& x) { return std::array<double, 2>{x.x, x.y}; };
 
   Trace_result r;
   r.face = f;
@@ -104,20 +93,19 @@ Trace_result trace_straight_line(const Tri& t, Face_index f, const std::array<do
   // Corners of f as laid out by layout_face(): corner k is the source of the k-th halfedge of f.
   const Halfedge_index h0 = t.halfedge(f), h1 = t.next(h0), h2 = t.next(h1);
   std::array<P, 3> corner{P{0, 0}, P{len(h0), 0}, P{0, 0}};
-  corner[2] = apex_left(corner[0], corner[1], len(h0), len(h2), len(h1));
+  corner[2] = internal::apex_left_of<frame>(corner[0], corner[1], len(h0), len(h2), len(h1));
   std::array<Halfedge_index, 3> side{h0, h1, h2};
   double bs = start[0] + start[1] + start[2];
   if (!(bs > 0) || !std::isfinite(bs)) bs = 1;
   const std::array<double, 3> b{start[0] / bs, start[1] / bs, start[2] / bs};
-  const P origin{b[0] * corner[0][0] + b[1] * corner[1][0] + b[2] * corner[2][0],
-                 b[0] * corner[0][1] + b[1] * corner[1][1] + b[2] * corner[2][1]};
+  const P origin = internal::point_at(corner, b);
   r.barycentric = b;
-  r.end_point = origin;
+  r.end_point = as_array(origin);
   const double dn = std::hypot(direction[0], direction[1]);
   if (!(dn > 0) || !std::isfinite(dn) || !(distance > 0) || !std::isfinite(distance)) return r;
   const P d{direction[0] / dn, direction[1] / dn};
-  const auto side_of = [&](const P& x) { return cross(d, sub(x, origin)); };  // > 0: left of the line
-  const P end{origin[0] + distance * d[0], origin[1] + distance * d[1]};
+  const auto side_of = [&](const P& x) { return internal::cross(d, x - origin); };  // > 0: left of the line
+  const P end = origin + distance * d;
 
   // The first exit: the side running from a corner right of the line to one on (or left of) it.
   int exit_k = -1;
@@ -137,12 +125,12 @@ Trace_result trace_straight_line(const Tri& t, Face_index f, const std::array<do
     double s = oa / (oa - ob);  // parameter of the crossing along A -> B
     if (!(s >= 0)) s = 0;
     if (!(s <= 1)) s = 1;
-    const P x{A[0] + s * (B[0] - A[0]), A[1] + s * (B[1] - A[1])};
-    const double along = (x[0] - origin[0]) * d[0] + (x[1] - origin[1]) * d[1];
+    const P x = A + s * (B - A);
+    const double along = internal::dot(x - origin, d);
     if (along >= distance) {  // the end point lies in the current face
       r.status = Trace_status::reached;
-      r.barycentric = barycentric_in(corner, end);
-      r.end_point = end;
+      r.barycentric = internal::barycentric<formula>(corner, end);
+      r.end_point = as_array(end);
       r.distance = distance;
       return r;
     }
@@ -152,20 +140,20 @@ Trace_result trace_straight_line(const Tri& t, Face_index f, const std::array<do
       r.blocking_halfedge = exit_h;
       r.edge_parameter = s;
       r.distance = (std::max)(along, 0.0);
-      r.end_point = x;
-      r.barycentric = barycentric_in(corner, x);
+      r.end_point = as_array(x);
+      r.barycentric = internal::barycentric<formula>(corner, x);
       return r;
     }
     if (step >= max_steps) {
       r.status = Trace_status::step_limit;
       r.distance = (std::max)(along, 0.0);
-      r.end_point = x;
-      r.barycentric = barycentric_in(corner, x);
+      r.end_point = as_array(x);
+      r.barycentric = internal::barycentric<formula>(corner, x);
       return r;
     }
     // Unfold the next face across g, which runs B -> A there.
     const Halfedge_index gn = t.next(g), gp = t.next(gn);
-    const P apex = apex_left(B, A, len(g), len(gp), len(gn));
+    const P apex = internal::apex_left_of<frame>(B, A, len(g), len(gp), len(gn));
     r.face = t.face(g);
     ++r.edges_crossed;
     // Corners in the order of halfedge(face): find g's position in the face.

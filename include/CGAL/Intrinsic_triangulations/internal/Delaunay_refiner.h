@@ -11,6 +11,8 @@
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
 #include <CGAL/Intrinsic_triangulations/Refinement_statistics.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/Vector_2.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
 #include <CGAL/Intrinsic_triangulations/internal/local_Delaunay_flips.h>
 #include <CGAL/Intrinsic_triangulations/trace_straight_line.h>
 
@@ -21,6 +23,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -42,7 +45,7 @@ template <class Tri>
 class Delaunay_refiner {
   using Traits = typename Tri::Traits_type;
   using FT = typename Tri::FT;
-  using P = std::array<double, 2>;
+  using P = Vector_2<double>;
 
 public:
   // The angle below which an input vertex's sector (between consecutive
@@ -257,17 +260,12 @@ private:
   void refine_face(Face_index f) {
     const Halfedge_index h0 = t_.halfedge(f), h1 = t_.next(h0), h2 = t_.next(h1);
     const double l0 = len(h0), l1 = len(h1), l2 = len(h2);
-    const auto apex = internal::apex_position(l0, l2, l1, true);
-    const P c0{0, 0}, c1{l0, 0}, c2{apex.first, apex.second};
-    // Circumcenter of the layout.
-    const double d = 2 * (c1[0] * c2[1] - c1[1] * c2[0]);
-    if (!(std::abs(d) > 0)) { ++stats_.skipped_faces; return; }
-    const double s1 = c1[0] * c1[0] + c1[1] * c1[1], s2 = c2[0] * c2[0] + c2[1] * c2[1];
-    const P cc{(c2[1] * s1 - c1[1] * s2) / d, (c1[0] * s2 - c2[0] * s1) / d};
-    const P g{(c0[0] + c1[0] + c2[0]) / 3, (c0[1] + c1[1] + c2[1]) / 3};
-    const P dir{cc[0] - g[0], cc[1] - g[1]};
-    const double dist = std::hypot(dir[0], dir[1]);
-    const Trace_result r = trace_straight_line(t_, f, {1.0 / 3, 1.0 / 3, 1.0 / 3}, dir, dist,
+    const auto [c0, c1, c2] = face_layout(l0, l1, l2);
+    const std::optional<P> cc = circumcenter_with_origin(c1, c2);
+    if (!cc) { ++stats_.skipped_faces; return; }
+    const P dir = *cc - (c0 + c1 + c2) / 3.0;  // from the centroid
+    const double dist = std::hypot(dir.x, dir.y);
+    const Trace_result r = trace_straight_line(t_, f, {1.0 / 3, 1.0 / 3, 1.0 / 3}, {dir.x, dir.y}, dist,
                                                [&](Edge_index e) { return t_.is_constrained(e); });
     switch (r.status) {
     case Trace_status::blocked:
@@ -419,7 +417,7 @@ private:
       const std::array<Halfedge_index, 3> side{fh, t_.next(fh), t_.next(t_.next(fh))};
       for (int k = 0; k < 3; ++k) {
         const Vertex_index u = t_.source(side[k]);
-        const double du = std::hypot(it.corner[k][0], it.corner[k][1]);
+        const double du = std::hypot(it.corner[k].x, it.corner[k].y);
         if (u != v && du < r * (1 - 1e-9) && !t_.is_input_vertex(u) && !is_segment_vertex(u) &&
             std::find(out.begin(), out.end(), u) == out.end())
           out.push_back(u);
@@ -432,7 +430,7 @@ private:
         const P& b = it.corner[(k + 1) % 3];
         if (distance_to_segment(a, b) >= r) continue;
         // g runs b -> a in nf; nf lies left of g.
-        const P apex = apex_left(b, a, len(g), len(t_.prev(g)), len(t_.next(g)));
+        const P apex = apex_left_of<Base_frame::measured_direction>(b, a, len(g), len(t_.prev(g)), len(t_.next(g)));
         Item ni{nf, {}};
         ni.corner[corner_slot(nf, g)] = b;
         ni.corner[corner_slot(nf, t_.next(g))] = a;
@@ -446,18 +444,12 @@ private:
     return out;
   }
   static double distance_to_segment(const P& a, const P& b) {  // from the origin
-    const P d{b[0] - a[0], b[1] - a[1]};
-    const double l2 = d[0] * d[0] + d[1] * d[1];
-    double s = l2 > 0 ? -(a[0] * d[0] + a[1] * d[1]) / l2 : 0;
+    const P d = b - a;
+    const double l2 = dot(d, d);
+    double s = l2 > 0 ? -dot(a, d) / l2 : 0;
     s = (std::min)((std::max)(s, 0.0), 1.0);
-    return std::hypot(a[0] + s * d[0], a[1] + s * d[1]);
-  }
-  static P apex_left(const P& a, const P& b, double base, double to_a, double to_b) {
-    const P d{b[0] - a[0], b[1] - a[1]};
-    const double n = std::hypot(d[0], d[1]);
-    const P u{d[0] / n, d[1] / n}, w{-u[1], u[0]};
-    const auto xy = internal::apex_position(base, to_a, to_b, true);
-    return P{a[0] + xy.first * u[0] + xy.second * w[0], a[1] + xy.first * u[1] + xy.second * w[1]};
+    const P x = a + s * d;
+    return std::hypot(x.x, x.y);
   }
 
   Tri& t_;

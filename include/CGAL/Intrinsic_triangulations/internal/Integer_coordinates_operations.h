@@ -176,11 +176,7 @@ void Integer_coordinates<Traits>::prepare_split(const Tri& t, Halfedge_index h, 
     } else {
       const Vec X = geo.S + param * (geo.T - geo.S);
       const Face_layout& L = geo.faces[std::size_t(m)];
-      std::array<FT, 3> b = L.barycentric(X);
-      FT s(0);
-      for (FT& x : b) { if (x < FT(0)) x = FT(0); s = s + x; }
-      for (FT& x : b) x = x / s;
-      pending_.location = Location::in_face(L.face, b);
+      pending_.location = Location::in_face(L.face, internal::clamp_to_simplex(L.barycentric(X)));
       pending_.n_first = m;
       pending_.n_second = n - m;
     }

@@ -14,6 +14,9 @@
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
 #include <CGAL/Intrinsic_triangulations/Refinement_statistics.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/Vector_2.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/barycentric.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
 #include <CGAL/Intrinsic_triangulations/internal/local_Delaunay_flips.h>
 
 #include <algorithm>
@@ -21,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numbers>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -31,7 +35,7 @@ namespace internal {
 template <class Tri>
 class Odt_smoother {
   using Traits = typename Tri::Traits_type;
-  using P = std::array<double, 2>;
+  using P = Vector_2<double>;
 
 public:
   Odt_smoother(Tri& t, Refinement_statistics& st) : t_(t), st_(st), flipper_(t) {}
@@ -60,9 +64,6 @@ private:
       h = t_.complex().next_around_target(h);
     } while (h != h0);
     return false;
-  }
-  static double orient(const P& a, const P& b, const P& c) {
-    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
   }
 
   void move(Vertex_index v) {
@@ -94,25 +95,21 @@ private:
     for (std::size_t i = 0; i < n; ++i) {
       const P& a = p[i];
       const P& b = p[(i + 1) % n];
-      const double area = -0.5 * (a[0] * b[1] - a[1] * b[0]);  // (a, 0, b) is counterclockwise
-      const double d = 2 * (a[0] * b[1] - a[1] * b[0]);
-      if (!(area > 0) || d == 0) return;
-      const double sa = a[0] * a[0] + a[1] * a[1], sb = b[0] * b[0] + b[1] * b[1];
-      const P c{(b[1] * sa - a[1] * sb) / d, (a[0] * sb - b[0] * sa) / d};
-      x[0] += area * c[0];
-      x[1] += area * c[1];
+      const double area = -0.5 * cross(a, b);  // (a, 0, b) is counterclockwise
+      if (!(area > 0)) return;
+      const std::optional<P> c = circumcenter_with_origin(a, b);
+      if (!c) return;
+      x = x + area * *c;
       total += area;
     }
-    x[0] /= total;
-    x[1] /= total;
+    x = x / total;
     // The new point must see every side of the star (its kernel), with a margin.
     for (std::size_t i = 0; i < n; ++i) {
       const P& a = p[i];
       const P& b = p[(i + 1) % n];
-      const double l2 = (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
-      if (!(orient(a, x, b) > 1e-6 * l2)) return;
+      if (!(twice_signed_area(a, x, b) > 1e-6 * squared_distance(b, a))) return;
     }
-    if (std::hypot(x[0], x[1]) < 1e-9 * std::sqrt(total)) return;  // already there
+    if (std::hypot(x.x, x.y) < 1e-9 * std::sqrt(total)) return;  // already there
     std::vector<Halfedge_index> link(n);
     for (std::size_t i = 0; i < n; ++i) link[i] = t_.prev(in[i]);  // p[i+1] -> p[i]
     std::vector<Vertex_index> ring;
@@ -173,10 +170,8 @@ private:
         c[k] = it->second;
       }
       if (!ok) continue;
-      const double area = orient(c[0], c[1], c[2]);
-      if (!(area > 0)) continue;
-      const std::array<double, 3> b{orient(x, c[1], c[2]) / area, orient(c[0], x, c[2]) / area,
-                                    orient(c[0], c[1], x) / area};
+      if (!(twice_signed_area(c[0], c[1], c[2]) > 0)) continue;
+      const auto b = barycentric<Barycentric_formula::point_in_place_of_corner_over_face>(c, x);
       const double m = (std::min)({b[0], b[1], b[2]});
       if (m > best_min) { best_min = m; best = f; best_b = b; }
     }

@@ -352,7 +352,7 @@ public:
 
 private:
   using State = internal::Integer_coordinates_state<FT>;
-  using Vec = internal::Vec2<FT>;
+  using Vec = internal::Vector_2<FT>;
   using Face_layout = internal::Laid_out_face<FT>;
   using Counts = internal::Face_counts;
   using Region = internal::Face_region;

@@ -38,7 +38,7 @@ template <class Trace, class FT, class Tri>
 Input_location<FT> locate_near_side(const Integer_coordinates_state<FT>& st, const Tri& t, Halfedge_index side,
                                     std::int64_t m, const FT& alpha, const FT& beta) {
   using Location = Input_location<FT>;
-  using Vec = Vec2<FT>;
+  using Vec = Vector_2<FT>;
   using Face_layout = Laid_out_face<FT>;
   Trace tr;
   internal::Trace_geometry<FT> geo;
@@ -68,7 +68,7 @@ Input_location<FT> locate_near_side(const Integer_coordinates_state<FT>& st, con
 template <class Trace, class FT, class Tri>
 Face_point_data<FT> locate_in_face(const Integer_coordinates_state<FT>& st, const Tri& t, Face_index f,
                                    std::array<FT, 3> b) {
-  using Vec = Vec2<FT>;
+  using Vec = Vector_2<FT>;
   using Counts = Face_counts;
   using Region = Face_region;
   using Crossing = Input_edge_crossing<FT>;
@@ -82,7 +82,7 @@ Face_point_data<FT> locate_in_face(const Integer_coordinates_state<FT>& st, cons
   // The intrinsic layout of f and the point.
   const FT l0 = t.length(hs[0]);
   std::array<Vec, 3> P{Vec{FT(0), FT(0)}, Vec{l0, FT(0)}, Vec{}};
-  P[2] = internal::apex_left(P[0], P[1], l0, t.length(hs[2]), t.length(hs[1]));
+  P[2] = internal::apex_left_of<internal::Base_frame::stored_length>(P[0], P[1], l0, t.length(hs[2]), t.length(hs[1]));
   const Vec X = b[0] * P[0] + b[1] * P[1] + b[2] * P[2];
   for (int k = 0; k < 3; ++k)
     if (b[k] == FT(1)) { out.location = st.loc_[dc.source(hs[k]).idx()]; out.region.corner = -2; return out; }

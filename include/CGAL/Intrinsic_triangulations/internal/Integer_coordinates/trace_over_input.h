@@ -33,7 +33,7 @@ Halfedge_index wedge_halfedge(const Integer_coordinates_state<FT>& s, const Delt
 
 // Position of intrinsic vertex v (source of h if at_source, else target) in the laid-out input face L.
 template <class FT>
-Vec2<FT> vertex_position(const Integer_coordinates_state<FT>& s, const Delta_complex& dc, Halfedge_index h,
+Vector_2<FT> vertex_position(const Integer_coordinates_state<FT>& s, const Delta_complex& dc, Halfedge_index h,
                          bool at_source, const Laid_out_face<FT>& L) {
   using Location = typename Integer_coordinates_state<FT>::Location;
   const Halfedge_index hv = at_source ? h : Delta_complex::opposite(h);
@@ -70,7 +70,7 @@ template <class FT> FT clamp01(const FT& x) { return x < FT(0) ? FT(0) : (x > FT
 template <class FT, class Tri, class Trace>
 void trace_with_layout(const Integer_coordinates_state<FT>& s, const Tri& t, Halfedge_index h, Trace& tr,
                        Trace_geometry<FT>& geo) {
-  using Vec = Vec2<FT>;
+  using Vec = Vector_2<FT>;
   using Face_layout = Laid_out_face<FT>;
   const Delta_complex& dc = t.complex();
   tr.halfedge = h;

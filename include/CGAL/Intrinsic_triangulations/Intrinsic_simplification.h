@@ -4,6 +4,7 @@
 #define CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_SIMPLIFICATION_H
 
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
+#include <CGAL/Intrinsic_triangulations/Named_parameters.h>
 #include <CGAL/Intrinsic_triangulations/Simplification_policies.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Indexed_heap.h>
@@ -31,7 +32,12 @@ namespace Intrinsic_triangulations {
 
 /// \ingroup PkgIntrinsicTriangulationsSimplification
 ///
-/// The parameters of `simplify()`.
+/// \deprecated The former parameters of `simplify()`, still accepted in place
+/// of named parameters: use `parameters::get_cost()`, `parameters::visitor()`,
+/// `parameters::constrained_vertices()`, `parameters::restore_Delaunay()`,
+/// `parameters::max_newton_iterations()`, `parameters::flattening_tolerance()`
+/// (see `Named_parameters`). Not marked `[[deprecated]]`: the package's tests
+/// still use it.
 /// \tparam Cost a cost: `double operator()(const Context&, Vertex_index) const`
 ///         (see `Simplification::Curvature_cost`).
 /// \tparam Visitor see `Simplification::Default_visitor`.
@@ -394,9 +400,25 @@ private:
 
 } // namespace internal
 
+namespace internal {
+
+// What simplify() hands the simplifier from named parameters: the members of
+// Simplification_parameters, the cost and the visitor by reference.
+template <class Cost, class Visitor, class Vertices>
+struct Simplification_settings {
+  Cost& cost;
+  Visitor& visitor;
+  const Vertices& constrained_vertices;
+  bool restore_Delaunay;
+  int max_newton_iterations;
+  double flattening_tolerance;
+};
+
+} // namespace internal
+
 /// \ingroup PkgIntrinsicTriangulationsSimplification
 ///
-/// Simplifies `t` by removing vertices, cheapest first by `params.cost`,
+/// Simplifies `t` by removing vertices, cheapest first by the cost (`get_cost`),
 /// until `stop(cost, vertices, initial_vertices)` returns true (see
 /// `Simplification::Stop_at_vertex_count`, `Simplification::Stop_at_vertex_ratio`,
 /// `Simplification::Stop_at_cost`) or no vertex is left to try. The API
@@ -421,14 +443,69 @@ private:
 /// With `Tracked_points` as the correspondence policy, every input vertex
 /// keeps its location in the coarse triangulation (see `prolongation_matrix()`).
 ///
+/// \param t the triangulation, simplified in place.
+/// \param stop the stop predicate.
+/// \param np named parameters (a `Named_parameters` chain started by a
+///        function of `parameters`, or a plain CGAL object):
+///   - `get_cost` (CGAL's name): `double(const Context&, Vertex_index)`, the cost of
+///     removing a vertex (default `Simplification::Curvature_cost`);
+///   - `visitor` (CGAL's name): told of each step (default
+///     `Simplification::Default_visitor`); given by value it is copied, pass
+///     `std::ref(v)` to read a stateful visitor afterwards;
+///   - `constrained_vertices`: a range of `Vertex_index`, never removed (default none);
+///   - `restore_Delaunay`: restore the intrinsic Delaunay property around each
+///     removal by local flips (default `true`);
+///   - `max_newton_iterations`: the largest number of Newton steps of one
+///     flattening (default 100);
+///   - `flattening_tolerance`: the flattening stops when the angle sum is
+///     within this many radians of its target (default `1e-12`).
+///
+/// The deprecated form `simplify(t, stop, params)` with a
+/// `Simplification_parameters` object (taken by forwarding reference: its
+/// visitor is the caller's) is still accepted.
+///
 /// \throws Invalid_argument for bad parameters, a constrained vertex that is
 ///         not a vertex of `t`, or an invalid `t`.
-template <class Traits, class Correspondence, class Stop, class Params = Simplification_parameters<>>
+template <class Traits, class Correspondence, class Stop,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+  requires internal::is_named_function_parameters_v<NamedParameters>
 Simplification_result simplify(Intrinsic_triangulation<Traits, Correspondence>& t, const Stop& stop,
-                               Params&& params = Params{}) {
+                               const NamedParameters& np = CGAL::parameters::default_values()) {
+  using parameters::get_parameter_or;
+  using parameters::get_parameter_reference;
+  using parameters::is_default_parameter;
+  using NP = NamedParameters;
+  // A cost or visitor given as std::ref(x) is x itself, any other one a local copy.
+  const auto reference_or_copy = [&](auto tag, auto default_value) -> decltype(auto) {
+    if constexpr (is_default_parameter<NP, decltype(tag)>::value) return default_value;
+    else return get_parameter_reference(np, tag);
+  };
+  decltype(auto) cost = reference_or_copy(CGAL::internal_np::get_cost_policy, Simplification::Curvature_cost{});
+  decltype(auto) visitor = reference_or_copy(CGAL::internal_np::visitor, Simplification::Default_visitor{});
+  const auto constrained = get_parameter_or(np, internal_np::constrained_vertices, std::vector<Vertex_index>{});
+  internal::Simplification_settings<std::remove_reference_t<decltype(cost)>,
+                                    std::remove_reference_t<decltype(visitor)>, decltype(constrained)>
+      settings{cost,
+               visitor,
+               constrained,
+               bool(get_parameter_or(np, internal_np::restore_Delaunay, true)),
+               int(get_parameter_or(np, internal_np::max_newton_iterations, 100)),
+               double(get_parameter_or(np, internal_np::flattening_tolerance, 1e-12))};
+  internal::Simplifier<Intrinsic_triangulation<Traits, Correspondence>> s(t);
+  return s.run(stop, settings);
+}
+
+/// \cond SKIP_IN_MANUAL
+// The deprecated form: a Simplification_parameters object (or any object with
+// its members), taken by forwarding reference as before.
+template <class Traits, class Correspondence, class Stop, class Params>
+  requires(!internal::is_named_function_parameters_v<std::remove_cvref_t<Params>>)
+Simplification_result simplify(Intrinsic_triangulation<Traits, Correspondence>& t, const Stop& stop,
+                               Params&& params) {
   internal::Simplifier<Intrinsic_triangulation<Traits, Correspondence>> s(t);
   return s.run(stop, params);
 }
+/// \endcond
 
 } // namespace Intrinsic_triangulations
 } // namespace CGAL

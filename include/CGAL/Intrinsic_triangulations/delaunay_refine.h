@@ -4,12 +4,12 @@
 #define CGAL_INTRINSIC_TRIANGULATIONS_DELAUNAY_REFINE_H
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
+#include <CGAL/Intrinsic_triangulations/Named_parameters.h>
 #include <CGAL/Intrinsic_triangulations/Refinement_statistics.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Delaunay_refiner.h>
 #include <CGAL/Intrinsic_triangulations/internal/odt_smoothing.h>
 
-#include <CGAL/Named_function_parameters.h>
 
 #include <cmath>
 #include <cstddef>
@@ -25,78 +25,45 @@
 namespace CGAL {
 namespace Intrinsic_triangulations {
 
-namespace refinement_np {
 /// \cond SKIP_IN_MANUAL
-struct min_angle_t {};
-struct max_circumradius_t {};
-struct sizing_function_t {};
-struct max_insertions_t {};
-struct face_is_bad_t {};
-struct odt_iterations_t {};
-/// \endcond
+// The former tags of the refinement's options, now those of Named_parameters.h.
+namespace refinement_np {
+using min_angle_t [[deprecated("use Intrinsic_triangulations::internal_np::min_angle_t")]] = internal_np::min_angle_t;
+using max_circumradius_t [[deprecated("use Intrinsic_triangulations::internal_np::max_circumradius_t")]] =
+    internal_np::max_circumradius_t;
+using sizing_function_t [[deprecated("use Intrinsic_triangulations::internal_np::sizing_function_t")]] =
+    internal_np::sizing_function_t;
+using max_insertions_t [[deprecated("use Intrinsic_triangulations::internal_np::max_insertions_t")]] =
+    internal_np::max_insertions_t;
+using face_is_bad_t [[deprecated("use Intrinsic_triangulations::internal_np::face_is_bad_t")]] =
+    internal_np::face_is_bad_t;
+using odt_iterations_t [[deprecated("use Intrinsic_triangulations::internal_np::odt_iterations_t")]] =
+    internal_np::odt_iterations_t;
 } // namespace refinement_np
+/// \endcond
 
 /// \ingroup PkgIntrinsicTriangulationsAlgorithms
-///
-/// A chain of named parameters for `delaunay_refine()`: CGAL's
-/// `Named_function_parameters` with the refinement's own tags. Start a chain
-/// with a function of `refinement_parameters` and extend it with the members,
-/// e.g. `refinement_parameters::min_angle(30).max_circumradius(0.1)`.
+/// \deprecated The former name of the chain of named parameters of
+/// `delaunay_refine()`: use `Named_parameters`.
 template <class NP = CGAL::parameters::Default_named_parameters>
-class Refinement_named_parameters {
-public:
-  /// The underlying CGAL named parameters.
-  using Base = NP;
-  /// Wraps `np`.
-  explicit Refinement_named_parameters(const NP& np = NP()) : np_(np) {}
-  /// The underlying CGAL named parameters.
-  const NP& base() const { return np_; }
-
-  /// The minimum angle, in degrees, in (0, 35] (default 25).
-  template <class K> auto min_angle(const K& degrees) const { return add<refinement_np::min_angle_t>(degrees); }
-  /// The maximum circumradius of a face (default: none).
-  template <class K> auto max_circumradius(const K& r) const { return add<refinement_np::max_circumradius_t>(r); }
-  /// A sizing function `double(const Tri&, Face_index)`: the maximum circumradius at face `f`.
-  template <class K> auto sizing_function(const K& f) const { return add<refinement_np::sizing_function_t>(f); }
-  /// The maximum number of vertex insertions (default `20 * n + 100000`).
-  template <class K> auto max_insertions(const K& n) const { return add<refinement_np::max_insertions_t>(n); }
-  /// A predicate `bool(const Tri&, Face_index)`: faces to refine whatever their angles.
-  template <class K> auto face_is_bad(const K& p) const { return add<refinement_np::face_is_bad_t>(p); }
-  /// Iterations of optimal Delaunay smoothing of the inserted vertices (default 0).
-  template <class K> auto odt_iterations(const K& n) const { return add<refinement_np::odt_iterations_t>(n); }
-  /// CGAL's `edge_is_constrained_map`: a readable map `Edge_index -> bool`.
-  template <class K> auto edge_is_constrained_map(const K& m) const {
-    return add<CGAL::internal_np::edge_is_constrained_t>(m);
-  }
-
-private:
-  template <class Tag, class K>
-  Refinement_named_parameters<CGAL::Named_function_parameters<K, Tag, NP>> add(const K& k) const {
-    return Refinement_named_parameters<CGAL::Named_function_parameters<K, Tag, NP>>(
-        CGAL::Named_function_parameters<K, Tag, NP>(k, np_));
-  }
-  NP np_;
-};
+using Refinement_named_parameters [[deprecated("use CGAL::Intrinsic_triangulations::Named_parameters")]] =
+    Named_parameters<NP>;
 
 /// \ingroup PkgIntrinsicTriangulationsAlgorithms
-/// The functions starting a chain of `Refinement_named_parameters`.
+/// \deprecated The former functions starting a chain of named parameters of
+/// `delaunay_refine()`: use those of `parameters`, which they are
+/// (`refinement_parameters::min_angle(30)` is `parameters::min_angle(30)`).
+/// Not marked `[[deprecated]]`: the package's tests still use them.
 namespace refinement_parameters {
 /// No parameter: every default.
-inline Refinement_named_parameters<> defaults() { return Refinement_named_parameters<>(); }
-/// See `Refinement_named_parameters::min_angle()`.
-template <class K> auto min_angle(const K& k) { return defaults().min_angle(k); }
-/// See `Refinement_named_parameters::max_circumradius()`.
-template <class K> auto max_circumradius(const K& k) { return defaults().max_circumradius(k); }
-/// See `Refinement_named_parameters::sizing_function()`.
-template <class K> auto sizing_function(const K& k) { return defaults().sizing_function(k); }
-/// See `Refinement_named_parameters::max_insertions()`.
-template <class K> auto max_insertions(const K& k) { return defaults().max_insertions(k); }
-/// See `Refinement_named_parameters::face_is_bad()`.
-template <class K> auto face_is_bad(const K& k) { return defaults().face_is_bad(k); }
-/// See `Refinement_named_parameters::odt_iterations()`.
-template <class K> auto odt_iterations(const K& k) { return defaults().odt_iterations(k); }
-/// See `Refinement_named_parameters::edge_is_constrained_map()`.
-template <class K> auto edge_is_constrained_map(const K& k) { return defaults().edge_is_constrained_map(k); }
+inline Named_parameters<> defaults() { return Named_parameters<>(); }
+using parameters::min_angle;
+using parameters::max_circumradius;
+using parameters::sizing_function;
+using parameters::max_insertions;
+using parameters::face_is_bad;
+using parameters::odt_iterations;
+using parameters::edge_is_constrained_map;
 } // namespace refinement_parameters
 
 namespace internal {
@@ -133,11 +100,6 @@ Face_quality_summary face_quality(const Tri& t) {
   q.area_cv = mean > 0 ? std::sqrt((std::max)(asum2 / n - mean * mean, 0.0)) / mean : 0;
   return q;
 }
-
-template <class NP>
-const auto& unwrap_refinement_parameters(const NP& np) { return np; }
-template <class NP>
-const auto& unwrap_refinement_parameters(const Refinement_named_parameters<NP>& np) { return np.base(); }
 
 } // namespace internal
 
@@ -183,8 +145,9 @@ const auto& unwrap_refinement_parameters(const Refinement_named_parameters<NP>& 
 /// \tparam Tri an `Intrinsic_triangulation` (any traits, any correspondence policy).
 /// \param t the triangulation, refined in place; edges marked by
 ///        `edge_is_constrained_map` become constrained in `t`.
-/// \param np `Refinement_named_parameters` (see `refinement_parameters`) or
-///        CGAL named parameters (only `edge_is_constrained_map` is read from those):
+/// \param np named parameters: a `Named_parameters` chain, started by a
+///        function of `parameters` (e.g. `parameters::min_angle(30).max_insertions(1000)`),
+///        or a plain CGAL object (which can only hold `edge_is_constrained_map`):
 ///   - `min_angle`: degrees, in (0, 35], default 25;
 ///   - `max_circumradius`: a face with a larger circumradius is bad (default none);
 ///   - `sizing_function`: `double(const Tri&, Face_index)`, the largest
@@ -203,31 +166,29 @@ const auto& unwrap_refinement_parameters(const Refinement_named_parameters<NP>& 
 ///         non-positive circumradius bound.
 template <class Tri, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Refinement_statistics delaunay_refine(Tri& t, const NamedParameters& np = NamedParameters()) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using CGAL::parameters::is_default_parameter;
-  const auto& params = internal::unwrap_refinement_parameters(np);
-  using NP = std::remove_cvref_t<decltype(params)>;
+  using parameters::get_parameter;
+  using parameters::get_parameter_or;
+  using parameters::is_default_parameter;
+  using NP = NamedParameters;
 
-  const double angle = choose_parameter(get_parameter(params, refinement_np::min_angle_t()), 25.0);
+  const double angle = get_parameter_or(np, internal_np::min_angle, 25.0);
   if (!(angle > 0) || !(angle <= 35))
     throw Invalid_argument("delaunay_refine: the minimum angle must be in (0, 35] degrees, got " +
                            std::to_string(angle));
   internal::Refinement_settings<Tri> s;
   s.min_angle_rad = angle * std::numbers::pi / 180;
-  s.max_circumradius = choose_parameter(get_parameter(params, refinement_np::max_circumradius_t()),
-                                        std::numeric_limits<double>::infinity());
+  s.max_circumradius = get_parameter_or(np, internal_np::max_circumradius, std::numeric_limits<double>::infinity());
   if (std::isnan(s.max_circumradius) || !(s.max_circumradius > 0))
     throw Invalid_argument("delaunay_refine: the maximum circumradius must be positive");
-  if constexpr (!is_default_parameter<NP, refinement_np::sizing_function_t>::value)
-    s.sizing = get_parameter(params, refinement_np::sizing_function_t());
-  if constexpr (!is_default_parameter<NP, refinement_np::face_is_bad_t>::value)
-    s.face_is_bad = get_parameter(params, refinement_np::face_is_bad_t());
+  if constexpr (!is_default_parameter<NP, internal_np::sizing_function_t>::value)
+    s.sizing = get_parameter(np, internal_np::sizing_function);
+  if constexpr (!is_default_parameter<NP, internal_np::face_is_bad_t>::value)
+    s.face_is_bad = get_parameter(np, internal_np::face_is_bad);
   const std::size_t default_budget = 20 * std::size_t(t.number_of_vertices()) + 100000;
-  s.max_insertions = choose_parameter(get_parameter(params, refinement_np::max_insertions_t()), default_budget);
-  const std::size_t odt = choose_parameter(get_parameter(params, refinement_np::odt_iterations_t()), std::size_t(0));
-  if constexpr (!is_default_parameter<NP, CGAL::internal_np::edge_is_constrained_t>::value) {
-    const auto ecm = get_parameter(params, CGAL::internal_np::edge_is_constrained);
+  s.max_insertions = get_parameter_or(np, internal_np::max_insertions, default_budget);
+  const std::size_t odt = get_parameter_or(np, internal_np::odt_iterations, std::size_t(0));
+  if constexpr (!is_default_parameter<NP, internal_np::edge_is_constrained_t>::value) {
+    const auto ecm = get_parameter(np, internal_np::edge_is_constrained);
     for (const Edge_index e : t.edges())
       if (get(ecm, e)) t.set_constrained(e, true);
   }

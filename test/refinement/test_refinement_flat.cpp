@@ -47,6 +47,7 @@
 #include <numbers>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -502,6 +503,129 @@ TEST(RefinementParameters, DefaultsAndPlainCgalNamedParametersWork) {
   Intrinsic_domain in2 = intrinsic_of(convex_domain());
   EXPECT_GE(IT::delaunay_refine(in2.tri).min_angle_deg, 25 - 1e-9);
 }
+
+// ---------------------------------------------------------------------------
+// The options as CGAL::Intrinsic_triangulations::parameters (Named_parameters.h)
+// give the results of the former spellings: same statistics, same
+// connectivity, same lengths bit for bit. Each option also changes the result
+// of the default call, so that an option the new form dropped would show.
+
+struct Refined {
+  IT::Refinement_statistics st;
+  std::vector<Vertex_index> targets;  // by halfedge index
+  std::vector<double> lengths;        // by edge index
+  std::vector<bool> constrained;      // by edge index
+};
+
+template <class NP>
+Refined refined(const Domain& d, const NP& np) {
+  Intrinsic_domain in = intrinsic_of(d);
+  Refined r{IT::delaunay_refine(in.tri, np), {}, {}, {}};
+  for (const Halfedge_index h : in.tri.halfedges()) r.targets.push_back(in.tri.target(h));
+  for (const Edge_index e : in.tri.edges()) r.lengths.push_back(in.tri.length(e));
+  for (const Edge_index e : in.tri.edges()) r.constrained.push_back(in.tri.is_constrained(e));
+  return r;
+}
+
+void expect_same_refinement(const Refined& a, const Refined& b) {
+  EXPECT_EQ(a.st.inserted_vertices, b.st.inserted_vertices);
+  EXPECT_EQ(a.st.segment_splits, b.st.segment_splits);
+  EXPECT_EQ(a.st.removed_vertices, b.st.removed_vertices);
+  EXPECT_EQ(a.st.rejected_circumcenters, b.st.rejected_circumcenters);
+  EXPECT_EQ(a.st.flips, b.st.flips);
+  EXPECT_EQ(a.st.max_insertions_reached, b.st.max_insertions_reached);
+  EXPECT_EQ(a.st.bad_faces_left, b.st.bad_faces_left);
+  EXPECT_EQ(a.st.odt_moves, b.st.odt_moves);
+  EXPECT_EQ(a.targets, b.targets);
+  EXPECT_EQ(a.lengths, b.lengths);  // bit for bit
+  EXPECT_EQ(a.constrained, b.constrained);
+}
+
+TEST(RefinementNamedParameters, PackageOptionsGiveTheResultsOfTheFormerSpellings) {
+  const Refined by_default = refined(domain_with_holes(), CGAL::parameters::default_values());
+  {
+    const Refined now = refined(domain_with_holes(), IT::parameters::min_angle(30));
+    expect_same_refinement(now, refined(domain_with_holes(), IT::refinement_parameters::min_angle(30)));
+    EXPECT_GT(now.st.inserted_vertices, by_default.st.inserted_vertices);
+    EXPECT_GE(now.st.min_angle_refinable_deg, 30 - 1e-9);
+  }
+  {
+    const Refined now = refined(domain_with_holes(), IT::parameters::max_circumradius(0.3).min_angle(20));
+    expect_same_refinement(now,
+                           refined(domain_with_holes(), IT::refinement_parameters::min_angle(20).max_circumradius(0.3)));
+    EXPECT_GT(now.st.inserted_vertices, by_default.st.inserted_vertices);
+  }
+  {
+    const Refined now = refined(domain_with_holes(), IT::parameters::min_angle(30).max_insertions(5));
+    expect_same_refinement(now, refined(domain_with_holes(), IT::refinement_parameters::min_angle(30).max_insertions(5)));
+    EXPECT_TRUE(now.st.max_insertions_reached);
+  }
+  {
+    const Refined now = refined(domain_with_holes(), IT::parameters::odt_iterations(5).min_angle(30));
+    expect_same_refinement(now, refined(domain_with_holes(), IT::refinement_parameters::min_angle(30).odt_iterations(5)));
+    EXPECT_GT(now.st.odt_moves, 0u);
+  }
+}
+
+TEST(RefinementNamedParameters, CgalParameterAndPackageOptionChainTogether) {
+  const Domain d = domain_with_constraints();
+  Intrinsic_domain in = intrinsic_of(d);  // the same edge indices as every refined() copy
+  const auto ecm = constrained_map(in.constrained);
+  const Refined plain_cgal = refined(d, CGAL::parameters::edge_is_constrained_map(ecm));
+  const Refined unconstrained = refined(d, IT::parameters::min_angle(25));
+  // The map is read: its edges become constrained.
+  EXPECT_GT(std::count(plain_cgal.constrained.begin(), plain_cgal.constrained.end(), true), 0);
+  EXPECT_EQ(std::count(unconstrained.constrained.begin(), unconstrained.constrained.end(), true), 0);
+  // CGAL's name first or last, on the package's chain or on a wrapped CGAL object.
+  expect_same_refinement(refined(d, IT::parameters::edge_is_constrained_map(ecm).min_angle(25)), plain_cgal);
+  expect_same_refinement(refined(d, IT::parameters::min_angle(25).edge_is_constrained_map(ecm)), plain_cgal);
+  const auto cgal_np = CGAL::parameters::edge_is_constrained_map(ecm);
+  expect_same_refinement(refined(d, IT::Named_parameters<decltype(cgal_np)>(cgal_np).min_angle(25)), plain_cgal);
+  // A different package option on top of CGAL's is read as well.
+  const Refined at_30 = refined(d, IT::parameters::edge_is_constrained_map(ecm).min_angle(30));
+  EXPECT_GT(at_30.st.inserted_vertices, plain_cgal.st.inserted_vertices);
+  expect_same_refinement(at_30, refined(d, IT::refinement_parameters::min_angle(30).edge_is_constrained_map(ecm)));
+  // The chain is a CGAL named-parameter object: flip_to_Delaunay reads its map too.
+  Intrinsic_domain flipped = intrinsic_of(d), flipped_plain = intrinsic_of(d);
+  EXPECT_EQ(flipped.tri.flip_to_Delaunay(IT::parameters::min_angle(30).edge_is_constrained_map(ecm)),
+            flipped_plain.tri.flip_to_Delaunay(CGAL::parameters::edge_is_constrained_map(ecm)));
+  for (const Halfedge_index h : flipped.tri.halfedges())
+    EXPECT_EQ(flipped.tri.target(h), flipped_plain.tri.target(h));
+  EXPECT_EQ(IT::parameters::get_parameter_or(IT::parameters::min_angle(30).edge_is_constrained_map(ecm),
+                                             IT::internal_np::min_angle, 0.0),
+            30.0);
+  EXPECT_EQ(IT::parameters::get_parameter_or(CGAL::parameters::edge_is_constrained_map(ecm),
+                                             IT::internal_np::min_angle, 25.0),
+            25.0);
+}
+
+TEST(RefinementNamedParameters, DefaultCallIsTheDefaultOptions) {
+  const Refined none = refined(domain_with_holes(), CGAL::parameters::default_values());
+  Intrinsic_domain in = intrinsic_of(domain_with_holes());
+  const IT::Refinement_statistics st = IT::delaunay_refine(in.tri);
+  EXPECT_EQ(st.inserted_vertices, none.st.inserted_vertices);
+  EXPECT_EQ(st.flips, none.st.flips);
+  expect_same_refinement(refined(domain_with_holes(), IT::Named_parameters<>()), none);
+  expect_same_refinement(refined(domain_with_holes(), IT::parameters::min_angle(25)), none);  // the documented default
+  expect_same_refinement(refined(domain_with_holes(), IT::refinement_parameters::defaults()), none);
+}
+
+// The deprecated spellings still compile and read the same options; their
+// warning is silenced here only.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wdeprecated-declarations"
+TEST(RefinementNamedParameters, DeprecatedAliasesAreTheNewMechanism) {
+  const IT::Refinement_named_parameters<> old_chain;
+  static_assert(std::is_same_v<std::remove_cvref_t<decltype(old_chain)>, IT::Named_parameters<>>);
+  expect_same_refinement(refined(domain_with_holes(), old_chain.min_angle(30).max_insertions(40)),
+                         refined(domain_with_holes(), IT::parameters::min_angle(30).max_insertions(40)));
+  const auto np = IT::parameters::min_angle(30);
+  EXPECT_EQ(IT::parameters::get_parameter_or(np, IT::refinement_np::min_angle_t(), 0.0), 30.0);
+  EXPECT_EQ(CGAL::parameters::choose_parameter(
+                CGAL::parameters::get_parameter(np, IT::refinement_np::max_insertions_t()), std::size_t(7)),
+            7u);
+}
+#pragma GCC diagnostic pop
 
 // ---------------------------------------------------------------------------
 // The straight-line walk, against straight lines in the plane.

@@ -24,6 +24,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <boost/property_map/function_property_map.hpp>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,6 +33,7 @@
 #include <complex>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <numbers>
@@ -420,6 +423,217 @@ TEST(Simplification, BadParametersThrowInvalidArgument) {
   EXPECT_THROW(t.scale_vertex(IT::Vertex_index(0), 0.0), IT::Invalid_argument);
   EXPECT_THROW(t.correspondence().add_point(t, IT::Face_index(0), {-1, 1, 1}), IT::Invalid_argument);
   EXPECT_EQ(t.number_of_vertices(), 42u);  // nothing happened
+}
+
+namespace {
+
+// What a simplification did, to compare two runs: the result, the visitor's
+// record, the connectivity and the lengths.
+struct Simplified {
+  IT::Simplification_result res;
+  std::vector<IT::Vertex_index> removed, skipped;
+  std::vector<IT::Vertex_index> targets;  // by halfedge index
+  std::vector<double> lengths;            // by edge index
+};
+
+void record(Simplified& out, const IT::Simplification_result& res, const Tri& t) {
+  out.res = res;
+  for (const IT::Halfedge_index h : t.halfedges()) out.targets.push_back(t.target(h));
+  for (const IT::Edge_index e : t.edges()) out.lengths.push_back(t.length(e));
+}
+
+void expect_same_simplification(const Simplified& a, const Simplified& b) {
+  EXPECT_EQ(a.res.vertices, b.res.vertices);
+  EXPECT_EQ(a.res.removed_vertices, b.res.removed_vertices);
+  EXPECT_EQ(a.res.skipped, b.res.skipped);
+  EXPECT_EQ(a.res.Delaunay_flips, b.res.Delaunay_flips);
+  EXPECT_EQ(a.res.last_cost, b.res.last_cost);  // bit for bit
+  EXPECT_EQ(a.removed, b.removed);
+  EXPECT_EQ(a.skipped, b.skipped);
+  EXPECT_EQ(a.targets, b.targets);
+  EXPECT_EQ(a.lengths, b.lengths);  // bit for bit
+}
+
+// The former form: a Simplification_parameters object with a recording visitor.
+template <class Cost, class Stop, class Set>
+Simplified with_struct(const Mesh& m, const Stop& stop, Cost cost, Set&& set) {
+  Simplified out;
+  Tri t(m);
+  IT::Simplification_parameters<Cost, Recording_visitor> p{cost};
+  p.visitor.removed = &out.removed;
+  p.visitor.skipped = &out.skipped;
+  set(p);
+  record(out, IT::simplify(t, stop, p), t);
+  return out;
+}
+
+// The named parameters, the visitor given by reference.
+template <class Stop, class MakeNp>
+Simplified with_named_parameters(const Mesh& m, const Stop& stop, MakeNp&& make_np) {
+  Simplified out;
+  Tri t(m);
+  Recording_visitor vis;
+  vis.removed = &out.removed;
+  vis.skipped = &out.skipped;
+  record(out, IT::simplify(t, stop, make_np(std::ref(vis))), t);
+  return out;
+}
+
+const auto no_change = [](auto&) {};
+
+struct Counting_visitor : S::Default_visitor {
+  std::size_t removals = 0;
+  template <class T> void on_removed(const T&, IT::Vertex_index) { ++removals; }
+};
+
+} // namespace
+
+TEST(SimplificationNamedParameters, CostsAndStopPredicatesGiveTheResultsOfSimplificationParameters) {
+  const Mesh m = bumpy_sphere(2);
+  const S::Stop_at_vertex_count to_60(60);
+  const Simplified curvature = with_struct(m, to_60, S::Curvature_cost{}, no_change);
+  expect_same_simplification(
+      with_named_parameters(m, to_60, [](auto vis) { return IT::parameters::visitor(vis); }), curvature);
+  // A cost (CGAL's name get_cost) chained after CGAL's visitor, and the other way round.
+  const Simplified area = with_struct(m, to_60, S::Area_cost{}, no_change);
+  EXPECT_NE(area.removed, curvature.removed);  // the cost is read
+  expect_same_simplification(
+      with_named_parameters(m, to_60, [](auto vis) { return IT::parameters::visitor(vis).get_cost(S::Area_cost{}); }),
+      area);
+  expect_same_simplification(
+      with_named_parameters(m, to_60, [](auto vis) { return IT::parameters::get_cost(S::Area_cost{}).visitor(vis); }),
+      area);
+  // A plain CGAL object holds both CGAL names.
+  expect_same_simplification(
+      with_named_parameters(m, to_60,
+                            [](auto vis) { return CGAL::parameters::get_cost(S::Area_cost{}).visitor(vis); }),
+      area);
+  // A mixed cost with the ratio and cost stop predicates.
+  const S::Stop_at_vertex_ratio half(0.5);
+  const Simplified mixed = with_struct(m, half, S::Mixed_cost<>(0.3), no_change);
+  expect_same_simplification(with_named_parameters(m, half,
+                                                   [](auto vis) {
+                                                     return IT::parameters::get_cost(S::Mixed_cost<>(0.3)).visitor(vis);
+                                                   }),
+                             mixed);
+  const S::Stop_at_cost by_cost(mixed.res.last_cost);
+  const Simplified cost_stopped = with_struct(m, by_cost, S::Mixed_cost<>(0.3), no_change);
+  expect_same_simplification(with_named_parameters(m, by_cost,
+                                                   [](auto vis) {
+                                                     return IT::parameters::get_cost(S::Mixed_cost<>(0.3)).visitor(vis);
+                                                   }),
+                             cost_stopped);
+  // A user cost.
+  const Simplified by_index = with_struct(m, to_60, By_index{}, no_change);
+  expect_same_simplification(
+      with_named_parameters(m, to_60, [](auto vis) { return IT::parameters::get_cost(By_index{}).visitor(vis); }),
+      by_index);
+}
+
+TEST(SimplificationNamedParameters, PackageOptionsGiveTheResultsOfSimplificationParameters) {
+  const Mesh m = planar_grid(10);
+  const S::Stop_at_vertex_count to_20(20);
+  std::vector<IT::Vertex_index> boundary;
+  {
+    const Tri t(m);
+    for (const IT::Vertex_index v : t.vertices())
+      if (t.is_boundary(v)) boundary.push_back(v);
+  }
+  const Simplified kept = with_struct(m, to_20, S::Curvature_cost{}, [&](auto& p) { p.constrained_vertices = boundary; });
+  for (const IT::Vertex_index v : boundary) EXPECT_EQ(std::count(kept.removed.begin(), kept.removed.end(), v), 0);
+  expect_same_simplification(with_named_parameters(m, to_20,
+                                                   [&](auto vis) {
+                                                     return IT::parameters::constrained_vertices(boundary).visitor(vis);
+                                                   }),
+                             kept);
+  // Without the Delaunay restoration no flip is made.
+  const Simplified no_flips = with_struct(m, to_20, S::Curvature_cost{}, [](auto& p) { p.restore_Delaunay = false; });
+  EXPECT_EQ(no_flips.res.Delaunay_flips, 0u);
+  expect_same_simplification(
+      with_named_parameters(m, to_20, [](auto vis) { return IT::parameters::visitor(vis).restore_Delaunay(false); }),
+      no_flips);
+  // One Newton step flattens nothing on a curved surface; a looser tolerance.
+  const Mesh sphere = bumpy_sphere(1);
+  const Simplified one_step =
+      with_struct(sphere, to_20, S::Curvature_cost{}, [](auto& p) { p.max_newton_iterations = 1; });
+  EXPECT_GT(one_step.res.skipped[std::size_t(S::Skip_reason::flattening_failed)], 0u);
+  expect_same_simplification(with_named_parameters(sphere, to_20,
+                                                   [](auto vis) {
+                                                     return IT::parameters::max_newton_iterations(1).visitor(vis);
+                                                   }),
+                             one_step);
+  const Simplified loose =
+      with_struct(sphere, to_20, S::Area_cost{}, [](auto& p) { p.flattening_tolerance = 1e-6; });
+  expect_same_simplification(with_named_parameters(sphere, to_20,
+                                                   [](auto vis) {
+                                                     return IT::parameters::flattening_tolerance(1e-6)
+                                                         .get_cost(S::Area_cost{})
+                                                         .visitor(vis);
+                                                   }),
+                             loose);
+  // Bad values throw as before.
+  Tri t(sphere);
+  EXPECT_THROW(IT::simplify(t, to_20, IT::parameters::flattening_tolerance(0.0)), IT::Invalid_argument);
+  EXPECT_THROW(IT::simplify(t, to_20, IT::parameters::max_newton_iterations(0)), IT::Invalid_argument);
+  EXPECT_THROW(IT::simplify(t, to_20, IT::parameters::constrained_vertices(std::vector{IT::Vertex_index(100000)})),
+               IT::Invalid_argument);
+  EXPECT_EQ(t.number_of_vertices(), 42u);  // nothing happened
+}
+
+TEST(SimplificationNamedParameters, DefaultCallAndAVisitorByValue) {
+  const Mesh m = bumpy_sphere(2);
+  const S::Stop_at_vertex_count to_40(40);
+  Simplified by_default, by_struct, by_values;
+  {
+    Tri t(m);
+    record(by_default, IT::simplify(t, to_40), t);
+  }
+  {
+    Tri t(m);
+    record(by_struct, IT::simplify(t, to_40, IT::Simplification_parameters<>{}), t);
+  }
+  {
+    Tri t(m);
+    record(by_values, IT::simplify(t, to_40, IT::parameters::default_values()), t);
+  }
+  EXPECT_EQ(by_default.res.vertices, 40u);
+  expect_same_simplification(by_default, by_struct);
+  expect_same_simplification(by_values, by_struct);
+  // A visitor given by value is a copy: the caller's one is not told, unless given as std::ref.
+  Counting_visitor counting;
+  Tri t(m);
+  IT::simplify(t, to_40, IT::parameters::visitor(counting));
+  EXPECT_EQ(counting.removals, 0u);
+  IT::simplify(t, S::Stop_at_vertex_count(30), IT::parameters::visitor(std::ref(counting)));
+  EXPECT_EQ(counting.removals, 10u);
+  // The copy still records through its pointers.
+  std::vector<IT::Vertex_index> removed, skipped;
+  Recording_visitor vis;
+  vis.removed = &removed;
+  vis.skipped = &skipped;
+  Tri u(m);
+  IT::simplify(u, to_40, IT::parameters::visitor(vis));
+  EXPECT_EQ(removed.size(), by_default.res.removed_vertices);
+}
+
+TEST(SimplificationNamedParameters, OneObjectForConstructionAndRefinement) {
+  const Mesh m = bumpy_sphere(1);
+  // A vertex point map doubling the points (exactly: a power of two): every length doubles bit for bit.
+  const auto doubled = boost::make_function_property_map<Mesh::Vertex_index, Kernel::Point_3>(
+      [&m](Mesh::Vertex_index v) {
+        const Kernel::Point_3& p = m.point(v);
+        return Kernel::Point_3(2 * p.x(), 2 * p.y(), 2 * p.z());
+      });
+  const auto np = IT::parameters::vertex_point_map(doubled).min_angle(30).max_circumradius(0.3).max_insertions(100);
+  Tri t(m, np), u(m), w(m, CGAL::parameters::vertex_point_map(doubled));
+  for (const IT::Edge_index e : t.edges()) EXPECT_EQ(t.length(e), 2 * u.length(e));
+  const IT::Refinement_statistics st = IT::delaunay_refine(t, np);
+  const IT::Refinement_statistics sw =
+      IT::delaunay_refine(w, IT::refinement_parameters::min_angle(30).max_circumradius(0.3).max_insertions(100));
+  EXPECT_GT(st.inserted_vertices, 0u);
+  EXPECT_EQ(st.inserted_vertices, sw.inserted_vertices);
+  ASSERT_EQ(t.number_of_edges(), w.number_of_edges());
+  for (const IT::Edge_index e : t.edges()) EXPECT_EQ(t.length(e), w.length(e));
 }
 
 TEST(Simplification, CoarseTriangulationFlipsRefinesWritesAndHasALaplacian) {

@@ -93,7 +93,7 @@ Timing time_refinement(const Mesh& m, double angle) {
   if (degenerate) t.mollify();
   Timing r;
   const double t0 = thread_cpu_ms();
-  const auto st = IT::delaunay_refine(t, IT::refinement_parameters::min_angle(angle));
+  const auto st = IT::delaunay_refine(t, IT::parameters::min_angle(angle));
   r.refine_ms = thread_cpu_ms() - t0;
   r.vertices = t.number_of_vertices();
   r.budget = st.max_insertions_reached;

@@ -176,9 +176,8 @@ int main(int argc, char** argv) {
     for (const std::size_t level : levels) {
       if (level >= n) continue;
       Tri t = input;
-      IT::Simplification_parameters<> p;
-      p.constrained_vertices.push_back(IT::Vertex_index(0));
-      IT::simplify(t, IT::Simplification::Stop_at_vertex_count(level), p);
+      const std::vector<IT::Vertex_index> source{IT::Vertex_index(0)};  // kept: the heat method's source
+      IT::simplify(t, IT::Simplification::Stop_at_vertex_count(level), IT::parameters::constrained_vertices(source));
       const auto col = live_numbering(t);
       const Eigen::Index m = Eigen::Index(t.number_of_vertices());
       const std::vector<double> ev = smallest_eigenvalues(compact(IT::cotan_Laplacian(t), col, m),

@@ -149,7 +149,7 @@ std::string run_refine(const Refine_options& opt, const Loaded_input& in) {
   const Prepared_input prepared = prepare_input(tr, b, t0, time, After_mollify::require_nondegenerate);
 
   t0 = Clock::now();
-  auto np = IT::refinement_parameters::min_angle(opt.min_angle)
+  auto np = IT::parameters::min_angle(opt.min_angle)
                 .max_circumradius(opt.max_circumradius)
                 .odt_iterations(opt.odt);
   const IT::Refinement_statistics st =

@@ -127,8 +127,7 @@ template <class Cost>
 IT::Simplification_result run_simplification(IT::Intrinsic_triangulation<IT::Filtered_intrinsic_traits,
                                                                           IT::Tracked_points>& tr,
                                              std::size_t target, Cost cost) {
-  IT::Simplification_parameters<Cost> params{cost};
-  return IT::simplify(tr, IT::Simplification::Stop_at_vertex_count(target), params);
+  return IT::simplify(tr, IT::Simplification::Stop_at_vertex_count(target), IT::parameters::get_cost(cost));
 }
 
 inline std::string run_simplify(const Simplify_options& opt, const Loaded_input& in) {

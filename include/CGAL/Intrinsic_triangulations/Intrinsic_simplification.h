@@ -6,6 +6,8 @@
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Simplification_policies.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/Lawson_flips.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/reduce_vertex_degree.h>
 #include <CGAL/Intrinsic_triangulations/internal/Indexed_heap.h>
 #include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
 
@@ -16,6 +18,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <optional>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -88,12 +91,7 @@ public:
   const Tri& triangulation() const { return t_; }
   template <class Fn>
   void for_each_neighbor(Vertex_index v, Fn&& fn) const {
-    const Halfedge_index h0 = t_.halfedge(v);
-    Halfedge_index h = h0;
-    do {
-      fn(len(h));
-      h = t_.complex().next_around_target(h);
-    } while (h != h0);
+    for (const Halfedge_index h : t_.halfedges_around_target(v)) fn(len(h));
   }
 
   template <class Stop, class Params>
@@ -240,8 +238,7 @@ private:
     ring_.clear();
     sides_.clear();
     const Halfedge_index h0 = t_.halfedge(v);
-    Halfedge_index h = h0;
-    do {
+    for (const Halfedge_index h : t_.halfedges_around_target(h0)) {
       if (t_.source(h) == v) return int(Skip_reason::loop);
       ring_.push_back({t_.source(h).idx(), 0.0});
       if (!dc.is_border(h)) {
@@ -249,8 +246,7 @@ private:
         fan_.push_back({len(h), len(n), len(t_.next(n))});
         sides_.push_back(t_.edge(t_.next(n)));  // the side of the link polygon opposite v
       }
-      h = dc.next_around_target(h);
-    } while (h != h0);
+    }
     if (!boundary && fan_.size() < 3) return int(Skip_reason::not_removable);
     if (boundary && fan_.size() == 1) {
       // An ear: removable only if the face across its inner side exists.
@@ -264,13 +260,11 @@ private:
     double inv_sum = 0;
     {
       std::size_t k = 0;
-      h = h0;
-      do {
+      for (const Halfedge_index h : t_.halfedges_around_target(h0)) {
         ring_[k].second = 1.0 / len(h);
         inv_sum += ring_[k].second;
         ++k;
-        h = dc.next_around_target(h);
-      } while (h != h0);
+      }
     }
     ++epoch_;
     dirty_.clear();
@@ -283,14 +277,8 @@ private:
       // edges if they allow it, and make the flipped neighbourhood Delaunay again.
       if (!dc.is_removed(v)) t_.scale_vertex(v, FT(Traits::from_double(1.0 / factor)));
       for (const auto& entry : ring_) mark_dirty(Vertex_index(entry.first));
-      if (!dc.is_removed(v)) {
-        const Halfedge_index g0 = t_.halfedge(v);
-        Halfedge_index g = g0;
-        do {
-          sides_.push_back(t_.edge(g));
-          g = dc.next_around_target(g);
-        } while (g != g0);
-      }
+      if (!dc.is_removed(v))
+        for (const Halfedge_index g : t_.halfedges_around_target(v)) sides_.push_back(t_.edge(g));
       last_flips_ = params.restore_Delaunay ? restore_Delaunay_around_ring() : 0;
       return int(Skip_reason::not_removable);
     }
@@ -314,63 +302,33 @@ private:
   // greedy order makes needles whose lengths carry errors of the order of
   // the square root of the machine epsilon). remove_vertex() finishes.
   void reduce_degree(Vertex_index v, bool boundary) {
-    const Delta_complex& dc = t_.complex();
-    const size_type target = boundary ? 2 : 3;
-    for (std::size_t guard = 0; dc.degree(v) > target && guard < 4 * fan_.size() + 8; ++guard) {
-      Edge_index best;
-      double best_angle = std::numeric_limits<double>::infinity();
-      const Halfedge_index h0 = t_.halfedge(v);
-      Halfedge_index h = h0;
-      do {
-        const Edge_index e = t_.edge(h);
-        if (!t_.is_boundary(e) && !t_.is_constrained(e) && t_.can_flip(e)) {
-          // The link polygon's angle at source(h): its corners in the two faces of e.
-          const double a = t_.corner_angle(t_.prev(h)) + t_.corner_angle(t_.opposite(h));
-          if (a < best_angle) { best_angle = a; best = e; }
-        }
-        h = dc.next_around_target(h);
-      } while (h != h0);
-      if (!best.is_valid()) return;
-      t_.flip_unchecked(best);
-      sides_.push_back(best);  // now a diagonal of the link polygon
-    }
+    const auto best_ear = [this](Halfedge_index h, size_type) -> std::optional<double> {
+      const Edge_index e = t_.edge(h);
+      if (t_.is_boundary(e) || t_.is_constrained(e) || !t_.can_flip(e)) return std::nullopt;
+      const double a = link_angle_at_source(t_, h);
+      if (!(a < std::numeric_limits<double>::infinity())) return std::nullopt;
+      return -a;
+    };
+    reduce_vertex_degree(t_, v, boundary ? 2 : 3, 4 * fan_.size() + 8, best_ear,
+                         [this](Edge_index e) { sides_.push_back(e); });  // now a diagonal of the link polygon
   }
 
   // Lawson flips seeded with the edges whose faces changed: the sides of the
   // link polygon of the removed vertex and the diagonals flipped inside it
   // (edges farther away kept both their faces, hence their Delaunay status).
+  // The bound, reachable only with inexact predicates, leaves the rest as it is.
   std::size_t restore_Delaunay_around_ring() {
     const Delta_complex& dc = t_.complex();
     stack_.clear();
-    for (const Edge_index e : sides_) {
-      if (dc.is_removed(e) || queued_[e.idx()]) continue;
-      queued_[e.idx()] = 1;
-      stack_.push_back(e);
-    }
-    std::size_t flips = 0;
-    const std::size_t bound = 1000 * (stack_.size() + 10);
-    while (!stack_.empty()) {
-      const Edge_index e = stack_.back();
-      stack_.pop_back();
-      queued_[e.idx()] = 0;
-      if (t_.is_constrained(e) || t_.is_Delaunay(e)) continue;
-      if (!dc.is_flippable(e) || !t_.is_strictly_convex(e)) continue;
-      if (++flips > bound) {
-        // Only possible with inexact predicates: leave the rest as it is.
-        for (const Edge_index r : stack_) queued_[r.idx()] = 0;
-        stack_.clear();
-        break;
-      }
-      t_.flip_unchecked(e);
-      t_.make_flipped_edge_Delaunay(e);
-      const Halfedge_index a = t_.halfedge(e), b = t_.opposite(a);
-      for (const Halfedge_index g : {t_.next(a), t_.prev(a), t_.next(b), t_.prev(b)}) {
-        mark_dirty(t_.target(g));
-        const Edge_index ge = t_.edge(g);
-        if (!queued_[ge.idx()]) { queued_[ge.idx()] = 1; stack_.push_back(ge); }
-      }
-    }
-    return flips;
+    Unique_edge_queue<false> queue(stack_, queued_);
+    for (const Edge_index e : sides_)
+      if (!dc.is_removed(e)) queue.push(e);
+    const Flip_bound bound{1000 * (stack_.size() + 10)};
+    return run_Lawson_flips(t_, queue, [this](Edge_index e) { return t_.is_constrained(e); }, bound,
+                            [this](Halfedge_index, Halfedge_index, const std::array<Halfedge_index, 4>& side) {
+                              for (const Halfedge_index g : side) mark_dirty(t_.target(g));
+                            })
+        .flips;
   }
 
   Tri& t_;

@@ -8,6 +8,12 @@
 #include <CGAL/Intrinsic_triangulations/No_correspondence.h>
 #include <CGAL/Intrinsic_triangulations/concepts.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/Delaunay_flip_guard.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/Lawson_flips.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/glue_faces.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/length_from_input.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/length_checks.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/reduce_vertex_degree.h>
 #include <CGAL/Intrinsic_triangulations/internal/build_from_face_graph.h>
 #include <CGAL/Intrinsic_triangulations/internal/sqrt_in_place.h>
 
@@ -17,7 +23,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -157,36 +162,8 @@ public:
   Intrinsic_triangulation(const std::vector<std::array<Index, 3>>& faces,
                           const std::vector<std::array<Length, 3>>& side_lengths,
                           Geometry_check check = Geometry_check::strict) {
-    if (faces.size() != side_lengths.size())
-      throw Invalid_argument("face list and side-length list differ in size");
-    std::map<std::pair<std::size_t, std::size_t>, size_type> edge_of;
-    std::vector<std::array<size_type, 3>> fv(faces.size()), fe(faces.size());
-    std::vector<FT> lengths;
-    std::size_t nv = 0;
-    for (std::size_t f = 0; f < faces.size(); ++f) {
-      for (int k = 0; k < 3; ++k) {
-        const auto sa = static_cast<long long>(faces[f][k]);
-        if (sa < 0 || static_cast<unsigned long long>(sa) >= null_index)
-          throw Invalid_connectivity("face " + std::to_string(f) + " has a negative or too large vertex index");
-        nv = (std::max)(nv, std::size_t(sa) + 1);
-      }
-      for (int k = 0; k < 3; ++k) {
-        const std::size_t a = std::size_t(faces[f][k]), b = std::size_t(faces[f][(k + 1) % 3]);
-        if (a == b) throw Invalid_connectivity("face " + std::to_string(f) + " repeats a vertex");
-        const auto key = std::minmax(a, b);
-        const FT l = to_FT(side_lengths[f][k]);
-        auto [it, inserted] = edge_of.emplace(key, static_cast<size_type>(lengths.size()));
-        if (inserted) {
-          lengths.push_back(l);
-        } else if (!(lengths[it->second] == l)) {
-          throw Invalid_geometry("the two sides of edge (" + std::to_string(a) + ", " + std::to_string(b) +
-                                 ") have different lengths");
-        }
-        fv[f][k] = static_cast<size_type>(a);
-        fe[f][k] = it->second;
-      }
-    }
-    init(static_cast<size_type>(nv), fv, fe, std::move(lengths), check);
+    auto g = internal::glue_faces_at_vertex_pairs<FT>(faces, side_lengths, [](const Length& x) { return to_FT(x); });
+    init(g.number_of_vertices, g.face_vertices, g.face_edges, std::move(g.lengths), check);
   }
 
   /// @}
@@ -313,12 +290,8 @@ public:
   /// The sum of the corner angles at `v`.
   double angle_sum(Vertex_index v) const {
     double s = 0;
-    const Halfedge_index h0 = halfedge(v);
-    Halfedge_index h = h0;
-    do {
+    for (const Halfedge_index h : halfedges_around_target(v))
       if (!dc_.is_border(h)) s += corner_angle(h);
-      h = dc_.next_around_target(h);
-    } while (h != h0);
     return s;
   }
   /// The angle defect: `2 pi - angle_sum(v)` inside, `pi - angle_sum(v)` on the boundary.
@@ -365,8 +338,8 @@ public:
   size_type number_of_non_Delaunay_edges() const {
     size_type n = 0;
     std::vector<unsigned char> acute_opposite;
-    test_candidate_edges([this](Edge_index e) { return is_constrained(e); },
-                         [&n](Edge_index, bool non_Delaunay) { n += non_Delaunay; }, acute_opposite);
+    internal::scan_candidate_edges(*this, [this](Edge_index e) { return is_constrained(e); },
+                                   [&n](Edge_index, bool non_Delaunay) { n += non_Delaunay; }, acute_opposite);
     return n;
   }
   /// Whether every unconstrained edge is locally Delaunay.
@@ -417,14 +390,23 @@ private:
     const Halfedge_index h = halfedge(e), t = opposite(h);
     const FT bc = length(next(h)), ca = length(prev(h)), ad = length(next(t)), db = length(prev(t));
     const FT l = Traits::flipped_length(length(h), bc, ca, ad, db);
-    const bool ill_conditioned = flip_needs_length_from_input(e);
+    const bool ill_conditioned = internal::flip_needs_length_from_input(*this, corr_, e);
     corr_.before_flip(*this, e);
     dc_.flip(e);
     length_[e.idx()] = l;
     corr_.after_flip(*this, e);
-    if (ill_conditioned) take_length_from_input(e);
+    if (ill_conditioned)
+      if (const std::optional<FT> m = internal::length_from_input(*this, corr_, e)) length_[e.idx()] = *m;
     return {ca, ad, db, bc};
   }
+  // flip_unchecked(e) then make_flipped_edge_Delaunay(e), the side lengths
+  // read once (for the Lawson engine, through internal::Core_access).
+  std::array<FT, 4> flip_for_Delaunay(Edge_index e) {
+    const std::array<FT, 4> side = flip_reading_sides(e);
+    settle_flipped_length(e, side);
+    return side;
+  }
+  friend struct internal::Core_access;
 
 public:
   /// Inserts a vertex at the point of barycentric coordinates `(b0,b1,b2)`
@@ -516,25 +498,20 @@ public:
       if (at_source && at_target) return l * factor * factor;
       return (at_source || at_target) ? l * factor : l;
     };
-    const Halfedge_index h0 = halfedge(v);
-    Halfedge_index h = h0;
-    do {
+    for (const Halfedge_index h : halfedges_around_target(v)) {
       if (!dc_.is_border(h)) {
         const Halfedge_index n = next(h), p = next(n);
         if (!Traits::strict_triangle_inequality(scaled(h), scaled(n), scaled(p))) return false;
       }
-      h = dc_.next_around_target(h);
-    } while (h != h0);
+    }
     if constexpr (requires { corr_.before_scale_vertex(*this, v, factor); }) corr_.before_scale_vertex(*this, v, factor);
     // Each edge at v once: loops are met twice around v, scale them on the first meeting.
-    h = h0;
-    do {
+    for (const Halfedge_index h : halfedges_around_target(v)) {
       const Edge_index e = edge(h);
       const bool loop = source(h) == v;
       if (!loop || (h.idx() & 1u) == 0) length_[e.idx()] = loop ? length_[e.idx()] * factor * factor
                                                                : length_[e.idx()] * factor;
-      h = dc_.next_around_target(h);
-    } while (h != h0);
+    }
     if constexpr (requires { corr_.after_scale_vertex(*this, v, factor); }) corr_.after_scale_vertex(*this, v, factor);
     return true;
   }
@@ -554,32 +531,24 @@ public:
     if constexpr (requires { corr_.before_remove_vertex_flips(*this, v); }) corr_.before_remove_vertex_flips(*this, v);
     const bool boundary = is_boundary(v);
     const size_type target_degree = boundary ? 2 : 3;
-    for (size_type guard = 0; degree(v) > target_degree; ++guard) {
-      if (guard > 4 * number_of_edges()) return false;
-      // Flip the spoke whose flip makes the best-shaped new faces (and, at
-      // degree four, the best last face), among those whose rounded new
-      // length keeps every new face strictly valid: flipping the first
-      // flippable spoke can make a face of nearly zero area that the lengths
-      // no longer resolve, or leave a straight corner of the link (which can
-      // never be cut off) in a flat last triangle.
-      Edge_index best;
-      double best_quality = 0;
-      const Halfedge_index h0 = halfedge(v);
-      Halfedge_index h = h0;
-      do {
-        const Edge_index e = edge(h);
-        if (!is_constrained(e) && source(h) != v && can_flip(e)) {
-          const double q = spoke_flip_quality(h, !boundary && degree(v) == 4);
-          if (q > best_quality) {
-            best = e;
-            best_quality = q;
-          }
-        }
-        h = dc_.next_around_target(h);
-      } while (h != h0);
-      if (!best.is_valid()) return boundary && degree(v) == 3 && join_boundary_edges_at(v);
-      flip_unchecked(best);
-    }
+    // Flip the spoke whose flip makes the best-shaped new faces (and, at
+    // degree four, the best last face), among those whose rounded new length
+    // keeps every new face strictly valid: flipping the first flippable spoke
+    // can make a face of nearly zero area that the lengths no longer resolve,
+    // or leave a straight corner of the link (which can never be cut off) in a
+    // flat last triangle.
+    const auto best_shaped = [&](Halfedge_index h, size_type degree) -> std::optional<double> {
+      const Edge_index e = edge(h);
+      if (is_constrained(e) || source(h) == v || !can_flip(e)) return std::nullopt;
+      const double q = internal::spoke_flip_quality(*this, h, !boundary && degree == 4);
+      if (!(q > 0)) return std::nullopt;
+      return q;
+    };
+    const internal::Degree_reduction r = internal::reduce_vertex_degree(
+        *this, v, target_degree, 4 * std::size_t(number_of_edges()) + 1, best_shaped, [](Edge_index) {});
+    if (r == internal::Degree_reduction::no_flippable_spoke)
+      return boundary && degree(v) == 3 && join_boundary_edges_at(v);
+    if (r == internal::Degree_reduction::out_of_flips) return false;
     if (target_degree == 3) {
       if (!dc_.is_removable_degree_3(v)) return false;
       const Halfedge_index in0 = halfedge(v);
@@ -602,38 +571,6 @@ public:
   /// @}
 
 private:
-  // Shape quality in [0, 1] of a triangle of sides a, b, c (1: equilateral),
-  // 0 if it fails the strict triangle inequality.
-  static double triangle_quality(const FT& a, const FT& b, const FT& c) {
-    if (!Traits::strict_triangle_inequality(a, b, c)) return 0;
-    const double da = Traits::to_double(a), db = Traits::to_double(b), dc = Traits::to_double(c);
-    const double q = 4 * std::sqrt(3.0) * Traits::to_double(Traits::area(a, b, c)) / (da * da + db * db + dc * dc);
-    return q > 0 ? q : std::numeric_limits<double>::min();
-  }
-
-  // A score for flipping the spoke h (p -> v) of v, flippable: 0 when the ear
-  // (x, p, y) it cuts off (x, y: p's neighbours in the link) would be invalid,
-  // or when `last` (v interior of degree four) and the triangle (x, y, w) v's
-  // removal then leaves (w: the fourth link vertex) would be; otherwise the
-  // worst quality of the faces that outlive v (the ear, and the last
-  // triangle), plus 1 when the face (y, v, x) is valid too. Faces at v
-  // disappear with v, so a flat one is allowed (v may lie on the segment
-  // x y), but ranked after the flips that keep every face valid.
-  double spoke_flip_quality(Halfedge_index h, bool last) const {
-    const Halfedge_index t = opposite(h);
-    const FT l = Traits::flipped_length(length(h), length(next(h)), length(prev(h)), length(next(t)),
-                                        length(prev(t)));
-    double q = triangle_quality(l, length(prev(h)), length(next(t)));
-    if (q == 0) return 0;
-    if (last) {
-      const Halfedge_index wx = prev(opposite(next(h))), yw = next(opposite(prev(t)));
-      q = (std::min)(q, triangle_quality(l, length(wx), length(yw)));
-      if (q == 0) return 0;
-    }
-    const double at_v = triangle_quality(l, length(prev(t)), length(next(h)));
-    return at_v > 0 ? 1 + (std::min)(q, at_v) : q;
-  }
-
   // Removes the boundary vertex v of degree three (see remove_vertex()).
   bool join_boundary_edges_at(Vertex_index v) {
     if (!dc_.is_removable_boundary_degree_3(v)) return false;
@@ -646,37 +583,6 @@ private:
     length_[edge(b_in).idx()] = joined;
     notify_after_remove_vertex(v, merged);
     return true;
-  }
-
-  // Rounded lengths determine the flipped diagonal of a nearly degenerate diamond
-  // poorly (the error grows with flipped_diagonal_condition()), and chains of such
-  // flips drift away from the surface. A policy that knows the input geometry
-  // (optional hook `length_on_input`) then measures the new edge on the input
-  // instead. Only for floating-point lengths: exact constructions do not drift.
-  static constexpr double ill_conditioned_flip = 1e4;
-  bool flip_needs_length_from_input(Edge_index e) const {
-    if constexpr (std::is_floating_point_v<FT> && requires { corr_.length_on_input(*this, e); }) {
-      const Halfedge_index h = halfedge(e), t = opposite(h);
-      return internal::flipped_diagonal_condition(length(h), length(next(h)), length(prev(h)), length(next(t)),
-                                                  length(prev(t))) > ill_conditioned_flip;
-    } else {
-      (void)e;
-      return false;
-    }
-  }
-  // Takes the policy's measure of the flipped edge `e` if it keeps both faces strictly
-  // triangular.
-  void take_length_from_input(Edge_index e) {
-    if constexpr (std::is_floating_point_v<FT> && requires { corr_.length_on_input(*this, e); }) {
-      const std::optional<FT> m = corr_.length_on_input(*this, e);
-      if (!m || !(*m > FT(0)) || !std::isfinite(*m)) return;
-      const Halfedge_index h = halfedge(e), t = opposite(h);
-      if (Traits::strict_triangle_inequality(*m, length(next(h)), length(prev(h))) &&
-          Traits::strict_triangle_inequality(*m, length(next(t)), length(prev(t))))
-        length_[e.idx()] = *m;
-    } else {
-      (void)e;
-    }
   }
 
   // Optional hook: a policy that records operations (to replay them) needs to know of this step.
@@ -720,72 +626,7 @@ public:
       else
         return is_constrained(e) || bool(get(ecm, e));
     };
-    // Seeding the queue with every edge is the same as checking every edge
-    // once and queueing the failures: cheaper on nearly Delaunay inputs.
-    // An edge found non-Delaunay by that scan is not tested again when popped
-    // unless a flip changed its diamond meanwhile (it is then a side of the
-    // flipped diamond, marked for a test).
-    enum : unsigned char { not_queued, queued_to_test, queued_non_Delaunay };
-    std::vector<unsigned char> state(dc_.edge_capacity(), not_queued);
-    std::vector<Edge_index> stack;
-    // The scan's marks of certainly acute opposite angles (double lengths),
-    // kept current through the flips (only the two new faces change): a side
-    // of a flipped diamond with both marks is Delaunay for any correct
-    // predicate and is not queued. On CAD meshes nearly every side is.
-    std::vector<unsigned char> acute_opposite;
-    const auto certainly_Delaunay = [&acute_opposite](Edge_index e) -> bool {
-      if constexpr (std::is_same_v<FT, double>)
-        return both_opposite_angles_marked(acute_opposite, e.idx());
-      else
-        return false;
-    };
-    {
-      // Seeded without a branch on the outcome (a coin toss for the nearly
-      // cocircular diagonals of CAD meshes).
-      const auto found = std::make_unique_for_overwrite<size_type[]>(dc_.edge_capacity());
-      std::size_t seeded = 0;
-      test_candidate_edges(is_fixed, [&](Edge_index e, bool non_Delaunay) {
-        found[seeded] = e.idx();
-        seeded += non_Delaunay;
-        state[e.idx()] = static_cast<unsigned char>(non_Delaunay * queued_non_Delaunay);
-      }, acute_opposite);
-      stack.reserve(seeded + 64);
-      for (std::size_t i = 0; i < seeded; ++i) stack.push_back(Edge_index(found[i]));
-    }
-    std::size_t flips = 0;
-    const std::size_t bound = 1000 * (std::size_t(number_of_edges()) + 10);
-    while (!stack.empty()) {
-      const Edge_index e = stack.back();
-      stack.pop_back();
-      const bool known_non_Delaunay = state[e.idx()] == queued_non_Delaunay;
-      state[e.idx()] = not_queued;
-      if (!known_non_Delaunay && (is_fixed(e) || certainly_Delaunay(e) || is_Delaunay(e))) continue;
-      if (!dc_.is_flippable(e)) continue;
-      // With exact predicates a non-Delaunay diamond is strictly convex: its
-      // angles at the ends of e sum to 2 pi minus the two opposite angles,
-      // which exceed pi. Inexact predicates can disagree with each other.
-      if constexpr (!Traits::has_exact_predicates)
-        if (!is_strictly_convex(e)) continue;
-      const std::array<FT, 4> side_length = flip_reading_sides(e);
-      settle_flipped_length(e, side_length);
-      if (++flips > bound) throw Non_termination("flip_to_Delaunay exceeded " + std::to_string(bound) + " flips");
-      const Halfedge_index h = halfedge(e), t = opposite(h);
-      const std::array<Halfedge_index, 4> side{next(h), prev(h), next(t), prev(t)};
-      if constexpr (std::is_same_v<FT, double>) {
-        const FT l = length_[e.idx()];
-        mark_acute_corners(acute_opposite, {h, side[0], side[1]}, {l, side_length[0], side_length[1]});
-        mark_acute_corners(acute_opposite, {t, side[2], side[3]}, {l, side_length[2], side_length[3]});
-      }
-      for (const Halfedge_index g : side) {
-        unsigned char& sg = state[edge(g).idx()];
-        if (sg == not_queued) {
-          if (certainly_Delaunay(edge(g))) continue;
-          stack.push_back(edge(g));
-        }
-        sg = queued_to_test;
-      }
-    }
-    return flips;
+    return internal::flip_every_edge_to_Delaunay(*this, is_fixed);
   }
 
   /// After a flip made for the Delaunay property, with rounded lengths: if the
@@ -816,36 +657,10 @@ private:
   // make_flipped_edge_Delaunay(e), given the lengths of the sides next(h),
   // prev(h), next(t), prev(t) of its diamond (h = halfedge(e), t its opposite).
   void settle_flipped_length(Edge_index e, const std::array<FT, 4>& side) {
-    if constexpr (!Traits::has_exact_constructions && std::is_same_v<FT, double>) {
-      FT& l = length_[e.idx()];
-      const FT a = side[0], b = side[1], c = side[2], d = side[3];
-      if constexpr (Traits::has_exact_predicates) {
-        // A mirror diamond (two triangles with the same sides, as a
-        // rectangle's halves): its Delaunay sign is that of a^2 + b^2 - l^2.
-        // After the flip of a non-Delaunay edge the exact diagonal is below
-        // sqrt(a^2 + b^2); where the rounded one is not certainly below
-        // (nearly cocircular: a rectangle), a length a few units in the last
-        // place lower is, with no test. (below passes the triangle inequality
-        // whenever l <= below does.)
-        if (((a == c && b == d) || (a == d && b == c)) && a > 1e-100 && a < 1e100 && b > 1e-100 && b < 1e100 &&
-            l > 0 && l < 1e100) {
-          const double below = internal::double_below_hypotenuse(a, b);
-          if (l <= below * (1 + 16 * std::numeric_limits<double>::epsilon()) &&
-              Traits::strict_triangle_inequality(below, a, b)) {
-            l = std::min(l, below);  // without a branch: for a rectangle, a coin toss
-            return notify_after_make_flipped_edge_Delaunay(e);
-          }
-        }
-      }
-      for (int k = 0; k < 16 && Traits::delaunay_sign(a, b, l, c, d) == NEGATIVE; ++k) {
-        const double shorter = internal::next_double_below(l);  // l is positive and finite
-        if (!Traits::strict_triangle_inequality(shorter, a, b) || !Traits::strict_triangle_inequality(shorter, c, d))
-          break;
-        l = shorter;
-      }
-    } else {
+    if constexpr (!Traits::has_exact_constructions && std::is_same_v<FT, double>)
+      length_[e.idx()] = internal::Delaunay_flipped_length<Traits>(length_[e.idx()], side);
+    else
       (void)side;
-    }
     notify_after_make_flipped_edge_Delaunay(e);
   }
 
@@ -858,18 +673,7 @@ public:
   FT mollify(double relative_delta = 1e-5) {
     if (!(relative_delta > 0) || !std::isfinite(relative_delta))
       throw Invalid_argument("mollify needs a positive finite relative delta");
-    FT mean(0);
-    for (const Edge_index e : edges()) mean = mean + length(e);
-    mean = mean / FT(double(number_of_edges()));
-    const FT delta = mean * Traits::from_double(relative_delta);
-    FT eps(0);
-    for (const Face_index f : faces()) {
-      const auto l = side_lengths(f);
-      for (int k = 0; k < 3; ++k) {
-        const FT need = delta - (l[k] + l[(k + 1) % 3] - l[(k + 2) % 3]);
-        if (need > eps) eps = need;
-      }
-    }
+    const FT eps = internal::mollification_epsilon<Traits>(dc_, length_, relative_delta);
     if (eps > FT(0))
       for (const Edge_index e : edges()) length_[e.idx()] = length_[e.idx()] + eps;
     if constexpr (requires { corr_.after_mollify(*this); }) corr_.after_mollify(*this);
@@ -886,14 +690,10 @@ public:
   std::string check_validity() const {
     std::string s = dc_.check_validity();
     if (!s.empty()) return s;
-    for (const Edge_index e : edges())
-      if (!(length(e) > FT(0)) || !std::isfinite(Traits::to_double(length(e))))
-        return "edge " + std::to_string(e.idx()) + " has a non-positive or non-finite length";
-    for (const Face_index f : faces()) {
-      const auto l = side_lengths(f);
-      if (!Traits::strict_triangle_inequality(l[0], l[1], l[2]))
-        return "face " + std::to_string(f.idx()) + " violates the strict triangle inequality";
-    }
+    if (const Edge_index e = internal::first_edge_not_positive_finite<Traits>(dc_, length_); e.is_valid())
+      return "edge " + std::to_string(e.idx()) + " has a non-positive or non-finite length";
+    if (const Face_index f = internal::first_face_violating_triangle_inequality<Traits>(dc_, length_); f.is_valid())
+      return "face " + std::to_string(f.idx()) + " violates the strict triangle inequality";
     return {};
   }
   /// Whether `check_validity()` is empty.
@@ -934,66 +734,6 @@ private:
     }
   }
 
-  // The scan: calls `tested(e, non_Delaunay)`, in index order, for every live
-  // edge that is not `is_fixed(e)` and that it cannot settle without the
-  // traits' predicate; the edges it skips are locally Delaunay. With double
-  // lengths, an edge whose two opposite angles are certainly acute
-  // (u^2 + v^2 - w^2 above its rounding error bound) is Delaunay for any
-  // correct predicate: a pass over the faces marks the halfedges whose
-  // opposite angle is certainly acute (three lengths read per face, where a
-  // pass over the edges reads five per edge), and only the other edges go
-  // through the predicate. The scan is most of flip_to_Delaunay on nearly
-  // Delaunay inputs.
-  // With double lengths, `acute_opposite` receives the marks (per halfedge).
-  template <class IsFixed, class Tested>
-  void test_candidate_edges(const IsFixed& is_fixed, const Tested& tested,
-                            std::vector<unsigned char>& acute_opposite) const {
-    const size_type ne = dc_.edge_capacity();
-    if constexpr (std::is_same_v<FT, double>) {
-      acute_opposite.assign(2 * std::size_t(ne), 0);
-      const size_type nf = dc_.face_capacity();
-      for (size_type f = 0; f < nf; ++f) {
-        const Face_index fi(f);
-        if (dc_.is_removed(fi)) continue;
-        const Halfedge_index h0 = halfedge(fi), h1 = next(h0), h2 = next(h1);
-        mark_acute_corners(acute_opposite, {h0, h1, h2}, {length_[h0.idx() / 2], length_[h1.idx() / 2],
-                                                          length_[h2.idx() / 2]});
-      }
-    }
-    const auto test = [&](size_type e) {
-      const Edge_index ei(e);
-      if (dc_.is_removed(ei) || is_fixed(ei)) return;
-      tested(ei, !is_Delaunay(ei));
-    };
-    if constexpr (std::is_same_v<FT, double>) {
-      // The edges left to test, listed without a branch (on CAD meshes
-      // they alternate irregularly with the edges the marks settle).
-      const auto candidates = std::make_unique_for_overwrite<size_type[]>(ne);
-      size_type n = 0;
-      for (size_type e = 0; e < ne; ++e) {
-        candidates[n] = e;
-        n += !both_opposite_angles_marked(acute_opposite, e);
-      }
-      for (size_type i = 0; i < n; ++i) test(candidates[i]);
-    } else {
-      for (size_type e = 0; e < ne; ++e) test(e);
-    }
-  }
-
-  // The scan's marks (double lengths): acute_opposite[h] says that the angle
-  // opposite h in its face is certainly acute. Marks the halfedges h of a
-  // face, of lengths l.
-  static void mark_acute_corners(std::vector<unsigned char>& acute_opposite, const std::array<Halfedge_index, 3>& h,
-                                 const std::array<double, 3>& l) {
-    const std::array<bool, 3> acute = internal::certainly_acute_corners(l[0], l[1], l[2]);
-    for (int k = 0; k < 3; ++k) acute_opposite[h[k].idx()] = acute[k];
-  }
-  // Whether both angles opposite edge e are marked: e is then Delaunay for
-  // any correct predicate.
-  static bool both_opposite_angles_marked(const std::vector<unsigned char>& acute_opposite, size_type e) {
-    return acute_opposite[2 * std::size_t(e)] & acute_opposite[2 * std::size_t(e) + 1];
-  }
-
   void grow_edge_data() {
     length_.resize(dc_.edge_capacity(), FT(0));
     constrained_.resize(dc_.edge_capacity(), 0);
@@ -1016,8 +756,9 @@ private:
     // inequality has positive finite sides: with the strict check, the pass
     // over the edges is needed only to name a bad edge when a face fails.
     if (check == Geometry_check::strict) {
-      const Face_index bad =
-          every_face_certainly_strict() ? Face_index() : first_face_violating_triangle_inequality();
+      const Face_index bad = internal::every_face_certainly_strict<Traits>(dc_, length_)
+                                 ? Face_index()
+                                 : internal::first_face_violating_triangle_inequality<Traits>(dc_, length_);
       if (bad == Face_index()) {
         corr_.on_build(*this);
         return;
@@ -1033,46 +774,12 @@ private:
   }
 
   void require_positive_finite_lengths() const {
-    for (const Edge_index e : edges()) {
-      const double d = Traits::to_double(length(e));
-      if (!std::isfinite(d))
-        throw Invalid_geometry("edge (" + std::to_string(source(halfedge(e)).idx()) + ", " +
-                               std::to_string(target(halfedge(e)).idx()) + ") has a NaN or infinite length");
-      if (!(length(e) > FT(0)))
-        throw Invalid_geometry("zero-length edge between vertices " + std::to_string(source(halfedge(e)).idx()) +
-                               " and " + std::to_string(target(halfedge(e)).idx()));
-    }
-  }
-  // With the double models: whether every live face certainly passes the
-  // strict triangle inequality, from the rounded sums (a side below the
-  // rounded sum of the other two is below their exact sum), without a branch
-  // per face. The double models' test agrees (it is the same for plain
-  // double); false only means "not certain" for the default model. Other
-  // models: false.
-  bool every_face_certainly_strict() const {
-    if constexpr (std::is_base_of_v<internal::Double_length_constructions, Traits>) {
-      bool ok = true;
-      const size_type nf = dc_.face_capacity();
-      for (size_type f = 0; f < nf; ++f) {
-        const Face_index fi(f);
-        if (dc_.is_removed(fi)) continue;
-        const Halfedge_index h0 = halfedge(fi), h1 = next(h0), h2 = next(h1);
-        const double a = length_[h0.idx() / 2], b = length_[h1.idx() / 2], c = length_[h2.idx() / 2];
-        ok &= (a > 0) & (b > 0) & (c > 0) & (a < b + c) & (b < c + a) & (c < a + b) &
-              (a + b + c < std::numeric_limits<double>::infinity());
-      }
-      return ok;
-    } else {
-      return false;
-    }
-  }
-  // The first live face whose lengths violate the strict triangle inequality, or a null index.
-  Face_index first_face_violating_triangle_inequality() const {
-    for (const Face_index f : faces()) {
-      const auto l = side_lengths(f);
-      if (!Traits::strict_triangle_inequality(l[0], l[1], l[2])) return f;
-    }
-    return Face_index();
+    const Edge_index e = internal::first_edge_not_positive_finite<Traits>(dc_, length_);
+    if (!e.is_valid()) return;
+    const std::string a = std::to_string(source(halfedge(e)).idx()), b = std::to_string(target(halfedge(e)).idx());
+    if (!std::isfinite(Traits::to_double(length(e))))
+      throw Invalid_geometry("edge (" + a + ", " + b + ") has a NaN or infinite length");
+    throw Invalid_geometry("zero-length edge between vertices " + a + " and " + b);
   }
 
   Delta_complex dc_;

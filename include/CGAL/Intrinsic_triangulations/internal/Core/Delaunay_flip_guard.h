@@ -1,0 +1,57 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_DELAUNAY_FLIP_GUARD_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_DELAUNAY_FLIP_GUARD_H
+
+// The guard after a flip made for the Delaunay property with rounded double
+// lengths (see Intrinsic_triangulation::make_flipped_edge_Delaunay()): a
+// function of the lengths alone, so that the core writes the result and
+// tells its correspondence policy.
+
+#include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
+
+#include <CGAL/enum.h>
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+namespace internal {
+
+// The length to store for the diagonal l just flipped into the diamond of
+// sides a, b (one face) and c, d (the other): l itself, or a few units in the
+// last place less so that the stored lengths pass the traits' Delaunay test.
+template <class Traits>
+double Delaunay_flipped_length(double l, const std::array<double, 4>& side) {
+  const double a = side[0], b = side[1], c = side[2], d = side[3];
+  if constexpr (Traits::has_exact_predicates) {
+    // A mirror diamond (two triangles with the same sides, as a rectangle's
+    // halves): its Delaunay sign is that of a^2 + b^2 - l^2. After the flip of
+    // a non-Delaunay edge the exact diagonal is below sqrt(a^2 + b^2); where
+    // the rounded one is not certainly below (nearly cocircular: a rectangle),
+    // a length a few units in the last place lower is, with no test. (below
+    // passes the triangle inequality whenever l <= below does.)
+    if (((a == c && b == d) || (a == d && b == c)) && a > 1e-100 && a < 1e100 && b > 1e-100 && b < 1e100 && l > 0 &&
+        l < 1e100) {
+      const double below = double_below_hypotenuse(a, b);
+      if (l <= below * (1 + 16 * std::numeric_limits<double>::epsilon()) &&
+          Traits::strict_triangle_inequality(below, a, b))
+        return std::min(l, below);  // without a branch: for a rectangle, a coin toss
+    }
+  }
+  for (int k = 0; k < 16 && Traits::delaunay_sign(a, b, l, c, d) == NEGATIVE; ++k) {
+    const double shorter = next_double_below(l);  // l is positive and finite
+    if (!Traits::strict_triangle_inequality(shorter, a, b) || !Traits::strict_triangle_inequality(shorter, c, d))
+      break;
+    l = shorter;
+  }
+  return l;
+}
+
+} // namespace internal
+} // namespace Intrinsic_triangulations
+} // namespace CGAL
+
+#endif

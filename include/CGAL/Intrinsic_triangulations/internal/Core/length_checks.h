@@ -1,0 +1,94 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_LENGTH_CHECKS_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_LENGTH_CHECKS_H
+
+// Reads of a triangulation's lengths over its faces, kept out of the core
+// class: the checks of construction and check_validity(), and the epsilon
+// of mollify().
+
+#include <CGAL/Intrinsic_triangulations/Delta_complex.h>
+#include <CGAL/Intrinsic_triangulations/Index_types.h>
+#include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation_traits.h>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+namespace internal {
+
+// The first live edge whose length is not positive and finite, or a null index.
+template <class Traits, class FT>
+Edge_index first_edge_not_positive_finite(const Delta_complex& dc, const std::vector<FT>& length) {
+  for (const Edge_index e : dc.edges())
+    if (!std::isfinite(Traits::to_double(length[e.idx()])) || !(length[e.idx()] > FT(0))) return e;
+  return Edge_index();
+}
+
+// The first live face whose lengths violate the strict triangle inequality, or a null index.
+template <class Traits, class FT>
+Face_index first_face_violating_triangle_inequality(const Delta_complex& dc, const std::vector<FT>& length) {
+  for (const Face_index f : dc.faces()) {
+    const Halfedge_index h = dc.halfedge(f);
+    if (!Traits::strict_triangle_inequality(length[h.idx() / 2], length[dc.next(h).idx() / 2],
+                                            length[dc.prev(h).idx() / 2]))
+      return f;
+  }
+  return Face_index();
+}
+
+// With the double models: whether every live face certainly passes the
+// strict triangle inequality, from the rounded sums (a side below the rounded
+// sum of the other two is below their exact sum), without a branch per face.
+// The double models' test agrees (it is the same for plain double); false
+// only means "not certain" for the default model. Other models: false.
+template <class Traits, class FT>
+bool every_face_certainly_strict(const Delta_complex& dc, const std::vector<FT>& length) {
+  if constexpr (std::is_base_of_v<Double_length_constructions, Traits>) {
+    bool ok = true;
+    const size_type nf = dc.face_capacity();
+    for (size_type f = 0; f < nf; ++f) {
+      const Face_index fi(f);
+      if (dc.is_removed(fi)) continue;
+      const Halfedge_index h0 = dc.halfedge(fi), h1 = dc.next(h0), h2 = dc.next(h1);
+      const double a = length[h0.idx() / 2], b = length[h1.idx() / 2], c = length[h2.idx() / 2];
+      ok &= (a > 0) & (b > 0) & (c > 0) & (a < b + c) & (b < c + a) & (c < a + b) &
+            (a + b + c < std::numeric_limits<double>::infinity());
+    }
+    return ok;
+  } else {
+    (void)dc;
+    (void)length;
+    return false;
+  }
+}
+
+// The smallest epsilon >= 0 whose addition to every length gives every corner
+// l_ij + l_jk - l_ki >= delta, delta = relative_delta * (mean length).
+template <class Traits, class FT>
+FT mollification_epsilon(const Delta_complex& dc, const std::vector<FT>& length, double relative_delta) {
+  FT mean(0);
+  for (const Edge_index e : dc.edges()) mean = mean + length[e.idx()];
+  mean = mean / FT(double(dc.number_of_edges()));
+  const FT delta = mean * Traits::from_double(relative_delta);
+  FT eps(0);
+  for (const Face_index f : dc.faces()) {
+    const Halfedge_index h = dc.halfedge(f);
+    const std::array<FT, 3> l{length[h.idx() / 2], length[dc.next(h).idx() / 2], length[dc.prev(h).idx() / 2]};
+    for (int k = 0; k < 3; ++k) {
+      const FT need = delta - (l[k] + l[(k + 1) % 3] - l[(k + 2) % 3]);
+      if (need > eps) eps = need;
+    }
+  }
+  return eps;
+}
+
+} // namespace internal
+} // namespace Intrinsic_triangulations
+} // namespace CGAL
+
+#endif

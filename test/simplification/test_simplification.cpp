@@ -388,7 +388,7 @@ struct Visitor_without_on_skipped {
   void on_removed(const Tri&, IT::Vertex_index) {}
   void on_finished(const Tri&) {}
 };
-struct Counting_visitor : S::Default_visitor {
+struct Visitor_hiding_on_removed : S::Default_visitor {
   int removed = 0;
   template <class T> void on_removed(const T&, IT::Vertex_index) { ++removed; }
 };
@@ -398,7 +398,7 @@ static_assert(S::SimplificationStopPredicate<S::Stop_at_cost>);
 static_assert(S::SimplificationStopPredicate<Minimal_stop>);
 static_assert(!S::SimplificationStopPredicate<Stop_without_counts>);
 static_assert(S::SimplificationVisitor<S::Default_visitor, Tri>);
-static_assert(S::SimplificationVisitor<Counting_visitor, Tri>);
+static_assert(S::SimplificationVisitor<Visitor_hiding_on_removed, Tri>);
 static_assert(!S::SimplificationVisitor<Visitor_without_on_skipped, Tri>);
 using Simplifier_view = IT::internal::Simplifier<Tri>;  // the Context that simplify() hands to a cost
 static_assert(S::SimplificationCost<S::Curvature_cost, Simplifier_view>);

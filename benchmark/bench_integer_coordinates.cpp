@@ -18,8 +18,8 @@
 
 #include "bench_common.h"
 
-#include <CGAL/Intrinsic_triangulations/Common_subdivision.h>
-#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 
 #include <algorithm>
 #include <iomanip>

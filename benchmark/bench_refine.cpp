@@ -16,11 +16,11 @@
 // Usage: bench_refine [--repeat N] [--min-vertices N] [--meshes-dir DIR] [--integer-coordinates] [mesh.off ...]
 // (with mesh names, only those, by file name in the meshes directory).
 
-#include <CGAL/Intrinsic_triangulations/Common_subdivision.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision.h>
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
-#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
-#include <CGAL/Intrinsic_triangulations/delaunay_refine.h>
+#include <CGAL/Intrinsic_triangulations/Refinement/delaunay_refine.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -16,8 +16,8 @@
 
 #include "bench_common.h"
 
-#include <CGAL/Intrinsic_triangulations/Intrinsic_simplification.h>
-#include <CGAL/Intrinsic_triangulations/Tracked_points.h>
+#include <CGAL/Intrinsic_triangulations/Simplification/Intrinsic_simplification.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Tracked_points.h>
 
 #include <algorithm>
 #include <cstdio>

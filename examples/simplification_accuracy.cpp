@@ -18,10 +18,10 @@
 // gradients and divergences per face from its 2D layout.
 
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
-#include <CGAL/Intrinsic_triangulations/Intrinsic_simplification.h>
+#include <CGAL/Intrinsic_triangulations/Simplification/Intrinsic_simplification.h>
 #include <CGAL/Intrinsic_triangulations/Laplacian.h>
-#include <CGAL/Intrinsic_triangulations/Prolongation.h>
-#include <CGAL/Intrinsic_triangulations/Tracked_points.h>
+#include <CGAL/Intrinsic_triangulations/Simplification/Prolongation.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Tracked_points.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

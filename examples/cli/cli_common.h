@@ -16,10 +16,10 @@
 
 #include <CGAL/Intrinsic_triangulations/IO/itri.h>
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
-#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation_traits.h>
-#include <CGAL/Intrinsic_triangulations/No_correspondence.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/No_correspondence.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

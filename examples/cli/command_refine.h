@@ -15,7 +15,7 @@
 #include "cli_common.h"
 #include "common_subdivision_option.h"
 
-#include <CGAL/Intrinsic_triangulations/delaunay_refine.h>
+#include <CGAL/Intrinsic_triangulations/Refinement/delaunay_refine.h>
 
 #include <cmath>
 #include <limits>

@@ -15,9 +15,9 @@
 
 #include "cli_common.h"
 
-#include <CGAL/Intrinsic_triangulations/Intrinsic_simplification.h>
-#include <CGAL/Intrinsic_triangulations/Prolongation.h>
-#include <CGAL/Intrinsic_triangulations/Tracked_points.h>
+#include <CGAL/Intrinsic_triangulations/Simplification/Intrinsic_simplification.h>
+#include <CGAL/Intrinsic_triangulations/Simplification/Prolongation.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Tracked_points.h>
 
 #include <fstream>
 

@@ -12,9 +12,9 @@
 
 #include "cli_common.h"
 
-#include <CGAL/Intrinsic_triangulations/Common_subdivision.h>
-#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
-#include <CGAL/Intrinsic_triangulations/No_correspondence.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/No_correspondence.h>
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 

@@ -10,7 +10,7 @@
 
 #include <CGAL/Intrinsic_triangulations/IO/itri.h>
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
-#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

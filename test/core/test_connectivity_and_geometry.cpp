@@ -14,7 +14,7 @@
 #include <CGAL/Intrinsic_triangulations/Delta_complex.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Laplacian.h>
-#include <CGAL/Intrinsic_triangulations/internal/sqrt_in_place.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/sqrt_in_place.h>
 
 #include <CGAL/CORE_Expr.h>
 #include <CGAL/Simple_cartesian.h>

@@ -11,10 +11,10 @@
 #ifndef INTRINSIC_TEST_COMMON_SUBDIVISION_CHECKS_H
 #define INTRINSIC_TEST_COMMON_SUBDIVISION_CHECKS_H
 
-#include <CGAL/Intrinsic_triangulations/Common_subdivision.h>
-#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
-#include <CGAL/Intrinsic_triangulations/internal/common_subdivision_face_arcs.h>
-#include <CGAL/Intrinsic_triangulations/trace_input_edges.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/internal/Common_subdivision/common_subdivision_face_arcs.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/trace_input_edges.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>

@@ -9,13 +9,13 @@
 
 #include "common_subdivision_checks.h"
 
-#include <CGAL/Intrinsic_triangulations/Common_subdivision.h>
-#include <CGAL/Intrinsic_triangulations/internal/common_subdivision_face_arcs.h>
-#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision.h>
+#include <CGAL/Intrinsic_triangulations/internal/Common_subdivision/common_subdivision_face_arcs.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Laplacian.h>
-#include <CGAL/Intrinsic_triangulations/to_intrinsic.h>
-#include <CGAL/Intrinsic_triangulations/trace_input_edges.h>
-#include <CGAL/Intrinsic_triangulations/transfer_functions.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/to_intrinsic.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/trace_input_edges.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/transfer_functions.h>
 
 #include <CGAL/Arr_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>

@@ -21,7 +21,7 @@
 #include "common_subdivision_checks.h"
 
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
-#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 
 #include <CGAL/Exact_rational.h>
 

@@ -13,7 +13,7 @@
 
 #include <CGAL/Intrinsic_triangulations/IO/itri.h>
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
-#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -25,7 +25,7 @@
 
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
-#include <CGAL/Intrinsic_triangulations/delaunay_refine.h>
+#include <CGAL/Intrinsic_triangulations/Refinement/delaunay_refine.h>
 
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Surface_mesh.h>

@@ -18,7 +18,7 @@
 //  * angles recomputed from the lengths in long double.
 
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
-#include <CGAL/Intrinsic_triangulations/delaunay_refine.h>
+#include <CGAL/Intrinsic_triangulations/Refinement/delaunay_refine.h>
 #include <CGAL/Intrinsic_triangulations/trace_straight_line.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>

@@ -45,8 +45,8 @@
 #include "../integer_coordinates/common_subdivision_checks.h"
 
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
-#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
-#include <CGAL/Intrinsic_triangulations/delaunay_refine.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Refinement/delaunay_refine.h>
 
 #include <CGAL/Exact_rational.h>
 

@@ -13,13 +13,13 @@
 
 #include <CGAL/Intrinsic_triangulations/IO/itri.h>
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
-#include <CGAL/Intrinsic_triangulations/Intrinsic_simplification.h>
+#include <CGAL/Intrinsic_triangulations/Simplification/Intrinsic_simplification.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Laplacian.h>
-#include <CGAL/Intrinsic_triangulations/Prolongation.h>
-#include <CGAL/Intrinsic_triangulations/Tangent_prolongation.h>
-#include <CGAL/Intrinsic_triangulations/Tracked_points.h>
-#include <CGAL/Intrinsic_triangulations/delaunay_refine.h>
+#include <CGAL/Intrinsic_triangulations/Simplification/Prolongation.h>
+#include <CGAL/Intrinsic_triangulations/Simplification/Tangent_prolongation.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Tracked_points.h>
+#include <CGAL/Intrinsic_triangulations/Refinement/delaunay_refine.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

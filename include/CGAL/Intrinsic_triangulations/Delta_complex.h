@@ -5,7 +5,7 @@
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
-#include <CGAL/Intrinsic_triangulations/internal/Index_range.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/Index_range.h>
 
 #include <CGAL/Iterator_range.h>
 #include <CGAL/assertions.h>

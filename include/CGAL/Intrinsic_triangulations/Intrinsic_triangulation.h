@@ -5,7 +5,7 @@
 
 #include <CGAL/Intrinsic_triangulations/Delta_complex.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation_traits.h>
-#include <CGAL/Intrinsic_triangulations/No_correspondence.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/No_correspondence.h>
 #include <CGAL/Intrinsic_triangulations/concepts.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Core/Delaunay_flip_guard.h>
@@ -15,8 +15,8 @@
 #include <CGAL/Intrinsic_triangulations/internal/Core/length_checks.h>
 #include <CGAL/Intrinsic_triangulations/internal/Core/reduce_vertex_degree.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
-#include <CGAL/Intrinsic_triangulations/internal/build_from_face_graph.h>
-#include <CGAL/Intrinsic_triangulations/internal/sqrt_in_place.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/build_from_face_graph.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/sqrt_in_place.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Simple_cartesian.h>

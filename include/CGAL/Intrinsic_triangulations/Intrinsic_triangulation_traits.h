@@ -4,8 +4,8 @@
 #define CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_TRIANGULATION_TRAITS_H
 
 #include <CGAL/Intrinsic_triangulations/concepts.h>
-#include <CGAL/Intrinsic_triangulations/internal/filtered_root_sum.h>
-#include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
+#include <CGAL/Intrinsic_triangulations/internal/Traits/filtered_root_sum.h>
+#include <CGAL/Intrinsic_triangulations/internal/Traits/length_formulas.h>
 
 #include <CGAL/CORE_Expr.h>
 

@@ -14,7 +14,7 @@
 /// information without breaking version-1 readers.
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
-#include <CGAL/Intrinsic_triangulations/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 

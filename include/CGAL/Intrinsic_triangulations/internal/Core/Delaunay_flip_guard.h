@@ -8,7 +8,7 @@
 // function of the lengths alone, so that the core writes the result and
 // tells its correspondence policy.
 
-#include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
+#include <CGAL/Intrinsic_triangulations/internal/Traits/length_formulas.h>
 
 #include <CGAL/enum.h>
 

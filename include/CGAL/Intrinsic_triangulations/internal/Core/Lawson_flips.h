@@ -18,7 +18,7 @@
 #include <CGAL/Intrinsic_triangulations/Delta_complex.h>
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
-#include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
+#include <CGAL/Intrinsic_triangulations/internal/Traits/length_formulas.h>
 
 #include <array>
 #include <cstddef>

@@ -11,7 +11,7 @@
 // lengths: exact constructions do not drift.
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
-#include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
+#include <CGAL/Intrinsic_triangulations/internal/Traits/length_formulas.h>
 
 #include <cmath>
 #include <optional>

@@ -9,7 +9,7 @@
 // triangle. The apex formula itself is apex_position() (length_formulas.h).
 
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/Vector_2.h>
-#include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
+#include <CGAL/Intrinsic_triangulations/internal/Traits/length_formulas.h>
 
 #include <array>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <CGAL/Intrinsic_triangulations/Delta_complex.h>
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
 #include <CGAL/Intrinsic_triangulations/Surface_point.h>
-#include <CGAL/Intrinsic_triangulations/internal/normal_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/normal_coordinates.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -6,8 +6,8 @@
 #include <CGAL/Intrinsic_triangulations/Delta_complex.h>
 #include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/Coordinate_state.h>
 #include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/trace_over_input.h>
-#include <CGAL/Intrinsic_triangulations/internal/normal_coordinates.h>
-#include <CGAL/Intrinsic_triangulations/internal/normal_coordinates_geometry.h>
+#include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/normal_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/normal_coordinates_geometry.h>
 
 #include <array>
 #include <cstddef>

@@ -7,7 +7,7 @@
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/Coordinate_state.h>
 #include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/arc_walk.h>
-#include <CGAL/Intrinsic_triangulations/internal/normal_coordinates_geometry.h>
+#include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/normal_coordinates_geometry.h>
 
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_BUILD_FROM_FACE_GRAPH_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_BUILD_FROM_FACE_GRAPH_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_BUILD_FROM_FACE_GRAPH_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_BUILD_FROM_FACE_GRAPH_H
 
 // Reads a FaceGraph through boost::graph_traits and a vertex point map only,
 // into the arrays a Delta_complex is built from, plus one length per edge.

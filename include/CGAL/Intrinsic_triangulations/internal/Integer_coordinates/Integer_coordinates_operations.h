@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_INTEGER_COORDINATES_OPERATIONS_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_INTEGER_COORDINATES_OPERATIONS_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_INTEGER_COORDINATES_INTEGER_COORDINATES_OPERATIONS_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_INTEGER_COORDINATES_INTEGER_COORDINATES_OPERATIONS_H
 
 // Out-of-class members of Integer_coordinates (included by Integer_coordinates.h):
 // the coordinate updates of insertions and splits, and the validity check.
@@ -341,4 +341,4 @@ std::string Integer_coordinates<Traits>::check_validity(const Tri& t) const {
 } // namespace Intrinsic_triangulations
 } // namespace CGAL
 
-#endif // CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_INTEGER_COORDINATES_OPERATIONS_H
+#endif // CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_INTEGER_COORDINATES_INTEGER_COORDINATES_OPERATIONS_H

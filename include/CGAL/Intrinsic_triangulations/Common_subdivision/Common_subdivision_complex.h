@@ -1,9 +1,9 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_COMMON_SUBDIVISION_COMPLEX_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_COMMON_SUBDIVISION_COMPLEX_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_COMMON_SUBDIVISION_COMMON_SUBDIVISION_COMPLEX_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_COMMON_SUBDIVISION_COMMON_SUBDIVISION_COMPLEX_H
 
-/// \file Common_subdivision_complex.h
+/// \file Common_subdivision/Common_subdivision_complex.h
 /// The class `Common_subdivision` (the cell complex, its vertices and faces
 /// and where they lie) and its element counts. Built by
 /// `make_common_subdivision()` (`Common_subdivision.h`, which includes this
@@ -11,7 +11,7 @@
 
 #include <CGAL/Intrinsic_triangulations/Delta_complex.h>
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
-#include <CGAL/Intrinsic_triangulations/internal/common_subdivision_access.h>
+#include <CGAL/Intrinsic_triangulations/internal/Common_subdivision/common_subdivision_access.h>
 
 #include <array>
 #include <cstddef>
@@ -195,4 +195,4 @@ private:
 } // namespace Intrinsic_triangulations
 } // namespace CGAL
 
-#endif // CGAL_INTRINSIC_TRIANGULATIONS_COMMON_SUBDIVISION_COMPLEX_H
+#endif // CGAL_INTRINSIC_TRIANGULATIONS_COMMON_SUBDIVISION_COMMON_SUBDIVISION_COMPLEX_H

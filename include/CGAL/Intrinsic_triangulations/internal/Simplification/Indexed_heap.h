@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_INDEXED_HEAP_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_INDEXED_HEAP_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_SIMPLIFICATION_INDEXED_HEAP_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_SIMPLIFICATION_INDEXED_HEAP_H
 
 // A mutable min-priority queue of items 0..n-1 with double keys: a 4-ary heap
 // of (key, item) pairs plus the position of each item, so that a key can be

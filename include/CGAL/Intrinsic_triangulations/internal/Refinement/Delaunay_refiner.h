@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_DELAUNAY_REFINER_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_DELAUNAY_REFINER_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_REFINEMENT_DELAUNAY_REFINER_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_REFINEMENT_DELAUNAY_REFINER_H
 
 // Chew's second algorithm on an intrinsic triangulation: the work behind
 // delaunay_refine() (see doc/refinement.md). Every change goes through the
@@ -9,11 +9,12 @@
 // remove_vertex, flips), so any correspondence policy follows it.
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
-#include <CGAL/Intrinsic_triangulations/Refinement_statistics.h>
+#include <CGAL/Intrinsic_triangulations/Refinement/Refinement_statistics.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/Vector_2.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
-#include <CGAL/Intrinsic_triangulations/internal/local_Delaunay_flips.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/local_Delaunay_flips.h>
+#include <CGAL/Intrinsic_triangulations/internal/Refinement/segments.h>
 #include <CGAL/Intrinsic_triangulations/trace_straight_line.h>
 
 #include <algorithm>
@@ -155,13 +156,8 @@ public:
 
 private:
   double len(Halfedge_index h) const { return Traits::to_double(t_.length(h)); }
-  bool is_segment(Edge_index e) const { return t_.is_boundary(e) || t_.is_constrained(e); }
-  bool is_segment_vertex(Vertex_index v) const {
-    if (t_.is_boundary(v)) return true;
-    for (const Halfedge_index h : t_.halfedges_around_target(v))
-      if (t_.is_constrained(Tri::edge(h))) return true;
-    return false;
-  }
+  bool is_segment(Edge_index e) const { return internal::is_segment(t_, e); }
+  bool is_segment_vertex(Vertex_index v) const { return internal::is_segment_vertex(t_, v); }
   std::size_t insertions() const {
     return stats_.circumcenter_insertions + stats_.segment_splits + stats_.rejected_circumcenters;
   }

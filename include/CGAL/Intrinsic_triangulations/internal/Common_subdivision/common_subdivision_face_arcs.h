@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_COMMON_SUBDIVISION_FACE_ARCS_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_COMMON_SUBDIVISION_FACE_ARCS_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_COMMON_SUBDIVISION_COMMON_SUBDIVISION_FACE_ARCS_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_COMMON_SUBDIVISION_COMMON_SUBDIVISION_FACE_ARCS_H
 
 // The combinatorics of the input edges inside ONE intrinsic face, from the
 // three normal coordinates of its sides alone (no geometry).

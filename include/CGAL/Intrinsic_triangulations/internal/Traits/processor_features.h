@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_PROCESSOR_FEATURES_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_PROCESSOR_FEATURES_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_TRAITS_PROCESSOR_FEATURES_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_TRAITS_PROCESSOR_FEATURES_H
 
 // What the processor offers beyond the instruction set the build targets,
 // asked once at run time (x86-64 with GCC or Clang, which then define

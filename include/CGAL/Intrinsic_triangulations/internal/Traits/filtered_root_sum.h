@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_FILTERED_ROOT_SUM_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_FILTERED_ROOT_SUM_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_TRAITS_FILTERED_ROOT_SUM_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_TRAITS_FILTERED_ROOT_SUM_H
 
 // The exact sign of X1*sqrt(D2) + X2*sqrt(D1) for double lengths, where for
 // each triple (u, v, w): X = u^2 + v^2 - w^2 and D = 4 u^2 v^2 - X^2 (16 times
@@ -21,8 +21,8 @@
 // triangles must not be degenerate (D1, D2 > 0: the strict triangle
 // inequality), for the cosine form.
 
-#include <CGAL/Intrinsic_triangulations/internal/length_formulas.h>
-#include <CGAL/Intrinsic_triangulations/internal/processor_features.h>
+#include <CGAL/Intrinsic_triangulations/internal/Traits/length_formulas.h>
+#include <CGAL/Intrinsic_triangulations/internal/Traits/processor_features.h>
 
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Mpzf.h>

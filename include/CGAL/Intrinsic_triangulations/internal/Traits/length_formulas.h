@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_LENGTH_FORMULAS_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_LENGTH_FORMULAS_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_TRAITS_LENGTH_FORMULAS_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_TRAITS_LENGTH_FORMULAS_H
 
 // Formulas of triangle and diamond geometry from edge lengths, templated over
 // the number type so that the three traits models share one text.

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_INDEX_RANGE_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_INDEX_RANGE_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_INDEX_RANGE_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_INDEX_RANGE_H
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
 

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_SQRT_IN_PLACE_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_SQRT_IN_PLACE_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_SQRT_IN_PLACE_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_SQRT_IN_PLACE_H
 
 // The square roots of many doubles at once (the lengths of a new
 // triangulation from its squared lengths). A loop of std::sqrt is bound by
@@ -11,7 +11,7 @@
 // IEEE square roots like the scalar one: the results are the same, bit for
 // bit (NaN stays NaN; the callers pass no negative value).
 
-#include <CGAL/Intrinsic_triangulations/internal/processor_features.h>
+#include <CGAL/Intrinsic_triangulations/internal/Traits/processor_features.h>
 
 #include <cmath>
 #include <cstddef>

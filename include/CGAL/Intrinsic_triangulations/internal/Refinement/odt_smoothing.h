@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_ODT_SMOOTHING_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_ODT_SMOOTHING_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_REFINEMENT_ODT_SMOOTHING_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_REFINEMENT_ODT_SMOOTHING_H
 
 // Intrinsic optimal Delaunay smoothing of inserted vertices: each free
 // inserted vertex (flat, off segments) moves to the area-weighted average of
@@ -12,12 +12,13 @@
 // correspondence policy hears it.
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
-#include <CGAL/Intrinsic_triangulations/Refinement_statistics.h>
+#include <CGAL/Intrinsic_triangulations/Refinement/Refinement_statistics.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/Vector_2.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/barycentric.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
-#include <CGAL/Intrinsic_triangulations/internal/local_Delaunay_flips.h>
+#include <CGAL/Intrinsic_triangulations/internal/Core/local_Delaunay_flips.h>
+#include <CGAL/Intrinsic_triangulations/internal/Refinement/segments.h>
 
 #include <algorithm>
 #include <array>
@@ -54,13 +55,8 @@ public:
 
 private:
   double len(Halfedge_index h) const { return Traits::to_double(t_.length(h)); }
-  bool is_segment(Edge_index e) const { return t_.is_boundary(e) || t_.is_constrained(e); }
-  bool is_segment_vertex(Vertex_index v) const {
-    if (t_.is_boundary(v)) return true;
-    for (const Halfedge_index h : t_.halfedges_around_target(v))
-      if (t_.is_constrained(Tri::edge(h))) return true;
-    return false;
-  }
+  bool is_segment(Edge_index e) const { return internal::is_segment(t_, e); }
+  bool is_segment_vertex(Vertex_index v) const { return internal::is_segment_vertex(t_, v); }
 
   void move(Vertex_index v) {
     // The star, laid out flat around the origin: p[i] = source(in[i]); face i is (p[i], v, p[i+1]).

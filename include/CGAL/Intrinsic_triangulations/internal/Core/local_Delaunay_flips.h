@@ -1,7 +1,7 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_LOCAL_DELAUNAY_FLIPS_H
-#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_LOCAL_DELAUNAY_FLIPS_H
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_LOCAL_DELAUNAY_FLIPS_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_CORE_LOCAL_DELAUNAY_FLIPS_H
 
 // Lawson flipping seeded with a few edges (those around a local change),
 // through the engine of internal/Core/Lawson_flips.h. `flip_to_Delaunay()`

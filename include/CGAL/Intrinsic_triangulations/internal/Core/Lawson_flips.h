@@ -198,6 +198,12 @@ struct Flip_bound {
   // exceeded <max_flips> flips") is thrown. Without: the loop stops before that
   // flip and empties the queue, leaving the rest as it is.
   const char* throws_as = nullptr;
+
+  // The bound of every Lawson loop: 1000 flips per candidate edge, plus room
+  // for tiny inputs: only a cycle of inexact predicates gets there.
+  static Flip_bound for_candidates(std::size_t candidates, const char* throws_as = nullptr) {
+    return {1000 * (candidates + 10), throws_as};
+  }
 };
 
 struct Lawson_outcome {
@@ -267,7 +273,7 @@ std::size_t flip_every_edge_to_Delaunay(Tri& t, const IsFixed& is_fixed) {
     for (std::size_t i = 0; i < seeded; ++i) stack.push_back(Edge_index(found[i]));
   }
   Queue queue(stack, state, &acute_opposite);
-  const Flip_bound bound{1000 * (std::size_t(t.number_of_edges()) + 10), "flip_to_Delaunay"};
+  const Flip_bound bound = Flip_bound::for_candidates(std::size_t(t.number_of_edges()), "flip_to_Delaunay");
   return run_Lawson_flips(t, queue, is_fixed, bound,
                           [](Halfedge_index, Halfedge_index, const std::array<Halfedge_index, 4>&) {})
       .flips;

@@ -52,7 +52,7 @@ public:
       return dc.is_removed(e) || t_.is_boundary(e) || t_.is_constrained(e);
     };
     Edge_stack queue(stack_);
-    const Flip_bound bound{1000 * (std::size_t(t_.number_of_edges()) + 10), "local Delaunay flipping"};
+    const Flip_bound bound = Flip_bound::for_candidates(std::size_t(t_.number_of_edges()), "local Delaunay flipping");
     return run_Lawson_flips(t_, queue, is_fixed, bound,
                             [&](Halfedge_index h, Halfedge_index o, const std::array<Halfedge_index, 4>&) {
                               touched.push_back(t_.face(h));

@@ -4,6 +4,7 @@
 #define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_INTEGER_COORDINATES_LOCATE_ON_INPUT_H
 
 #include <CGAL/Intrinsic_triangulations/Delta_complex.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geometry/barycentric.h>
 #include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/Coordinate_state.h>
 #include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/trace_over_input.h>
 #include <CGAL/Intrinsic_triangulations/internal/Integer_coordinates/normal_coordinates.h>
@@ -57,11 +58,7 @@ Input_location<FT> locate_near_side(const Integer_coordinates_state<FT>& st, con
   }
   const Vec d = geo.T - geo.S;
   const Vec X = geo.S + alpha * d + beta * perp(d);
-  std::array<FT, 3> b = L.barycentric(X);
-  FT s(0);
-  for (FT& x : b) { if (x < FT(0)) x = FT(0); s = s + x; }
-  for (FT& x : b) x = x / s;
-  return Location::in_face(L.face, b);
+  return Location::in_face(L.face, clamp_to_simplex(L.barycentric(X)));
 }
 
 // Region of the point of normalized barycentric coordinates b in intrinsic face f, and its input location.
@@ -83,7 +80,7 @@ Face_point_data<FT> locate_in_face(const Integer_coordinates_state<FT>& st, cons
   const FT l0 = t.length(hs[0]);
   std::array<Vec, 3> P{Vec{FT(0), FT(0)}, Vec{l0, FT(0)}, Vec{}};
   P[2] = internal::apex_left_of<internal::Base_frame::stored_length>(P[0], P[1], l0, t.length(hs[2]), t.length(hs[1]));
-  const Vec X = b[0] * P[0] + b[1] * P[1] + b[2] * P[2];
+  const Vec X = point_at(P, b);
   for (int k = 0; k < 3; ++k)
     if (b[k] == FT(1)) { out.location = st.loc_[dc.source(hs[k]).idx()]; out.region.corner = -2; return out; }
   // Crossing points of the sides, from their traces.

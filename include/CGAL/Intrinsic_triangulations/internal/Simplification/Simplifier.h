@@ -282,7 +282,7 @@ private:
     Unique_edge_queue<false> queue(stack_, queued_);
     for (const Edge_index e : sides_)
       if (!dc.is_removed(e)) queue.push(e);
-    const Flip_bound bound{1000 * (stack_.size() + 10)};
+    const Flip_bound bound = Flip_bound::for_candidates(stack_.size());
     return run_Lawson_flips(t_, queue, [this](Edge_index e) { return t_.is_constrained(e); }, bound,
                             [this](Halfedge_index, Halfedge_index, const std::array<Halfedge_index, 4>& side) {
                               for (const Halfedge_index g : side) mark_dirty(t_.target(g));

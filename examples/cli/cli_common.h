@@ -306,7 +306,9 @@ int run_on_input(const Common_options& o, Make_line&& make_line) {
 
 // Calls `run.template operator()<Traits, Correspondence>()` with the traits
 // of `o.kernel` and, with --common-subdivision, the integer coordinates of
-// those traits as the correspondence (else none).
+// those traits as the correspondence (else none). The exact kernel always
+// takes the integer coordinates: through them a flip measures a deeply nested
+// new length on the input, which bounds the cost of the exact predicates.
 template <class Run>
 std::string dispatch_kernel(const Common_options& o, Run&& run) {
   const bool coordinates = !o.common_subdivision.empty();
@@ -316,7 +318,8 @@ std::string dispatch_kernel(const Common_options& o, Run&& run) {
   };
   if (o.kernel == "filtered") return with.template operator()<IT::Filtered_intrinsic_traits>();
   if (o.kernel == "double") return with.template operator()<IT::Double_intrinsic_traits>();
-  return with.template operator()<IT::Exact_intrinsic_traits<>>();
+  using Exact = IT::Exact_intrinsic_traits<>;
+  return run.template operator()<Exact, IT::Integer_coordinates<Exact>>();
 }
 
 // ---------------------------------------------------------------------------

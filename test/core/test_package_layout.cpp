@@ -37,7 +37,7 @@ struct Layer {
 Layer layer_of(const std::string& rel) {
   const auto under = [&](const char* prefix) { return rel.rfind(prefix, 0) == 0; };
   static const std::set<std::string> foundations{"Index_types.h", "exceptions.h", "concepts.h", "Named_parameters.h",
-                                                 "Intrinsic_triangulation_traits.h", "Surface_point.h"};
+                                                 "Intrinsic_triangulation_traits.h", "Surface_point.h", "Exact_real.h"};
   if (foundations.count(rel) || under("internal/Traits/")) return {0, "foundations"};
   static const std::set<std::string> core{"Delta_complex.h", "Intrinsic_triangulation.h", "flip_to_Delaunay.h",
                                           "Laplacian.h", "graph_traits_Intrinsic_triangulation.h",

@@ -3,6 +3,7 @@
 #ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_TRIANGULATION_TRAITS_H
 #define CGAL_INTRINSIC_TRIANGULATIONS_INTRINSIC_TRIANGULATION_TRAITS_H
 
+#include <CGAL/Intrinsic_triangulations/Exact_real.h>
 #include <CGAL/Intrinsic_triangulations/concepts.h>
 #include <CGAL/Intrinsic_triangulations/internal/Traits/filtered_root_sum.h>
 #include <CGAL/Intrinsic_triangulations/internal/Traits/length_formulas.h>
@@ -11,6 +12,8 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <type_traits>
 
 /// \file Intrinsic_triangulation_traits.h
 /// The three number traits models: filtered (default), plain double, exact.
@@ -31,6 +34,26 @@ struct Double_length_constructions {
     return flipped_diagonal_of_doubles(ab, bc, ca, ad, db);
   }
 };
+
+// The sign of `f` of the squares of `x...` in interval arithmetic, when the
+// lengths are `Exact_real`s with rational squares and the intervals decide it.
+template <class F, class... X>
+std::optional<Sign> filtered_sign_of_squares(const F& f, const X&... x) {
+  if constexpr ((std::is_same_v<X, Exact_real> && ...)) {
+    if (!(x.has_rational_square() && ...)) return std::nullopt;
+    ((void)x.square_interval(), ...);  // computed (by MPFR) before the rounding mode changes
+    Protect_FPU_rounding<true> protect;
+    try {
+      using I = Interval_nt<false>;
+      return Sign(f(I(x.square_interval().first, x.square_interval().second)...));
+    } catch (Uncertain_conversion_exception&) {
+      return std::nullopt;
+    }
+  } else {
+    (void)f; ((void)x, ...);
+    return std::nullopt;
+  }
+}
 
 } // namespace internal
 
@@ -132,17 +155,23 @@ struct Double_intrinsic_traits : internal::Double_length_constructions {
 
 /// \ingroup PkgIntrinsicTriangulationsTraits
 ///
-/// Fully exact: lengths are real algebraic numbers (`CORE::Expr` by default,
-/// the number type of `CGAL::Exact_predicates_exact_constructions_kernel_with_sqrt`).
-/// Flips compute the new diagonal exactly (nested square roots), and every
-/// predicate is exact, so the intrinsic geometry is preserved exactly by any
-/// sequence of flips. Costs grow with the depth of the expressions: meant for
-/// small inputs and for checking.
+/// Fully exact: lengths are exact real numbers, and every construction and
+/// predicate is exact, so that the intrinsic geometry after any sequence of
+/// operations is exactly the input's. With the default length type,
+/// `Exact_real`, a length is the square root of a rational wherever it can
+/// be (every input edge, since coordinates are rational; on a flat input every
+/// edge a flip makes), and every predicate is a polynomial in the squared
+/// lengths: then the predicates are rational arithmetic, exact ties included.
+/// Elsewhere a flip's new length is the square root of an expression in the
+/// squared lengths of its diamond with one square root (see
+/// `internal::flipped_squared_diagonal`), decided by `CORE::Expr`.
 ///
-/// \tparam ExactFT a number type with exact `sqrt`, comparisons and arithmetic.
+/// \tparam ExactFT a number type with exact `sqrt`, comparisons and arithmetic
+/// (`Exact_real` by default; `CORE::Expr` works too, with expressions that
+/// nest deeper with every flip).
 ///
 /// \cgalModels `IntrinsicTriangulationTraits`
-template <class ExactFT = CORE::Expr>
+template <class ExactFT = Exact_real>
 struct Exact_intrinsic_traits {
   /// The length type.
   using FT = ExactFT;
@@ -153,32 +182,43 @@ struct Exact_intrinsic_traits {
   /// Constructions are exact.
   static constexpr bool has_exact_constructions = true;
 
-  /// Converts to `double` (nearest).
+  /// Converts to `double` (nearest, up to the rounding of a square root).
   static double to_double(const FT& x) { return CGAL::to_double(x); }
   /// Converts a `double` exactly.
   static FT from_double(double x) { return FT(x); }
   /// The exact square root.
   static FT sqrt(const FT& x) { return CGAL::sqrt(x); }
-  /// The exact area.
-  static FT area(const FT& a, const FT& b, const FT& c) { return internal::triangle_area(a, b, c); }
-  /// The exact new diagonal.
+  /// The exact area, from the squared sides.
+  static FT area(const FT& a, const FT& b, const FT& c) {
+    return sqrt(internal::sixteen_area_squared<FT>(a * a, b * b, c * c)) / FT(4);
+  }
+  /// The exact new diagonal: the square root of its square from the squared sides.
   static FT flipped_length(const FT& ab, const FT& bc, const FT& ca, const FT& ad, const FT& db) {
-    return internal::flipped_diagonal(ab, bc, ca, ad, db);
+    return sqrt(internal::flipped_squared_diagonal<FT>(ab * ab, bc * bc, ca * ca, ad * ad, db * db));
   }
   /// The exact sign of the cotangent sum.
   static Sign delaunay_sign(const FT& a, const FT& b, const FT& e, const FT& c, const FT& d) {
-    const FT a2 = a * a, b2 = b * b, e2 = e * e, c2 = c * c, d2 = d * d;
-    return internal::delaunay_sign_from_squares<FT>(a2, b2, e2, c2, d2);
+    if (const std::optional<Sign> s = internal::filtered_sign_of_squares(
+            [](const auto&... x) { return internal::delaunay_sign_from_squares(x...); }, a, b, e, c, d))
+      return *s;
+    return internal::delaunay_sign_from_squares<FT>(a * a, b * b, e * e, c * c, d * d);
   }
   /// The exact sign of the sine of the diamond angle at `A`.
   static Sign convex_corner_sign(const FT& ab, const FT& ac, const FT& bc, const FT& ad, const FT& bd) {
-    const FT ab2 = ab * ab, ac2 = ac * ac, bc2 = bc * bc, ad2 = ad * ad, bd2 = bd * bd;
-    return internal::convex_corner_sign_from_squares<FT>(ab2, ac2, bc2, ad2, bd2);
+    if (const std::optional<Sign> s = internal::filtered_sign_of_squares(
+            [](const auto&... x) { return internal::convex_corner_sign_from_squares(x...); }, ab, ac, bc, ad, bd))
+      return *s;
+    return internal::convex_corner_sign_from_squares<FT>(ab * ab, ac * ac, bc * bc, ad * ad, bd * bd);
   }
-  /// The exact strict triangle inequality.
+  /// The exact strict triangle inequality: for positive sides, the same as a
+  /// positive 16 area^2 (at most one of `b + c - a`, `c + a - b`, `a + b - c`
+  /// can fail to be positive, and the product of the three has its sign).
   static bool strict_triangle_inequality(const FT& a, const FT& b, const FT& c) {
-    return CGAL::is_positive(a) && CGAL::is_positive(b) && CGAL::is_positive(c) && a < b + c && b < c + a &&
-           c < a + b;
+    if (!(CGAL::is_positive(a) && CGAL::is_positive(b) && CGAL::is_positive(c))) return false;
+    if (const std::optional<Sign> s = internal::filtered_sign_of_squares(
+            [](const auto&... x) { return CGAL::sign(internal::sixteen_area_squared(x...)); }, a, b, c))
+      return *s == POSITIVE;
+    return CGAL::is_positive(internal::sixteen_area_squared<FT>(a * a, b * b, c * c));
   }
 };
 

@@ -102,22 +102,25 @@ std::pair<NT, NT> apex_position(const NT& base, const NT& to_first, const NT& to
   return {x, above ? y : -y};
 }
 
-// Length of the other diagonal of the diamond (A,B,C) + (B,A,D) glued along AB.
+// The squared other diagonal of the diamond (A,B,C) + (B,A,D) glued along AB,
+// from the squared sides. Laid out with A at the origin and B on the x-axis,
+// 2|AB| (x_C - x_D) = CA^2 - BC^2 - AD^2 + DB^2 and 2|AB| y_C, -2|AB| y_D are
+// the square roots of 16 area^2 of the two triangles, so that
+// 4 AB^2 CD^2 = (x term)^2 + D1 + D2 + 2 sqrt(D1 D2): one square root, of a
+// product that is a square when both areas are rational (flat inputs) or equal.
 template <class NT>
-NT flipped_diagonal(const NT& ab, const NT& bc, const NT& ca, const NT& ad, const NT& db) {
-  const std::pair<NT, NT> c = apex_position(ab, ca, bc, true);
-  const std::pair<NT, NT> d = apex_position(ab, ad, db, false);
-  const NT dx = c.first - d.first, dy = c.second - d.second;
+NT flipped_squared_diagonal(const NT& ab2, const NT& bc2, const NT& ca2, const NT& ad2, const NT& db2) {
   using CGAL::sqrt;
-  using std::sqrt;
-  return sqrt(dx * dx + dy * dy);
+  const NT d1 = sixteen_area_squared<NT>(ab2, ca2, bc2), d2 = sixteen_area_squared<NT>(ab2, ad2, db2);
+  const NT x = ca2 - bc2 - ad2 + db2;
+  return (x * x + d1 + d2 + NT(2) * sqrt(d1 * d2)) / (NT(4) * ab2);
 }
 
-// flipped_diagonal() in double, with one division and no apex positions:
-// laid out with AB on the x-axis, 2|AB| (x_C - x_D) = (|CA|^2 - |BC|^2) -
+// The length of the other diagonal of the diamond in double, with one
+// division and no apex positions: laid out with AB on the x-axis, 2|AB| (x_C - x_D) = (|CA|^2 - |BC|^2) -
 // (|AD|^2 - |DB|^2), where the |AB|^2 of the two abscissae cancels before
 // any rounding, and 2|AB| (y_C - y_D) is the sum of 4 times the two areas.
-// Its error is of the order of flipped_diagonal()'s in double, about
+// Its error is of the order of the apex positions' (apex_position()) in double, about
 // 2u (1 + condition) at most (the Robustness tests of the flipped diagonal
 // check 8u (1 + condition) against exact arithmetic).
 inline double flipped_diagonal_of_doubles(double ab, double bc, double ca, double ad, double db) {

@@ -1,0 +1,359 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_EXACT_REAL_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_EXACT_REAL_H
+
+/// \file Exact_real.h
+/// `Exact_real`, the length type of the exact traits: a rational, the square
+/// root of a rational, or an algebraic expression.
+
+#include <CGAL/CORE_Expr.h>
+#include <CGAL/Fraction_traits.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/number_type_basic.h>
+
+#include <gmp.h>
+#include <mpfr.h>
+
+#include <cmath>
+#include <iosfwd>
+#include <algorithm>
+#include <concepts>
+#include <limits>
+#include <optional>
+#include <ostream>
+#include <utility>
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+
+/// \ingroup PkgIntrinsicTriangulationsTraits
+///
+/// An exact real number in one of three forms: a rational `q`, a rational
+/// multiple `c sqrt(r)` of the square root of a positive rational `r`, or a
+/// `CORE::Expr`. Every operation is exact; the simple forms are kept wherever
+/// the result has one (rational operands; the square root of a rational; sums
+/// of multiples of the same root; products and quotients of roots), and only
+/// the rest becomes an expression over them.
+///
+/// Why: edge lengths are square roots of squared lengths, and the predicates
+/// of the exact traits are polynomials in the squared lengths. With squared
+/// lengths rational (every input edge: coordinates are rational), the
+/// predicates are rational arithmetic, decided first in interval arithmetic,
+/// and an exact tie costs no more than any other sign. On a flat input the
+/// flipped diagonal of a diamond has a rational square too (its two areas are
+/// rational), so flips never leave the simple forms, and a triangle laid out
+/// on a base of length `sqrt(r)` has its coordinates in multiples of that
+/// root. On a curved input the new length of a flip is the square root of
+/// `x + y sqrt(z)` with rational `x`, `y`, `z`: an expression of depth two over
+/// rationals, not a nest of the diamond's own expressions. An expression made
+/// by a square root keeps its radicand, so that its square is exact without a
+/// multiplication.
+///
+/// \cgalModels `FieldWithSqrt`, `RealEmbeddable`
+class Exact_real {
+public:
+  /// The rational type.
+  using Rational = CORE::BigRat;
+  /// The expression type.
+  using Expression = CORE::Expr;
+  /// The form of the number.
+  enum class Form : unsigned char { rational, root_of_rational, expression };
+
+  /// Zero.
+  Exact_real() = default;
+  /// The integer `i`.
+  template <std::integral I>
+  Exact_real(I i) : q_(integer_rational(i)) {}
+  /// The double `d`, exactly (precondition: finite).
+  Exact_real(double d) : q_(Rational(d)) { CGAL_precondition(std::isfinite(d)); }
+  /// The rational `q`.
+  explicit Exact_real(const Rational& q) : q_(q) {}
+  /// The expression `e`.
+  explicit Exact_real(const Expression& e) : form_(Form::expression), e_(e) {}
+
+  /// The form of the number.
+  Form form() const { return form_; }
+  /// Whether the number is in the rational form.
+  bool is_rational() const { return form_ == Form::rational; }
+  /// The rational value (precondition: `is_rational()`).
+  const Rational& rational() const { return q_; }
+  /// The nesting of square roots: 0 for rationals, 1 for roots of rationals,
+  /// one more than its radicand's for a square root, the largest of its
+  /// operands' for an operation.
+  int root_depth() const { return form_ == Form::expression ? depth_ : int(form_ == Form::root_of_rational); }
+  /// Whether the square is known as a rational: the rational and root forms.
+  bool has_rational_square() const { return form_ != Form::expression; }
+  /// The square as a rational (precondition: `has_rational_square()`).
+  Rational rational_square() const {
+    if (form_ == Form::rational) return q_ * q_;
+    return is_one(q_) ? r_ : q_ * q_ * r_;
+  }
+  /// An interval of doubles containing the square (precondition:
+  /// `has_rational_square()`), computed once: predicates on squared lengths
+  /// try it before rational arithmetic.
+  const std::pair<double, double>& square_interval() const {
+    if (!square_interval_) {
+      const std::pair<double, double> c = rational_interval(q_);
+      Interval_nt<true> i = CGAL::square(Interval_nt<true>(c.first, c.second));
+      if (form_ == Form::root_of_rational) {
+        const std::pair<double, double> r = rational_interval(r_);
+        i = i * Interval_nt<true>(r.first, r.second);
+      }
+      square_interval_ = std::make_pair(i.inf(), i.sup());
+    }
+    return *square_interval_;
+  }
+
+  /// The square root of a rational `q >= 0`: rational when `q` is the square of one.
+  static Exact_real sqrt_of_rational(const Rational& q) { return root_multiple(Rational(1), q); }
+
+  /// The number as an expression.
+  const Expression& expression() const {
+    if (!e_) {
+      if (form_ == Form::rational) e_ = Expression(q_);
+      else if (is_one(q_)) e_ = CORE::sqrt(Expression(r_));
+      else e_ = Expression(q_) * CORE::sqrt(Expression(r_));
+    }
+    return *e_;
+  }
+
+  /// The square, exactly: without a multiplication for a square root.
+  Exact_real square() const {
+    if (form_ != Form::expression) return Exact_real(rational_square());
+    if (radicand_) return expression_of(*radicand_, depth_ - 1);
+    return expression_of(*e_ * *e_, depth_);
+  }
+
+  /// The square root (precondition: non-negative).
+  friend Exact_real sqrt(const Exact_real& x) {
+    if (x.form_ == Form::rational) {
+      CGAL_precondition(mpq_sgn(x.q_.get_mp()) >= 0);
+      return sqrt_of_rational(x.q_);
+    }
+    Exact_real r(CORE::sqrt(x.expression()));
+    r.radicand_ = x.expression();
+    r.depth_ = static_cast<unsigned char>((std::min)(x.root_depth() + 1, 255));
+    return r;
+  }
+
+  friend Exact_real operator-(const Exact_real& x) {
+    if (x.form_ == Form::expression) return expression_of(-*x.e_, x.root_depth());
+    Exact_real r;
+    r.form_ = x.form_;
+    r.q_ = -x.q_;
+    r.r_ = x.r_;
+    return r;
+  }
+  friend Exact_real operator+(const Exact_real& x) { return x; }
+
+  friend Exact_real operator+(const Exact_real& a, const Exact_real& b) {
+    if (a.form_ == Form::rational && b.form_ == Form::rational) return Exact_real(a.q_ + b.q_);
+    if (a.is_zero_rational()) return b;
+    if (b.is_zero_rational()) return a;
+    if (a.same_root(b)) return root_multiple(a.q_ + b.q_, a.r_, true);
+    return expression_of(a.expression() + b.expression(), (std::max)(a.root_depth(), b.root_depth()));
+  }
+  friend Exact_real operator-(const Exact_real& a, const Exact_real& b) {
+    if (a.form_ == Form::rational && b.form_ == Form::rational) return Exact_real(a.q_ - b.q_);
+    if (b.is_zero_rational()) return a;
+    if (a.same_root(b)) return root_multiple(a.q_ - b.q_, a.r_, true);
+    return expression_of(a.expression() - b.expression(), (std::max)(a.root_depth(), b.root_depth()));
+  }
+  friend Exact_real operator*(const Exact_real& a, const Exact_real& b) {
+    if (&a == &b) return a.square();
+    if (a.form_ == Form::rational && b.form_ == Form::rational) return Exact_real(a.q_ * b.q_);
+    if (a.is_zero_rational() || b.is_zero_rational()) return Exact_real();
+    if (a.has_rational_square() && b.has_rational_square()) {
+      if (a.form_ == Form::rational) return root_multiple(a.q_ * b.q_, b.r_, true);
+      if (b.form_ == Form::rational) return root_multiple(a.q_ * b.q_, a.r_, true);
+      if (a.same_root(b)) return Exact_real(a.q_ * b.q_ * a.r_);
+      return root_multiple(a.q_ * b.q_, a.r_ * b.r_);
+    }
+    return expression_of(a.expression() * b.expression(), (std::max)(a.root_depth(), b.root_depth()));
+  }
+  friend Exact_real operator/(const Exact_real& a, const Exact_real& b) {
+    CGAL_precondition(b.sign() != ZERO);
+    if (a.form_ == Form::rational && b.form_ == Form::rational) return Exact_real(a.q_ / b.q_);
+    if (a.is_zero_rational()) return Exact_real();
+    if (a.has_rational_square() && b.has_rational_square()) {
+      // 1 / (c sqrt(r)) = sqrt(r) / (c r).
+      if (b.form_ == Form::rational) return root_multiple(a.q_ / b.q_, a.r_, true);
+      if (a.form_ == Form::rational) return root_multiple(a.q_ / (b.q_ * b.r_), b.r_, true);
+      if (a.same_root(b)) return Exact_real(a.q_ / b.q_);
+      return root_multiple(a.q_ / (b.q_ * b.r_), a.r_ * b.r_);
+    }
+    return expression_of(a.expression() / b.expression(), (std::max)(a.root_depth(), b.root_depth()));
+  }
+  Exact_real& operator+=(const Exact_real& b) { return *this = *this + b; }
+  Exact_real& operator-=(const Exact_real& b) { return *this = *this - b; }
+  Exact_real& operator*=(const Exact_real& b) { return *this = (&b == this ? square() : *this * b); }
+  Exact_real& operator/=(const Exact_real& b) { return *this = *this / b; }
+
+  /// The sign.
+  Sign sign() const {
+    if (form_ == Form::expression) return Sign(e_->sign());
+    return Sign(mpq_sgn(q_.get_mp()));
+  }
+
+  /// The exact comparison.
+  friend Comparison_result compare(const Exact_real& a, const Exact_real& b) {
+    if (a.form_ == Form::rational && b.form_ == Form::rational) return Comparison_result(CGAL::sign(cmp(a.q_, b.q_)));
+    if (a.has_rational_square() && b.has_rational_square()) {
+      const Sign sa = a.sign(), sb = b.sign();
+      if (sa != sb) return sa < sb ? SMALLER : LARGER;
+      if (sa == ZERO) return EQUAL;
+      // Same sign: compare the absolute values through their squares.
+      const Comparison_result c = Comparison_result(CGAL::sign(cmp(a.rational_square(), b.rational_square())));
+      return sa == POSITIVE ? c : Comparison_result(-int(c));
+    }
+    return Comparison_result(CGAL::sign(a.expression().cmp(b.expression())));
+  }
+  friend bool operator<(const Exact_real& a, const Exact_real& b) { return compare(a, b) == SMALLER; }
+  friend bool operator>(const Exact_real& a, const Exact_real& b) { return compare(a, b) == LARGER; }
+  friend bool operator<=(const Exact_real& a, const Exact_real& b) { return compare(a, b) != LARGER; }
+  friend bool operator>=(const Exact_real& a, const Exact_real& b) { return compare(a, b) != SMALLER; }
+  friend bool operator==(const Exact_real& a, const Exact_real& b) { return compare(a, b) == EQUAL; }
+  friend bool operator!=(const Exact_real& a, const Exact_real& b) { return compare(a, b) != EQUAL; }
+
+  /// An approximation by a `double`: the nearest for rationals, within two
+  /// units in the last place for roots, CORE's for expressions.
+  double to_double() const {
+    switch (form_) {
+      case Form::rational: return rounded(q_, MPFR_RNDN);
+      case Form::root_of_rational: return rounded(q_, MPFR_RNDN) * std::sqrt(rounded(r_, MPFR_RNDN));
+      default: return CGAL::to_double(*e_);
+    }
+  }
+
+  /// An interval of doubles containing the number.
+  std::pair<double, double> to_interval() const {
+    switch (form_) {
+      case Form::rational: return rational_interval(q_);
+      case Form::root_of_rational: {
+        const std::pair<double, double> c = rational_interval(q_), r = rational_interval(r_);
+        const Interval_nt<true> v =
+            Interval_nt<true>(c.first, c.second) * CGAL::sqrt(Interval_nt<true>(r.first, r.second));
+        return {v.inf(), v.sup()};
+      }
+      default: return CGAL::to_interval(*e_);
+    }
+  }
+
+  friend std::ostream& operator<<(std::ostream& os, const Exact_real& x) {
+    switch (x.form_) {
+      case Form::rational: return os << x.q_;
+      case Form::root_of_rational: return os << x.q_ << "*sqrt(" << x.r_ << ")";
+      default: return os << *x.e_;
+    }
+  }
+
+private:
+  static Exact_real expression_of(const Expression& e, int depth) {
+    Exact_real r(e);
+    r.depth_ = static_cast<unsigned char>(depth < 0 ? 0 : depth);
+    return r;
+  }
+
+  template <std::integral I>
+  static Rational integer_rational(I i) {
+    if constexpr (std::is_signed_v<I>) return Rational(static_cast<long>(i));
+    else return Rational(static_cast<unsigned long>(i));
+  }
+
+  static bool is_one(const Rational& q) {
+    return mpz_cmp_ui(mpq_numref(q.get_mp()), 1) == 0 && mpz_cmp_ui(mpq_denref(q.get_mp()), 1) == 0;
+  }
+  static bool is_perfect_square(const Rational& q) {
+    return mpz_perfect_square_p(mpq_numref(q.get_mp())) && mpz_perfect_square_p(mpq_denref(q.get_mp()));
+  }
+
+  // c sqrt(r), for r >= 0 (`r_is_not_square`: known not to be a rational square).
+  static Exact_real root_multiple(const Rational& c, const Rational& r, bool r_is_not_square = false) {
+    Exact_real x;
+    if (mpq_sgn(c.get_mp()) == 0 || mpq_sgn(r.get_mp()) == 0) return x;
+    if (!r_is_not_square && is_perfect_square(r)) {
+      Rational s;
+      mpz_sqrt(mpq_numref(s.get_mp()), mpq_numref(r.get_mp()));
+      mpz_sqrt(mpq_denref(s.get_mp()), mpq_denref(r.get_mp()));  // still coprime
+      x.q_ = c * s;
+      return x;
+    }
+    x.form_ = Form::root_of_rational;
+    x.q_ = c;
+    x.r_ = r;
+    return x;
+  }
+
+  bool same_root(const Exact_real& b) const {
+    return form_ == Form::root_of_rational && b.form_ == Form::root_of_rational &&
+           (r_.get_mp() == b.r_.get_mp() || mpq_equal(r_.get_mp(), b.r_.get_mp()));
+  }
+
+  bool is_zero_rational() const { return form_ == Form::rational && mpq_sgn(q_.get_mp()) == 0; }
+
+  // q rounded to a double in the direction `rounding` (mpq_get_d only truncates).
+  static double rounded(const Rational& q, mpfr_rnd_t rounding) {
+    mpfr_t x;
+    mpfr_init2(x, 53);
+    mpfr_set_q(x, q.get_mp(), rounding);
+    const double d = mpfr_get_d(x, rounding);
+    mpfr_clear(x);
+    return d;
+  }
+  static std::pair<double, double> rational_interval(const Rational& q) {
+    return {rounded(q, MPFR_RNDD), rounded(q, MPFR_RNDU)};
+  }
+
+  Form form_ = Form::rational;
+  unsigned char depth_ = 1;  // expression: root_depth() (1 when unknown: an expression given by the user)
+  Rational q_;  // rational: the value; root_of_rational: the coefficient c (non-zero)
+  Rational r_;  // root_of_rational: the radicand r (positive, not a rational square)
+  mutable std::optional<Expression> e_;  // the value, for expressions; a cache for the other forms
+  mutable std::optional<std::pair<double, double>> square_interval_;
+  std::optional<Expression> radicand_;  // for an expression made by sqrt(): its square
+};
+
+} // namespace Intrinsic_triangulations
+
+template <>
+class Algebraic_structure_traits<Intrinsic_triangulations::Exact_real>
+    : public Algebraic_structure_traits_base<Intrinsic_triangulations::Exact_real, Field_with_sqrt_tag> {
+public:
+  typedef Tag_true Is_exact;
+  typedef Tag_true Is_numerical_sensitive;
+  class Sqrt : public CGAL::cpp98::unary_function<Type, Type> {
+  public:
+    Type operator()(const Type& x) const { return sqrt(x); }
+  };
+};
+
+template <>
+class Real_embeddable_traits<Intrinsic_triangulations::Exact_real>
+    : public INTERN_RET::Real_embeddable_traits_base<Intrinsic_triangulations::Exact_real, CGAL::Tag_true> {
+public:
+  class Sgn : public CGAL::cpp98::unary_function<Type, ::CGAL::Sign> {
+  public:
+    ::CGAL::Sign operator()(const Type& x) const { return x.sign(); }
+  };
+  class Compare : public CGAL::cpp98::binary_function<Type, Type, Comparison_result> {
+  public:
+    Comparison_result operator()(const Type& x, const Type& y) const { return compare(x, y); }
+  };
+  class Abs : public CGAL::cpp98::unary_function<Type, Type> {
+  public:
+    Type operator()(const Type& x) const { return x.sign() == NEGATIVE ? -x : x; }
+  };
+  class To_double : public CGAL::cpp98::unary_function<Type, double> {
+  public:
+    double operator()(const Type& x) const { return x.to_double(); }
+  };
+  class To_interval : public CGAL::cpp98::unary_function<Type, std::pair<double, double>> {
+  public:
+    std::pair<double, double> operator()(const Type& x) const { return x.to_interval(); }
+  };
+};
+
+} // namespace CGAL
+
+#endif

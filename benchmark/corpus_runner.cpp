@@ -6,7 +6,8 @@
 //   double    the same with Double_intrinsic_traits
 //   CGAL IDT  CGAL::Heat_method_3::Intrinsic_Delaunay_triangulation_3<Mesh>(mesh)
 //   exact     (with --exact, on meshes of at most --exact-max-faces faces)
-//             the same with Exact_intrinsic_traits<CORE::Expr>
+//             the same with Exact_intrinsic_traits<> (the time tables then add
+//             the ratio exact/filtered per mesh and its median over the meshes)
 // each --repeat times (default 7), interleaved (one run of every method per
 // round, the rounds taking every order of the methods in turn, so that each
 // method follows each other one equally often: a run right after CGAL's IDT
@@ -428,16 +429,33 @@ int main(int argc, char** argv) {
   const auto table = [&](Times times) {
     std::cout << "| mesh | faces | filtered | double | CGAL IDT |";
     if (opt.exact) std::cout << " exact |";
-    std::cout << " CGAL/filtered | filtered/double |\n";
-    std::cout << "|---|---:|---:|---:|---:|";
+    std::cout << " CGAL/filtered | filtered/double |";
+    if (opt.exact) std::cout << " exact/filtered |";
+    std::cout << "\n|---|---:|---:|---:|---:|";
     if (opt.exact) std::cout << "---:|";
-    std::cout << "---:|---:|\n";
+    std::cout << "---:|---:|";
+    if (opt.exact) std::cout << "---:|";
+    std::cout << "\n";
+    std::vector<double> exact_ratios;
     for (const Row& row : rows) {
       std::cout << "| " << row.mesh << " | " << row.faces << " | " << cell(row, times, 0) << " | "
                 << cell(row, times, 1) << " | " << cell(row, times, 2) << " |";
       if (opt.exact) std::cout << " " << cell(row, times, exact_index) << " |";
-      std::cout << " " << ratio(row, times, 2, 0) << " | " << ratio(row, times, 0, 1) << " |\n";
+      std::cout << " " << ratio(row, times, 2, 0) << " | " << ratio(row, times, 0, 1) << " |";
+      if (opt.exact) {
+        std::cout << " " << ratio(row, times, exact_index, 0) << " |";
+        const auto& t = row.*times;
+        if (row.errors[exact_index].empty() && row.errors[0].empty() && !t[exact_index].empty() && !t[0].empty() &&
+            median(t[0]) > 0)
+          exact_ratios.push_back(median(t[exact_index]) / median(t[0]));
+      }
+      std::cout << "\n";
     }
+    // The ratio of the exact kernel's cost to the default's is the number the
+    // exact kernel's targets are about: its median over the meshes it ran on.
+    if (opt.exact)
+      std::cout << "\nexact/filtered: median " << (exact_ratios.empty() ? std::string("—") : fmt(median(exact_ratios), 2))
+                << " over " << exact_ratios.size() << " meshes\n";
   };
 
   char date[64];

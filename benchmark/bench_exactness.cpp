@@ -31,9 +31,11 @@
 // Usage: bench_exactness [--families cocircular,scrambled,fan,diamonds,cad] [--small]
 //                        [--cases SUBSTRING,...] [--kernels double,filtered,exact]
 //                        [--steps flips,subdivision,refine] [--time-limit S] [--memory-limit MB]
-//                        [--corpus DIR] [--corpus-max-faces N] [--format markdown|csv] [--list]
+//                        [--corpus DIR] [--corpus-max-faces N] [--format markdown|csv] [--failures-only]
+//                        [--list]
 // Default: every generated case, every kernel and step, 60 s, 4096 MB,
-// Markdown on stdout (progress on stderr). --corpus adds every .off/.obj/
+// Markdown on stdout (progress on stderr); --failures-only keeps the rows of
+// the inputs where some kernel failed. --corpus adds every .off/.obj/
 // .ply/.stl mesh of DIR with at most --corpus-max-faces faces (default 20000),
 // e.g. build/cgal-data/data/meshes. Exit status 0 unless the options are wrong.
 
@@ -74,7 +76,7 @@ namespace fs = std::filesystem;
 struct Options {
   std::vector<std::string> families, kernels{"double", "filtered", "exact"}, steps{"flips", "subdivision", "refine"};
   std::vector<std::string> case_filters;
-  bool small = false, list = false, csv = false;
+  bool small = false, list = false, csv = false, failures_only = false;
   double time_limit_s = 60;
   std::size_t memory_limit_mb = 4096;
   std::string corpus;
@@ -86,7 +88,7 @@ struct Options {
       << "usage: bench_exactness [--families cocircular,scrambled,fan,diamonds,cad] [--small] [--cases S,...]\n"
          "                       [--kernels double,filtered,exact] [--steps flips,subdivision,refine]\n"
          "                       [--time-limit S] [--memory-limit MB] [--corpus DIR] [--corpus-max-faces N]\n"
-         "                       [--format markdown|csv] [--list]\n";
+         "                       [--format markdown|csv] [--failures-only] [--list]\n";
   std::exit(code);
 }
 
@@ -249,6 +251,7 @@ int main(int argc, char** argv) {
       else if (a == "--cases") opt.case_filters = split_list(value());
       else if (a == "--small") opt.small = true;
       else if (a == "--list") opt.list = true;
+      else if (a == "--failures-only") opt.failures_only = true;
       else if (a == "--time-limit") opt.time_limit_s = std::stod(value());
       else if (a == "--memory-limit") opt.memory_limit_mb = std::stoul(value());
       else if (a == "--corpus") opt.corpus = value();
@@ -327,7 +330,7 @@ int main(int argc, char** argv) {
               << " s per step, " << (end - start) << " s in all.\n\n";
     print_summary(std::cout, rows, opt.kernels);
     std::cout << "\n";
-    print_markdown(std::cout, rows);
+    print_markdown(std::cout, rows, opt.failures_only);
   }
   return 0;
 }

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <map>
 #include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -32,8 +33,23 @@ struct Row {
 };
 
 inline bool not_run(const Step_result& r) { return r.status == "skipped" || r.status == "n/a" || r.status == "-"; }
+// A rejected input is counted once, as rejected, not as a broken refinement.
 inline bool refinement_broken(const Step_result& r) {
-  return r.status == "ok" ? r.broken == 1 : !(not_run(r) || r.status == "timeout" || r.status == "unchecked");
+  return r.status == "ok" ? r.broken == 1
+                          : !(not_run(r) || r.status == "timeout" || r.status == "unchecked" || r.status == "rejected");
+}
+
+// Whether some step of the row failed (what the table sets in bold).
+inline bool has_failure(const Row& row) {
+  for (const auto& [step, r] : row.results) {
+    if (r.status == "cycle" || r.status == "rejected" || r.status == "error" || r.status == "crash" ||
+        r.status == "out of memory")
+      return true;
+    if (step == "flips" && r.status == "ok" && (r.non_Delaunay > 0 || r.folded > 0)) return true;
+    if (step == "subdivision" && r.status == "ok" && r.subdivision_invalid == 1) return true;
+    if (step == "refine" && refinement_broken(r)) return true;
+  }
+  return false;
 }
 
 inline std::string bold_if(bool b, const std::string& s) { return b ? "**" + s + "**" : s; }
@@ -41,7 +57,7 @@ inline std::string bold_if(bool b, const std::string& s) { return b ? "**" + s +
 inline std::string time_cell(const Step_result& r) {
   if (r.status == "timeout") return "timeout";
   if (r.status == "unchecked") return format_number(r.cpu_ms, r.cpu_ms < 10 ? 2 : 0);
-  if (not_run(r)) return "—";
+  if (not_run(r) || r.status == "crash" || r.status == "out of memory") return "—";
   return format_number(r.cpu_ms, r.cpu_ms < 10 ? 2 : 0);
 }
 
@@ -52,12 +68,17 @@ inline std::string status_cell(const Step_result& r) {
   return r.status == "-" ? "—" : r.status;
 }
 
-inline void print_markdown(std::ostream& os, const std::vector<Row>& rows) {
+/// With `failures_only`, only the inputs where some kernel failed somewhere (all their kernels' rows).
+inline void print_markdown(std::ostream& os, const std::vector<Row>& rows, bool failures_only = false) {
+  std::set<std::string> failing;
+  for (const Row& row : rows)
+    if (has_failure(row)) failing.insert(row.case_name);
   os << "| input | faces | kernel | flips | non-Delaunay left | folded | flip ms | subdivision | subdivision ms | "
         "refined min angle | inserted | 30° guarantee | refine ms |\n"
         "|---|---:|---|---:|---:|---:|---:|---|---:|---:|---:|---|---:|\n";
   std::vector<std::string> notes;
   for (const Row& row : rows) {
+    if (failures_only && !failing.count(row.case_name)) continue;
     os << "| " << row.case_name << " | " << row.faces << " | " << row.kernel << " |";
     if (const Step_result* f = row.find("flips")) {
       if (f->status == "ok") {

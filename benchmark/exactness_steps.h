@@ -202,11 +202,19 @@ long long length_oracle(const Tri& t) {
   return n;
 }
 
+// Each kernel in the configuration it is meant for (the CLI's): the exact kernel
+// with integer coordinates, through which a flip of a deeply nested diamond
+// measures its new length on the input; the others without a correspondence.
+template <class Traits>
+using Triangulation_for = std::conditional_t<Traits::has_exact_constructions,
+                                             IT::Intrinsic_triangulation<Traits, IT::Integer_coordinates<Traits>>,
+                                             IT::Intrinsic_triangulation<Traits>>;
+
 template <class Traits>
 Step_result run_flips(const Case& c) {
   return guarded([&](Step_result& r) {
     const double t0 = thread_cpu_ms();
-    IT::Intrinsic_triangulation<Traits> t(c.mesh);
+    Triangulation_for<Traits> t(c.mesh);
     r.flips = (long long)t.flip_to_Delaunay();
     r.cpu_ms = thread_cpu_ms() - t0;
     send_provisional(r);
@@ -258,7 +266,7 @@ template <class Traits>
 Step_result run_refinement(const Case& c) {
   return guarded([&](Step_result& r) {
     const double t0 = thread_cpu_ms();
-    IT::Intrinsic_triangulation<Traits> t(c.mesh);
+    Triangulation_for<Traits> t(c.mesh);
     const IT::Refinement_statistics st = IT::delaunay_refine(t, IT::parameters::min_angle(refinement_bound_deg));
     r.cpu_ms = thread_cpu_ms() - t0;
     r.inserted = (long long)st.inserted_vertices;

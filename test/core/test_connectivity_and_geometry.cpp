@@ -1147,17 +1147,17 @@ TEST(IntrinsicFlip, RefusesANonConvexDiamond) {
 TEST(IntrinsicFlip, ExactTraitsRefuseADiamondWithAStraightCorner) {
   // a=(0,0), b=(2,0), c=(1,1), d=(-1,-1): c, a and d are collinear, the corner at a is exactly pi.
   // Faces (a,b,c) with sides 2, sqrt 2, sqrt 2 and (b,a,d) with sides 2, sqrt 2, sqrt 10.
-  const CORE::Expr s2 = CGAL::sqrt(CORE::Expr(2));
+  const Exact_tri::FT s2 = CGAL::sqrt(Exact_tri::FT(2));
   Exact_tri t(std::vector<std::array<int, 3>>{{0, 1, 2}, {1, 0, 3}},
-              std::vector<std::array<CORE::Expr, 3>>{{CORE::Expr(2), s2, s2}, {CORE::Expr(2), s2, CGAL::sqrt(CORE::Expr(10))}});
+              std::vector<std::array<Exact_tri::FT, 3>>{{Exact_tri::FT(2), s2, s2}, {Exact_tri::FT(2), s2, CGAL::sqrt(Exact_tri::FT(10))}});
   const Edge_index e = find_edge(t, 0, 1);
   EXPECT_FALSE(t.is_strictly_convex(e));
   EXPECT_EQ(t.flip(e), Flip_status::not_strictly_convex);
   // Moving d to (-1,-1.1) makes the diamond strictly convex: |ad|^2 = 2.21, |bd|^2 = 10.21.
   Exact_tri u(std::vector<std::array<int, 3>>{{0, 1, 2}, {1, 0, 3}},
-              std::vector<std::array<CORE::Expr, 3>>{{CORE::Expr(2), s2, s2},
-                                                     {CORE::Expr(2), CGAL::sqrt(CORE::Expr(221) / CORE::Expr(100)),
-                                                      CGAL::sqrt(CORE::Expr(1021) / CORE::Expr(100))}});
+              std::vector<std::array<Exact_tri::FT, 3>>{{Exact_tri::FT(2), s2, s2},
+                                                     {Exact_tri::FT(2), CGAL::sqrt(Exact_tri::FT(221) / Exact_tri::FT(100)),
+                                                      CGAL::sqrt(Exact_tri::FT(1021) / Exact_tri::FT(100))}});
   EXPECT_EQ(u.flip(find_edge(u, 0, 1)), Flip_status::flipped);
 }
 
@@ -1333,7 +1333,7 @@ TEST(IntrinsicInsertion, RemovingInsertedVerticesRestoresTheCountsAndTheArea) {
 TEST(IntrinsicInsertion, RemovingAStraightBoundaryVertexJoinsItsTwoBoundaryEdgesExactly) {
   // With exact lengths the last flip at a split boundary vertex is refused (its corner is exactly
   // pi), so the vertex is removed by joining its boundary edges: the input lengths come back exactly.
-  using Q = CORE::Expr;
+  using Q = Exact_tri::FT;
   Exact_tri t(std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}},
               std::vector<std::array<Q, 3>>{{Q(3), Q(4), Q(5)}, {Q(5), Q(3), Q(4)}});  // the 3 x 4 rectangle
   const Q area = t.face_area(Face_index(0u)) + t.face_area(Face_index(1u));
@@ -1364,7 +1364,7 @@ TEST(IntrinsicInsertion, RemovingAStraightBoundaryVertexJoinsItsTwoBoundaryEdges
 
 TEST(IntrinsicInsertion, ExactTraitsGiveEverySubFaceItsExactCoordinateArea) {
   // The triangle (0,0), (4,0), (1,3), with exact (algebraic) side lengths 4, sqrt 18, sqrt 10.
-  using Q = CORE::Expr;
+  using Q = Exact_tri::FT;
   using QP = std::array<Q, 2>;
   std::vector<QP> pos{{Q(0), Q(0)}, {Q(4), Q(0)}, {Q(1), Q(3)}};
   Exact_tri t(std::vector<std::array<int, 3>>{{0, 1, 2}},

@@ -401,7 +401,7 @@ TEST(Genericity, ExactTraitsReadEpeckAndDoublePointsToTheSameExactLengths) {
       const CORE::Expr d = CORE::Expr(s.points[i][k]) - CORE::Expr(s.points[j][k]);
       d2 = d2 + d * d;
     }
-    EXPECT_TRUE(a.length(e) * a.length(e) == d2);
+    EXPECT_TRUE((a.length(e) * a.length(e)).expression() == d2);
   }
 }
 
@@ -570,7 +570,7 @@ TEST(Genericity, ExactTraitsKeepTheTotalAreaExactlyThroughScramblingAndFlipToDel
       }
     }
   Exact_tri t(make_mesh<CGAL::Surface_mesh<Epeck::Point_3>>(s));
-  CORE::Expr before(0);
+  Exact_tri::FT before(0);
   for (const Face_index f : t.faces()) before = before + t.face_area(f);
   // A few random flips: the cost of exact comparisons grows quickly with the nesting of the
   // square roots that every flip adds.
@@ -578,7 +578,7 @@ TEST(Genericity, ExactTraitsKeepTheTotalAreaExactlyThroughScramblingAndFlipToDel
   const std::size_t flips = t.flip_to_Delaunay();
   EXPECT_GT(flips, 0u);
   EXPECT_TRUE(t.is_Delaunay());
-  CORE::Expr after(0);
+  Exact_tri::FT after(0);
   for (const Face_index f : t.faces()) after = after + t.face_area(f);
   EXPECT_TRUE(after == before) << CGAL::to_double(after) << " vs " << CGAL::to_double(before);
 }
@@ -598,7 +598,7 @@ TEST(Genericity, ExactFlipsOfAFlatMeshRecoverTheExactEuclideanLengths) {
   for (const Edge_index e : t.edges()) {
     const auto [i, j] = sorted_endpoints(t, e);
     const double dx = s.points[i][0] - s.points[j][0], dy = s.points[i][1] - s.points[j][1];
-    EXPECT_TRUE(t.length(e) * t.length(e) == CORE::Expr(dx * dx + dy * dy)) << i << "-" << j;
+    EXPECT_TRUE(t.length(e) * t.length(e) == Exact_tri::FT(dx * dx + dy * dy)) << i << "-" << j;
   }
   EXPECT_TRUE(t.is_Delaunay());
 }

@@ -218,8 +218,9 @@ inline std::string common_subdivision_format(const std::string& path) {
 }
 
 // Which of the shared options a command accepts beyond --out/-o, --mollify,
-// --no-repair, --allow-non-manifold and --check.
-enum class Kernel_options { rejected, accepted };
+// --no-repair, --allow-non-manifold and --check: neither --kernel nor
+// --common-subdivision, --kernel only (`simplify`), or both.
+enum class Kernel_options { rejected, kernel_only, accepted };
 
 // Parses one of the shared options into `o`; returns false if `a` is none of them.
 inline bool parse_common_option(std::string_view a, int& i, int argc, char** argv, Common_options& o,
@@ -242,7 +243,7 @@ inline bool parse_common_option(std::string_view a, int& i, int argc, char** arg
     o.kernel = option_value(a, "--kernel", i, argc, argv);
     if (o.kernel != "filtered" && o.kernel != "double" && o.kernel != "exact")
       throw Usage_error("unknown kernel '" + o.kernel + "' (expected filtered, double or exact)");
-  } else if (matches_option(a, "--common-subdivision")) {
+  } else if (kernel_options == Kernel_options::accepted && matches_option(a, "--common-subdivision")) {
     o.common_subdivision = option_value(a, "--common-subdivision", i, argc, argv);
     common_subdivision_format(o.common_subdivision);
   } else {
@@ -304,19 +305,24 @@ int run_on_input(const Common_options& o, Make_line&& make_line) {
   return std::cout ? 0 : 1;
 }
 
+// Calls `run.template operator()<Traits>()` with the traits of `o.kernel`.
+template <class Run>
+std::string dispatch_traits(const Common_options& o, Run&& run) {
+  if (o.kernel == "filtered") return run.template operator()<IT::Filtered_intrinsic_traits>();
+  if (o.kernel == "double") return run.template operator()<IT::Double_intrinsic_traits>();
+  return run.template operator()<IT::Exact_intrinsic_traits<>>();
+}
+
 // Calls `run.template operator()<Traits, Correspondence>()` with the traits
 // of `o.kernel` and, with --common-subdivision, the integer coordinates of
 // those traits as the correspondence (else none).
 template <class Run>
 std::string dispatch_kernel(const Common_options& o, Run&& run) {
   const bool coordinates = !o.common_subdivision.empty();
-  const auto with = [&]<class Traits>() {
+  return dispatch_traits(o, [&]<class Traits>() {
     return coordinates ? run.template operator()<Traits, IT::Integer_coordinates<Traits>>()
                        : run.template operator()<Traits, IT::No_correspondence>();
-  };
-  if (o.kernel == "filtered") return with.template operator()<IT::Filtered_intrinsic_traits>();
-  if (o.kernel == "double") return with.template operator()<IT::Double_intrinsic_traits>();
-  return with.template operator()<IT::Exact_intrinsic_traits<>>();
+  });
 }
 
 // ---------------------------------------------------------------------------

@@ -5,8 +5,9 @@
 // other commands is in cli_common.h):
 //
 //   intrinsic simplify IN --target-vertices N [--cost curvature|area|mixed:W]
-//                         [--out OUT.itri] [--prolongation P.mtx] [--mollify]
-//                         [--no-repair] [--allow-non-manifold] [--check]
+//                         [--kernel filtered|double|exact] [--out OUT.itri]
+//                         [--prolongation P.mtx] [--mollify] [--no-repair]
+//                         [--allow-non-manifold] [--check]
 //
 // Reads IN, builds its intrinsic triangulation with Tracked_points, removes
 // vertices (intrinsic simplification) down to N, and prints one JSON line.
@@ -25,7 +26,8 @@ namespace {
 
 constexpr const char* simplify_usage_text =
     "usage: intrinsic simplify IN --target-vertices N [--cost curvature|area|mixed:W]\n"
-    "                          [--out OUT.itri] [--prolongation P.mtx] [options]\n"
+    "                          [--kernel filtered|double|exact] [--out OUT.itri]\n"
+    "                          [--prolongation P.mtx] [options]\n"
     "\n"
     "Intrinsic simplification (Liu et al. 2023): flips the intrinsic triangulation of\n"
     "IN to Delaunay, then removes vertices, cheapest first, until N are left: each is\n"
@@ -37,6 +39,8 @@ constexpr const char* simplify_usage_text =
     "  --cost curvature|area|mixed:W\n"
     "                             the removal cost (default curvature; mixed:W is\n"
     "                             (1-W) curvature + W area, 0 <= W <= 1)\n"
+    "  --kernel K                 number traits: 'filtered' (default), 'double' or\n"
+    "                             'exact' (slow; see below)\n"
     "  --out OUT.itri, -o OUT     write the coarse triangulation (.itri)\n"
     "  --prolongation P.mtx       write the prolongation matrix (Matrix Market,\n"
     "                             input vertices x coarse vertices in .itri order)\n"
@@ -49,11 +53,20 @@ constexpr const char* simplify_usage_text =
     "apply (vertices, edges, faces and non_delaunay_edges describe the result;\n"
     "flips counts the Delaunay flips) and removed_vertices, skipped (by reason:\n"
     "loop, flattening_failed, not_removable, last_face), skipped_vertices,\n"
-    "target_vertices, cost, time_ms.simplify.\n";
+    "target_vertices, cost, time_ms.simplify.\n"
+    "\n"
+    "With --kernel exact, every decision taken on lengths is exact on the stored\n"
+    "lengths: the Delaunay tests and flips (so the result is Delaunay by the exact\n"
+    "predicate), the convexity of flipped diamonds, the strict triangle inequality\n"
+    "of every face a scaling or a removal makes. The flattening is approximate: the\n"
+    "scale factor that makes a vertex's angle sum 2 pi solves an equation in arc\n"
+    "cosines that + - * / and square roots cannot solve, so it is found by Newton's\n"
+    "method in double and the stored lengths are multiplied exactly by that rounded\n"
+    "factor (the vertex is flat to about 1e-12 radians). Costs, tracked points and\n"
+    "the prolongation are computed in double with every kernel.\n";
 
-// The shared options simplify accepts: no --kernel (it always uses the
-// filtered traits), no --mollify-delta
-// (mollify_delta stays 1e-5), no --common-subdivision.
+// The shared options simplify accepts: --kernel, but no --mollify-delta
+// (mollify_delta stays 1e-5) and no --common-subdivision.
 struct Simplify_options {
   Common_options base;
   std::string prolongation;
@@ -94,7 +107,7 @@ inline bool parse_simplify(int argc, char** argv, Simplify_options& opt) {
         } else if (matches_option(a, "--prolongation")) {
           opt.prolongation = option_value(a, "--prolongation", i, argc, argv);
         } else {
-          return parse_common_option(a, i, argc, argv, opt.base, Kernel_options::rejected);
+          return parse_common_option(a, i, argc, argv, opt.base, Kernel_options::kernel_only);
         }
         return true;
       });
@@ -123,15 +136,14 @@ inline void write_matrix_market(const std::string& path, const Eigen::SparseMatr
   if (!os) throw IT::Intrinsic_error("cannot write '" + path + "'");
 }
 
-template <class Cost>
-IT::Simplification_result run_simplification(IT::Intrinsic_triangulation<IT::Filtered_intrinsic_traits,
-                                                                          IT::Tracked_points>& tr,
+template <class Traits, class Cost>
+IT::Simplification_result run_simplification(IT::Intrinsic_triangulation<Traits, IT::Tracked_points>& tr,
                                              std::size_t target, Cost cost) {
   return IT::simplify(tr, IT::Simplification::Stop_at_vertex_count(target), IT::parameters::get_cost(cost));
 }
 
-inline std::string run_simplify(const Simplify_options& opt, const Loaded_input& in) {
-  using Traits = IT::Filtered_intrinsic_traits;
+template <class Traits>
+std::string run_simplify(const Simplify_options& opt, const Loaded_input& in) {
   using Tri = IT::Intrinsic_triangulation<Traits, IT::Tracked_points>;
   const Common_options& b = opt.base;
   Step_times time(in.load_ms);
@@ -181,7 +193,9 @@ inline int command_simplify(int argc, char** argv) {
     std::cout << simplify_usage_text;
     return 0;
   }
-  return run_on_input(opt.base, [&](const Loaded_input& in) { return run_simplify(opt, in); });
+  return run_on_input(opt.base, [&](const Loaded_input& in) {
+    return dispatch_traits(opt.base, [&]<class Traits>() { return run_simplify<Traits>(opt, in); });
+  });
 }
 
 } // namespace

@@ -46,7 +46,8 @@ constexpr const char* usage_text =
     "  --help, -h              print this help\n"
     "  --version               print the version\n"
     "\n"
-    "Run 'intrinsic delaunay --help' for the options of delaunay.\n"
+    "Every command takes --kernel filtered|double|exact (the number traits;\n"
+    "default filtered). Run 'intrinsic COMMAND --help' for the options of COMMAND.\n"
     "Errors print one line on stderr and exit with status 2 (usage) or 1 (input).\n";
 
 // One line: newlines and other control characters of a message become spaces.

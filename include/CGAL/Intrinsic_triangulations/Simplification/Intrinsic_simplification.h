@@ -84,6 +84,23 @@ struct Simplification_parameters {
 /// With `Tracked_points` as the correspondence policy, every input vertex
 /// keeps its location in the coarse triangulation (see `prolongation_matrix()`).
 ///
+/// Any traits class works; what it decides exactly (see \ref simplification,
+/// section Kernels): every predicate goes through `Traits` on the stored
+/// lengths, so with exact predicates (`Filtered_intrinsic_traits`,
+/// `Exact_intrinsic_traits`) the Delaunay tests of the flips, the strict
+/// convexity of a diamond before a flip and the strict triangle inequality of
+/// every face a scaling or a removal makes are exact, and the result is
+/// Delaunay by the traits' predicate; with `Exact_intrinsic_traits` the new
+/// lengths are exact too (flipped diagonals, scaled lengths, joined boundary
+/// edges). The flattening is approximate with every traits class: the factor
+/// that makes the angle sum exactly `2 pi` solves an equation in arc cosines of
+/// the lengths, which `+ - * /` and square roots do not solve, so Newton's
+/// method finds it in `double` on `Traits::to_double()` of the lengths (to
+/// `flattening_tolerance`), and the lengths at the vertex are multiplied by
+/// `Traits::from_double()` of that rounded factor, exactly with the exact
+/// traits. Costs, measures and tracked points are `double` with every traits
+/// class.
+///
 /// \param t the triangulation, simplified in place.
 /// \param stop the stop predicate.
 /// \param np named parameters (a `Named_parameters` chain started by a

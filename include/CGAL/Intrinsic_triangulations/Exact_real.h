@@ -22,6 +22,8 @@
 #include <limits>
 #include <optional>
 #include <ostream>
+#include <sstream>
+#include <type_traits>
 #include <utility>
 
 namespace CGAL {
@@ -69,6 +71,11 @@ public:
   Exact_real(double d) : q_(Rational(d)) { CGAL_precondition(std::isfinite(d)); }
   /// The rational `q`.
   explicit Exact_real(const Rational& q) : q_(q) {}
+  /// A rational of another type (`CGAL::Gmpq`, `mpq_class`, `CGAL::Exact_rational`, or any type with
+  /// `CGAL::Fraction_traits`), exactly.
+  template <class Q>
+    requires(std::is_same_v<typename Fraction_traits<Q>::Is_fraction, Tag_true> && !std::is_arithmetic_v<Q>)
+  explicit Exact_real(const Q& q) : q_(rational_of(q)) {}
   /// The expression `e`.
   explicit Exact_real(const Expression& e) : form_(Form::expression), e_(e) {}
 
@@ -249,6 +256,30 @@ public:
   }
 
 private:
+  // Through GMP where the type exposes it, else through the decimal digits of
+  // its numerator and denominator.
+  template <class Q>
+  static Rational rational_of(const Q& q) {
+    if constexpr (requires { q.get_mpq_t(); }) {
+      return Rational(q.get_mpq_t());
+    } else if constexpr (requires { q.mpq(); }) {
+      return Rational(q.mpq());
+    } else {
+      using FTr = Fraction_traits<Q>;
+      typename FTr::Numerator_type num;
+      typename FTr::Denominator_type den;
+      typename FTr::Decompose()(q, num, den);
+      std::ostringstream sn, sd;
+      sn << num;
+      sd << den;
+      Rational r;
+      mpz_set_str(mpq_numref(r.get_mp()), sn.str().c_str(), 10);
+      mpz_set_str(mpq_denref(r.get_mp()), sd.str().c_str(), 10);
+      mpq_canonicalize(r.get_mp());
+      return r;
+    }
+  }
+
   static Exact_real expression_of(const Expression& e, int depth) {
     Exact_real r(e);
     r.depth_ = static_cast<unsigned char>(depth < 0 ? 0 : depth);

@@ -56,8 +56,9 @@ Common_subdivision_summary write_common_subdivision(const Tri& tr, const Input_m
 template <class Tri, class Input_mesh>
 Common_subdivision_summary write_common_subdivision_if_tracked(const Tri& tr, const Input_mesh& mesh,
                                                                const std::string& path, Step_times& time) {
+  // The exact kernel runs with integer coordinates without --common-subdivision too.
   if constexpr (!std::is_same_v<typename Tri::Correspondence_type, IT::No_correspondence>)
-    return write_common_subdivision(tr, mesh, path, time);
+    return path.empty() ? Common_subdivision_summary{} : write_common_subdivision(tr, mesh, path, time);
   else
     return {};
 }

@@ -179,15 +179,22 @@ TEST(ExactTraits, TakeExactInputCoordinatesWithoutRounding) {
 }
 
 // On a flat input with rational coordinates every flip's new length has a
-// rational square, the flips end Delaunay by the exact predicate, and the new
-// squared lengths are the squared distances between the ends' positions.
+// rational square, the flips end Delaunay by the exact predicate, the total
+// area is rational and unchanged, and the new squared lengths are the squared
+// distances between the ends' positions.
 TEST(ExactTraits, FlipsOfAFlatInputStayRational) {
   using K = CGAL::Exact_predicates_exact_constructions_kernel;
   const auto mesh = scrambled_flat_grid<K>(12, 11);
   IT::Intrinsic_triangulation<IT::Exact_intrinsic_traits<>> t(mesh);
+  R area_before(0);
+  for (const auto f : t.faces()) area_before += t.face_area(f);
   const std::size_t flips = t.flip_to_Delaunay();
   EXPECT_GT(flips, 0u);
   EXPECT_TRUE(t.is_Delaunay());
+  R area_after(0);
+  for (const auto f : t.faces()) area_after += t.face_area(f);
+  EXPECT_TRUE(area_after.is_rational());
+  EXPECT_EQ(area_after, area_before);
   std::vector<K::Point_3> position;
   for (const auto v : vertices(mesh)) position.push_back(mesh.point(v));
   for (const auto e : t.edges()) {

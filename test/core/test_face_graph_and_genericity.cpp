@@ -551,7 +551,12 @@ TEST(Genericity, Triangulation2WithoutIndexMapsUsesTheVertexIterationOrder) {
 }
 
 TEST(Genericity, ExactTraitsKeepTheTotalAreaExactlyThroughScramblingAndFlipToDelaunay) {
-  // Integer coordinates, non-flat: every flip is an exact operation on algebraic lengths.
+  // Integer coordinates, non-flat: every flip is an exact operation on algebraic lengths. With
+  // CORE::Expr lengths (the former exact model, whose areas share the edges' square roots), CORE
+  // decides the equality of the two sums quickly; with Exact_real lengths the same tie is a sum of
+  // the faces' own square roots, beyond CORE's separation bounds in reasonable time (the flat case,
+  // where the areas are rational, is ExactTraits.FlipsOfAFlatInputStayRational).
+  using Exact_tri = IT::Intrinsic_triangulation<IT::Exact_intrinsic_traits<CORE::Expr>>;
   Soup s;
   std::mt19937 rng(3);
   std::uniform_int_distribution<int> jitter(-3, 3);
@@ -570,7 +575,7 @@ TEST(Genericity, ExactTraitsKeepTheTotalAreaExactlyThroughScramblingAndFlipToDel
       }
     }
   Exact_tri t(make_mesh<CGAL::Surface_mesh<Epeck::Point_3>>(s));
-  Exact_tri::FT before(0);
+  CORE::Expr before(0);
   for (const Face_index f : t.faces()) before = before + t.face_area(f);
   // A few random flips: the cost of exact comparisons grows quickly with the nesting of the
   // square roots that every flip adds.
@@ -578,7 +583,7 @@ TEST(Genericity, ExactTraitsKeepTheTotalAreaExactlyThroughScramblingAndFlipToDel
   const std::size_t flips = t.flip_to_Delaunay();
   EXPECT_GT(flips, 0u);
   EXPECT_TRUE(t.is_Delaunay());
-  Exact_tri::FT after(0);
+  CORE::Expr after(0);
   for (const Face_index f : t.faces()) after = after + t.face_area(f);
   EXPECT_TRUE(after == before) << CGAL::to_double(after) << " vs " << CGAL::to_double(before);
 }

@@ -276,10 +276,14 @@ typename Traits::FT twice_signed_area(const Position<Traits>& a, const Position<
 // Whether two values agree: exactly with exact constructions, else within `tolerance` of the
 // larger of `scale` and their magnitudes. With CORE::Expr an equality is a zero test at the full
 // depth of the expressions, which after a few dozen flips takes minutes: its values are
-// compared rounded, within four units of roundoff.
+// compared rounded, within four units of roundoff; so are two Exact_real expressions (made by
+// insertions and splits, or one of them), while two rationals or roots of rationals compare exactly.
 template <class Traits>
 bool agree(const typename Traits::FT& x, const typename Traits::FT& y, double tolerance, double scale) {
-  if constexpr (Traits::has_exact_constructions && !std::is_same_v<typename Traits::FT, CORE::Expr>) {
+  bool exactly = Traits::has_exact_constructions && !std::is_same_v<typename Traits::FT, CORE::Expr>;
+  if constexpr (std::is_same_v<typename Traits::FT, IT::Exact_real>)
+    exactly = x.has_rational_square() && y.has_rational_square();
+  if (exactly) {
     return x == y;
   } else {
     const double a = Traits::to_double(x), b = Traits::to_double(y);

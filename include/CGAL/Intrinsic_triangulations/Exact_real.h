@@ -24,6 +24,7 @@
 #include <ostream>
 #include <sstream>
 #include <type_traits>
+#include <unordered_map>
 #include <utility>
 
 namespace CGAL {
@@ -119,8 +120,8 @@ public:
   const Expression& expression() const {
     if (!e_) {
       if (form_ == Form::rational) e_ = Expression(q_);
-      else if (is_one(q_)) e_ = CORE::sqrt(Expression(r_));
-      else e_ = Expression(q_) * CORE::sqrt(Expression(r_));
+      else if (is_one(q_)) e_ = radical(r_);
+      else e_ = Expression(q_) * radical(r_);
     }
     return *e_;
   }
@@ -129,7 +130,7 @@ public:
   Exact_real square() const {
     if (form_ != Form::expression) return Exact_real(rational_square());
     if (radicand_) return expression_of(*radicand_, depth_ - 1);
-    return expression_of(*e_ * *e_, depth_);
+    return expression_of(expression() * expression(), depth_);
   }
 
   /// The square root (precondition: non-negative).
@@ -145,7 +146,7 @@ public:
   }
 
   friend Exact_real operator-(const Exact_real& x) {
-    if (x.form_ == Form::expression) return expression_of(-*x.e_, x.root_depth());
+    if (x.form_ == Form::expression) return expression_of(-x.expression(), x.root_depth());
     Exact_real r;
     r.form_ = x.form_;
     r.q_ = -x.q_;
@@ -199,7 +200,7 @@ public:
 
   /// The sign.
   Sign sign() const {
-    if (form_ == Form::expression) return Sign(e_->sign());
+    if (form_ == Form::expression) return Sign(expression().sign());
     return Sign(mpq_sgn(q_.get_mp()));
   }
 
@@ -229,7 +230,7 @@ public:
     switch (form_) {
       case Form::rational: return rounded(q_, MPFR_RNDN);
       case Form::root_of_rational: return rounded(q_, MPFR_RNDN) * std::sqrt(rounded(r_, MPFR_RNDN));
-      default: return CGAL::to_double(*e_);
+      default: return CGAL::to_double(expression());
     }
   }
 
@@ -243,7 +244,7 @@ public:
             Interval_nt<true>(c.first, c.second) * CGAL::sqrt(Interval_nt<true>(r.first, r.second));
         return {v.inf(), v.sup()};
       }
-      default: return CGAL::to_interval(*e_);
+      default: return CGAL::to_interval(expression());
     }
   }
 
@@ -251,7 +252,7 @@ public:
     switch (x.form_) {
       case Form::rational: return os << x.q_;
       case Form::root_of_rational: return os << x.q_ << "*sqrt(" << x.r_ << ")";
-      default: return os << *x.e_;
+      default: return os << x.expression();
     }
   }
 
@@ -290,6 +291,32 @@ private:
   static Rational integer_rational(I i) {
     if constexpr (std::is_signed_v<I>) return Rational(static_cast<long>(i));
     else return Rational(static_cast<unsigned long>(i));
+  }
+
+  // The expression sqrt(r), one node per radicand (per thread): CORE's
+  // separation bounds grow with the number of distinct square roots in an
+  // expression, so that the same root reached twice (the area of a face
+  // computed again) must be the same node.
+  static const Expression& radical(const Rational& r) {
+    struct Hash {
+      std::size_t operator()(const Rational& q) const {
+        std::size_t h = std::size_t(mpz_sgn(mpq_numref(q.get_mp()))) + 0x9e3779b9u;
+        for (mpz_srcptr z : {mpq_numref(q.get_mp()), mpq_denref(q.get_mp())})
+          for (std::size_t i = 0, n = mpz_size(z); i < n; ++i)
+            h ^= std::size_t(mpz_getlimbn(z, mp_size_t(i))) + 0x9e3779b9u + (h << 6) + (h >> 2);
+        return h;
+      }
+    };
+    struct Equal {
+      bool operator()(const Rational& a, const Rational& b) const { return mpq_equal(a.get_mp(), b.get_mp()) != 0; }
+    };
+    // Never destroyed: CORE's memory pools are thread_local statics made on
+    // first use, which may come after this table and die before it.
+    thread_local auto* nodes = new std::unordered_map<Rational, Expression, Hash, Equal>();
+    if (nodes->size() > (std::size_t(1) << 20)) nodes->clear();  // bounded memory; sharing is an optimization
+    auto it = nodes->find(r);
+    if (it == nodes->end()) it = nodes->emplace(r, CORE::sqrt(Expression(r))).first;
+    return it->second;
   }
 
   static bool is_one(const Rational& q) {

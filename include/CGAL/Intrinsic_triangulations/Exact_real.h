@@ -193,9 +193,13 @@ public:
     }
     return expression_of(a.expression() / b.expression(), (std::max)(a.root_depth(), b.root_depth()));
   }
+  /// Adds `b`.
   Exact_real& operator+=(const Exact_real& b) { return *this = *this + b; }
+  /// Subtracts `b`.
   Exact_real& operator-=(const Exact_real& b) { return *this = *this - b; }
+  /// Multiplies by `b`.
   Exact_real& operator*=(const Exact_real& b) { return *this = (&b == this ? square() : *this * b); }
+  /// Divides by `b` (precondition: non-zero).
   Exact_real& operator/=(const Exact_real& b) { return *this = *this / b; }
 
   /// The sign.
@@ -374,6 +378,8 @@ private:
 
 } // namespace Intrinsic_triangulations
 
+/// \cond SKIP_IN_MANUAL
+// Exact_real as a CGAL number type (CGAL::sqrt, sign, compare, to_double, to_interval).
 template <>
 class Algebraic_structure_traits<Intrinsic_triangulations::Exact_real>
     : public Algebraic_structure_traits_base<Intrinsic_triangulations::Exact_real, Field_with_sqrt_tag> {
@@ -411,6 +417,8 @@ public:
     std::pair<double, double> operator()(const Type& x) const { return x.to_interval(); }
   };
 };
+
+/// \endcond
 
 } // namespace CGAL
 

@@ -2,7 +2,7 @@
 # Builds and tests the project.
 #
 #   scripts/test.sh             build/       Release: build, ctest, Doxygen manual
-#   scripts/test.sh --sanitize  build-asan/  RelWithDebInfo (-O1 -g, assertions
+#   scripts/test.sh --sanitize  build-asan/  RelWithDebInfo (-O0 -g1, assertions
 #                                            on) + ASan/UBSan: build, ctest
 #                                            -LE 'slow|^install$'
 #
@@ -27,8 +27,11 @@ if ((sanitize)); then
   build="build-asan"
   configure_args=(
     -DCMAKE_BUILD_TYPE=RelWithDebInfo
-    # -O1 -g without -DNDEBUG: assertions (assert, CGAL_assertion) stay on.
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g"
+    # Without -DNDEBUG: assertions (assert, CGAL_assertion) stay on. -O0 -g1
+    # (line tables for the sanitizers' stack traces) compiles the instrumented
+    # CGAL templates in 0.4 of the time -O1 -g takes; the tests run longer, but
+    # the build dominates the sanitizer half of CI.
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O0 -g1"
     -DINTRINSIC_SANITIZE=ON
     # GCC 12 with -fsanitize gives false -Wmaybe-uninitialized warnings inside
     # CGAL's and libstdc++'s headers (Constant_property_map, std::regex); the

@@ -14,6 +14,8 @@
 #ifndef INTRINSIC_CLI_CLI_COMMON_H
 #define INTRINSIC_CLI_CLI_COMMON_H
 
+#include "time_limit.h"
+
 #include <CGAL/Intrinsic_triangulations/IO/itri.h>
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
@@ -206,6 +208,7 @@ struct Common_options {
   bool allow_non_manifold = false;
   bool check = false;
   std::string common_subdivision;
+  double time_limit_s = 0;  // --time-limit; 0: none
 };
 
 // The lower-case extension of a --common-subdivision path; a usage error unless off, ply or obj.
@@ -218,7 +221,7 @@ inline std::string common_subdivision_format(const std::string& path) {
 }
 
 // Which of the shared options a command accepts beyond --out/-o, --mollify,
-// --no-repair, --allow-non-manifold and --check: neither --kernel nor
+// --no-repair, --allow-non-manifold, --check and --time-limit: neither --kernel nor
 // --common-subdivision, --kernel only (`simplify`), or both.
 enum class Kernel_options { rejected, kernel_only, accepted };
 
@@ -237,6 +240,11 @@ inline bool parse_common_option(std::string_view a, int& i, int argc, char** arg
     o.allow_non_manifold = true;
   } else if (a == "--check") {
     o.check = true;
+  } else if (matches_option(a, "--time-limit")) {
+    const std::string v = option_value(a, "--time-limit", i, argc, argv);
+    o.time_limit_s = parse_real_option(v, "--time-limit");
+    if (!(o.time_limit_s > 0))
+      throw Usage_error("bad value '" + v + "' for '--time-limit' (expected a positive number of seconds)");
   } else if (kernel_options == Kernel_options::rejected) {
     return false;
   } else if (matches_option(a, "--kernel")) {
@@ -292,6 +300,8 @@ int run_on_input(const Common_options& o, Make_line&& make_line) {
   std::string line;
   {
     Silence_streams silence;
+    const Time_limit limit(o.time_limit_s);
+    Time_limit::set_phase("reading the input");
     Loaded_input in;
     in.t_start = Clock::now();
     IT::Read_options ro;
@@ -299,6 +309,7 @@ int run_on_input(const Common_options& o, Make_line&& make_line) {
     ro.allow_non_manifold_vertex_split = o.allow_non_manifold;
     in.report = IT::read_surface_mesh(o.input, in.mesh, ro);
     in.load_ms = ms_since(in.t_start);
+    Time_limit::set_phase("building the triangulation");
     line = make_line(std::as_const(in));
   }
   std::cout << line << '\n' << std::flush;
@@ -478,6 +489,7 @@ Result_statistics result_statistics(const Tri& tr, bool check, const std::string
 // Writes `tr` to `out` in the .itri format (timed as `write`), with the file's vertex numbers.
 template <class Tri>
 void write_itri_output(const Tri& tr, const std::string& out, const IT::Read_report& rep, Step_times& time) {
+  Time_limit::disarm_active();
   const auto t0 = Clock::now();
   IT::IO::Itri_write_options wo;
   wo.input_vertex_to_file_vertex = rep.vertex_to_file_vertex;

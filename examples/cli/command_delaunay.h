@@ -41,6 +41,8 @@ constexpr const char* delaunay_usage_text =
     "  --allow-non-manifold repair non-manifold edges and vertices by duplicating\n"
     "                       vertices (rejected by default)\n"
     "  --check              also run the (slow) full validity check\n"
+    "  --time-limit S       end with an error line after S seconds (wall clock) of\n"
+    "                       work; nothing is written then\n"
     "  --common-subdivision FILE\n"
     "                       track integer coordinates and write the common\n"
     "                       subdivision of the input and the Delaunay triangulation\n"
@@ -91,10 +93,12 @@ std::string run_delaunay(const Common_options& opt, const Loaded_input& in) {
   Tri tr(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
   const Prepared_input prepared = prepare_input(tr, opt, t0, time, After_mollify::require_nondegenerate);
 
+  Time_limit::set_phase("flipping to Delaunay");
   t0 = Clock::now();
   const std::size_t flips = tr.flip_to_Delaunay();
   time.add("flip", t0);
 
+  Time_limit::set_phase("computing the statistics");
   const Result_statistics after = result_statistics(tr, opt.check, "flipping", time);
   const Common_subdivision_summary subdivision =
       write_common_subdivision_if_tracked(tr, in.mesh, opt.common_subdivision, time);

@@ -45,7 +45,8 @@ constexpr const char* refine_usage_text =
     "                          refine while tracking integer coordinates and write the\n"
     "                          common subdivision of the refined and the input mesh to\n"
     "                          FILE (.off, .ply or .obj; 3D points on the input)\n"
-    "  --mollify, --mollify-delta D, --no-repair, --allow-non-manifold, --check\n"
+    "  --mollify, --mollify-delta D, --no-repair, --allow-non-manifold, --check,\n"
+    "  --time-limit S\n"
     "                          as for 'intrinsic delaunay'\n"
     "  --help, -h              print this help\n"
     "\n"
@@ -148,6 +149,7 @@ std::string run_refine(const Refine_options& opt, const Loaded_input& in) {
   Tri tr(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
   const Prepared_input prepared = prepare_input(tr, b, t0, time, After_mollify::require_nondegenerate);
 
+  Time_limit::set_phase("refining");
   t0 = Clock::now();
   auto np = IT::parameters::min_angle(opt.min_angle)
                 .max_circumradius(opt.max_circumradius)
@@ -157,6 +159,7 @@ std::string run_refine(const Refine_options& opt, const Loaded_input& in) {
                               : IT::delaunay_refine(tr, np);
   time.add("refine", t0);
 
+  Time_limit::set_phase("computing the statistics");
   const Result_statistics after = result_statistics(tr, b.check, "refinement", time);
   const Common_subdivision_summary subdivision =
       write_common_subdivision_if_tracked(tr, in.mesh, b.common_subdivision, time);

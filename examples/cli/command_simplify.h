@@ -7,7 +7,7 @@
 //   intrinsic simplify IN --target-vertices N [--cost curvature|area|mixed:W]
 //                         [--kernel filtered|double|exact] [--out OUT.itri]
 //                         [--prolongation P.mtx] [--mollify] [--no-repair]
-//                         [--allow-non-manifold] [--check]
+//                         [--allow-non-manifold] [--check] [--time-limit S]
 //
 // Reads IN, builds its intrinsic triangulation with Tracked_points, removes
 // vertices (intrinsic simplification) down to N, and prints one JSON line.
@@ -45,7 +45,7 @@ constexpr const char* simplify_usage_text =
     "  --prolongation P.mtx       write the prolongation matrix (Matrix Market,\n"
     "                             input vertices x coarse vertices in .itri order)\n"
     "  --mollify                  mollify degenerate faces first (delta 1e-5)\n"
-    "  --no-repair, --allow-non-manifold, --check\n"
+    "  --no-repair, --allow-non-manifold, --check, --time-limit S\n"
     "                             as for 'intrinsic delaunay'\n"
     "  --help, -h                 print this help\n"
     "\n"
@@ -117,6 +117,7 @@ inline bool parse_simplify(int argc, char** argv, Simplify_options& opt) {
 
 // Writes P in Matrix Market coordinate format (1-based indices).
 inline void write_matrix_market(const std::string& path, const Eigen::SparseMatrix<double>& P) {
+  Time_limit::disarm_active();
   std::ofstream os(path, std::ios::binary | std::ios::trunc);
   if (!os) throw IT::Intrinsic_error("cannot open '" + path + "' for writing");
   std::string buf = "%%MatrixMarket matrix coordinate real general\n% prolongation: input vertices x coarse vertices\n";
@@ -152,6 +153,7 @@ std::string run_simplify(const Simplify_options& opt, const Loaded_input& in) {
   Tri tr(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
   const Prepared_input prepared = prepare_input(tr, b, t0, time, After_mollify::accept_degenerate);
 
+  Time_limit::set_phase("simplifying");
   t0 = Clock::now();
   IT::Simplification_result res;
   if (opt.cost == "curvature") res = run_simplification(tr, opt.target, IT::Simplification::Curvature_cost{});
@@ -159,6 +161,7 @@ std::string run_simplify(const Simplify_options& opt, const Loaded_input& in) {
   else res = run_simplification(tr, opt.target, IT::Simplification::Mixed_cost<>(opt.mixed_weight));
   time.add("simplify", t0);
 
+  Time_limit::set_phase("computing the statistics");
   const Result_statistics after = result_statistics(tr, b.check, "simplification", time);
   if (!b.out.empty()) write_itri_output(tr, b.out, in.report, time);
   if (!opt.prolongation.empty()) {

@@ -33,6 +33,7 @@ struct Common_subdivision_summary {
 template <class Tri, class Input_mesh>
 Common_subdivision_summary write_common_subdivision(const Tri& tr, const Input_mesh& mesh, const std::string& path,
                                                     Step_times& time) {
+  Time_limit::set_phase("building the common subdivision");
   const auto t0 = Clock::now();
   const IT::Common_subdivision<Tri> sub = IT::make_common_subdivision(tr);
   const auto points = IT::common_subdivision_points(sub, mesh);
@@ -41,6 +42,7 @@ Common_subdivision_summary write_common_subdivision(const Tri& tr, const Input_m
   time.add("common_subdivision", t0);
   const auto t1 = Clock::now();
   bool ok = false;
+  Time_limit::disarm_active();
   try {
     ok = CGAL::IO::write_polygon_mesh(path, out, CGAL::parameters::stream_precision(17));
   } catch (const std::exception&) {

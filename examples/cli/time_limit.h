@@ -1,0 +1,83 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// --time-limit S: a wall-clock limit on a command. An exact computation has
+// no point where it could give up by itself (CORE decides a tie at whatever
+// precision its root bounds ask), so a watchdog thread ends the process with
+// the CLI's one error line, naming what the command was doing. It is disarmed
+// before the first output file is written: a file is never left half written.
+#ifndef INTRINSIC_CLI_TIME_LIMIT_H
+#define INTRINSIC_CLI_TIME_LIMIT_H
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
+
+namespace {
+
+class Time_limit {
+public:
+  // No limit for `seconds <= 0`.
+  explicit Time_limit(double seconds) : seconds_(seconds) {
+    if (seconds > 0) {
+      active() = this;
+      watchdog_ = std::thread([this] { watch(); });
+    }
+  }
+  ~Time_limit() {
+    disarm();
+    if (watchdog_.joinable()) watchdog_.join();
+    if (active() == this) active() = nullptr;
+  }
+  Time_limit(const Time_limit&) = delete;
+  Time_limit& operator=(const Time_limit&) = delete;
+
+  // What the command does now, for the message (a string literal).
+  static void set_phase(const char* phase) {
+    if (Time_limit* t = active()) t->phase_.store(phase);
+  }
+  // Ends the limit of the running command, if any (before writing outputs).
+  static void disarm_active() {
+    if (Time_limit* t = active()) t->disarm();
+  }
+
+private:
+  static Time_limit*& active() {
+    static Time_limit* a = nullptr;
+    return a;
+  }
+  void disarm() {
+    {
+      const std::lock_guard<std::mutex> lock(m_);
+      done_ = true;
+    }
+    cv_.notify_all();
+  }
+  void watch() {
+    std::unique_lock<std::mutex> lock(m_);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds_);
+    if (cv_.wait_until(lock, deadline, [this] { return done_; })) return;
+    // stderr directly: the command silences the C++ streams while it runs.
+    std::fprintf(stderr,
+                 "intrinsic: error: time limit of %g s reached while %s; nothing was written (raise --time-limit, "
+                 "or use --kernel filtered: the exact kernel can take very long on exact ties, see doc/exactness.md)\n",
+                 seconds_, phase_.load());
+    std::fflush(stderr);
+    std::_Exit(1);
+  }
+
+  double seconds_;
+  std::atomic<const char*> phase_{"running"};
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  std::thread watchdog_;
+};
+
+} // namespace
+
+#endif

@@ -93,6 +93,47 @@ TEST(ExactReal, AgreesWithCoreExpressionsOnMixedArithmetic) {
   }
 }
 
+// Roots whose radicands differ by a rational square are multiples of one root: their sums stay in
+// the root form (sqrt(8) + sqrt(2) = 3 sqrt(2)), and a product of roots takes the radicands' common
+// factors out (sqrt(6) sqrt(15) = 3 sqrt(10)), as the layouts of coplanar faces need.
+TEST(ExactReal, CommensurableRootsAddAsOneRootAndProductsTakeCommonFactorsOut) {
+  const R r2 = sqrt(rational(2)), r8 = sqrt(rational(8)), r18_25 = sqrt(rational(18, 25));
+  EXPECT_EQ(r8.form(), Form::root_of_rational);
+  EXPECT_EQ((r8 + r2).form(), Form::root_of_rational);
+  EXPECT_EQ(r8 + r2, rational(3) * r2);
+  EXPECT_EQ((r8 - r18_25).form(), Form::root_of_rational);
+  EXPECT_EQ(r8 - r18_25, rational(7, 5) * r2);
+  EXPECT_EQ((r2 - r8 / rational(2)).form(), Form::rational);
+  EXPECT_EQ(r2 - r8 / rational(2), R(0));
+  const R p = sqrt(rational(6)) * sqrt(rational(15));
+  EXPECT_EQ(p.form(), Form::root_of_rational);
+  EXPECT_EQ(p, rational(3) * sqrt(rational(10)));
+  EXPECT_EQ((p + sqrt(rational(10))).form(), Form::root_of_rational);
+  EXPECT_EQ(sqrt(rational(3, 4)) / sqrt(rational(3, 8)), r2);
+  // Agreement with CORE on the values.
+  EXPECT_EQ((r8 + r2).expression(), CORE::sqrt(E(8)) + CORE::sqrt(E(2)));
+  EXPECT_EQ(p.expression(), CORE::sqrt(E(90)));
+}
+
+// A sign CORE could only give from root bounds past their range is refused, not guessed: a sum over
+// 60 distinct square roots minus the same sum (another expression of the same value, an exact tie)
+// throws Exact_computation_limit; the same tie over three roots is decided, exactly zero; and a
+// large expression whose sign CORE's filter decides is unaffected.
+TEST(ExactReal, SignsBeyondCoresRootBoundsThrowInsteadOfGuessing) {
+  R a(0), b(0);
+  for (int k = 0; k < 60; ++k) a += sqrt(rational(2 * k + 3));
+  for (int k = 59; k >= 0; --k) b += sqrt(rational(2 * k + 3));
+  ASSERT_EQ(a.form(), Form::expression);
+  EXPECT_THROW((void)compare(a, b), IT::Exact_computation_limit);
+  EXPECT_THROW((void)(a - b).sign(), IT::Exact_computation_limit);
+  EXPECT_GT(a, b - R(1));  // far from a tie: CORE's filter decides
+  R c(0), d(0);
+  for (int k = 0; k < 3; ++k) c += sqrt(rational(2 * k + 3));
+  for (int k = 2; k >= 0; --k) d += sqrt(rational(2 * k + 3));
+  EXPECT_EQ(compare(c, d), CGAL::EQUAL);
+  EXPECT_EQ((c - d).sign(), CGAL::ZERO);
+}
+
 TEST(ExactReal, RootDepthCountsNestedSquareRoots) {
   EXPECT_EQ(rational(5).root_depth(), 0);
   const R a = sqrt(rational(5));

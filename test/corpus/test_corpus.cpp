@@ -255,6 +255,7 @@ struct Mesh_result {
   bool ill_conditioned = false;  // some 3D angle sum needed the rounding allowance
   std::size_t rounding_level_non_delaunay = 0;  // double kernel: edges failing the exact test by rounding
   std::size_t flips = 0;
+  bool limit = false;  // exact kernel: a sign was refused (Exact_computation_limit)
   std::string problem;  // empty if every check passed
   std::string summary;  // one line
 };
@@ -289,6 +290,11 @@ Mesh_result check_double_kernel(const Corpus_mesh& m) {
 
   try {
     r.flips = tri->flip_to_Delaunay();
+  } catch (const IT::Exact_computation_limit& e) {
+    // A sign CORE cannot certify, refused: a documented limit, not a wrong result.
+    r.limit = true;
+    r.summary = std::string("V=") + std::to_string(nv) + " F=" + std::to_string(nf) + " exact limit: " + e.what();
+    return r;
   } catch (const std::exception& e) {
     problems << " flip_to_Delaunay threw: " << e.what() << ";";
   }
@@ -536,6 +542,11 @@ Mesh_result check_exact_kernel(const Corpus_mesh& m, bool check_area) {
   const auto nv = tri->number_of_vertices(), ne = tri->number_of_edges(), nf = tri->number_of_faces();
   try {
     r.flips = tri->flip_to_Delaunay();
+  } catch (const IT::Exact_computation_limit& e) {
+    // A sign CORE cannot certify, refused: a documented limit, not a wrong result.
+    r.limit = true;
+    r.summary = std::string("V=") + std::to_string(nv) + " F=" + std::to_string(nf) + " exact limit: " + e.what();
+    return r;
   } catch (const std::exception& e) {
     problems << " flip_to_Delaunay threw: " << e.what() << ";";
   }
@@ -607,7 +618,7 @@ TEST(CorpusSlow, ExactKernel) {
   fs::current_path(own);
   const Corpus& c = corpus();
   Corpus_run run(Exact_traits::name(), c);
-  std::vector<std::string> not_run;
+  std::vector<std::string> not_run, at_limit;
   std::size_t area_checks = 0;
   for (const Corpus_mesh& m : c.meshes) {
     if (num_faces(m.mesh) > exact_max_faces) continue;
@@ -619,8 +630,10 @@ TEST(CorpusSlow, ExactKernel) {
     area_checks += check_area ? 1 : 0;
     const auto t = Clock::now();
     const Mesh_result r = check_exact_kernel(m, check_area);
+    if (r.limit) at_limit.push_back(m.name);
     run.add(m.name, r, seconds_since(t));
   }
+  run.notes.push_back("ended at Exact_computation_limit (refused an uncertified sign): " + join_words(at_limit));
   run.notes.push_back("exact total area compared on " + std::to_string(area_checks) + " meshes");
   run.notes.push_back("not run (CORE too slow or unreliable, see exact_not_run): " + join_words(not_run));
   run.finish();

@@ -8,6 +8,7 @@
 /// root of a rational, or an algebraic expression.
 
 #include <CGAL/CORE_Expr.h>
+#include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Fraction_traits.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/number_type_basic.h>
@@ -160,12 +161,14 @@ public:
     if (a.is_zero_rational()) return b;
     if (b.is_zero_rational()) return a;
     if (a.same_root(b)) return root_multiple(a.q_ + b.q_, a.r_, true);
+    if (const std::optional<Rational> s = a.root_ratio(b)) return root_multiple(a.q_ * *s + b.q_, b.r_, true);
     return expression_of(a.expression() + b.expression(), (std::max)(a.root_depth(), b.root_depth()));
   }
   friend Exact_real operator-(const Exact_real& a, const Exact_real& b) {
     if (a.form_ == Form::rational && b.form_ == Form::rational) return Exact_real(a.q_ - b.q_);
     if (b.is_zero_rational()) return a;
     if (a.same_root(b)) return root_multiple(a.q_ - b.q_, a.r_, true);
+    if (const std::optional<Rational> s = a.root_ratio(b)) return root_multiple(a.q_ * *s - b.q_, b.r_, true);
     return expression_of(a.expression() - b.expression(), (std::max)(a.root_depth(), b.root_depth()));
   }
   friend Exact_real operator*(const Exact_real& a, const Exact_real& b) {
@@ -176,7 +179,7 @@ public:
       if (a.form_ == Form::rational) return root_multiple(a.q_ * b.q_, b.r_, true);
       if (b.form_ == Form::rational) return root_multiple(a.q_ * b.q_, a.r_, true);
       if (a.same_root(b)) return Exact_real(a.q_ * b.q_ * a.r_);
-      return root_multiple(a.q_ * b.q_, a.r_ * b.r_);
+      return product_of_roots(a.q_ * b.q_, a.r_, b.r_);
     }
     return expression_of(a.expression() * b.expression(), (std::max)(a.root_depth(), b.root_depth()));
   }
@@ -189,7 +192,7 @@ public:
       if (b.form_ == Form::rational) return root_multiple(a.q_ / b.q_, a.r_, true);
       if (a.form_ == Form::rational) return root_multiple(a.q_ / (b.q_ * b.r_), b.r_, true);
       if (a.same_root(b)) return Exact_real(a.q_ / b.q_);
-      return root_multiple(a.q_ / (b.q_ * b.r_), a.r_ * b.r_);
+      return product_of_roots(a.q_ / (b.q_ * b.r_), a.r_, b.r_);
     }
     return expression_of(a.expression() / b.expression(), (std::max)(a.root_depth(), b.root_depth()));
   }
@@ -202,9 +205,15 @@ public:
   /// Divides by `b` (precondition: non-zero).
   Exact_real& operator/=(const Exact_real& b) { return *this = *this / b; }
 
-  /// The sign.
+  /// The largest degree bound (2 to the number of distinct square roots) of
+  /// an expression whose sign is decided by CORE's root bounds; beyond it a
+  /// sign that CORE's floating-point filter does not decide throws
+  /// `Exact_computation_limit`.
+  static constexpr long max_certified_degree_bound = 1L << 48;
+
+  /// The sign. \throws Exact_computation_limit as said at `max_certified_degree_bound`.
   Sign sign() const {
-    if (form_ == Form::expression) return Sign(expression().sign());
+    if (form_ == Form::expression) return certified_sign(expression());
     return Sign(mpq_sgn(q_.get_mp()));
   }
 
@@ -219,7 +228,7 @@ public:
       const Comparison_result c = Comparison_result(CGAL::sign(cmp(a.rational_square(), b.rational_square())));
       return sa == POSITIVE ? c : Comparison_result(-int(c));
     }
-    return Comparison_result(CGAL::sign(a.expression().cmp(b.expression())));
+    return Comparison_result(certified_sign(a.expression() - b.expression()));
   }
   friend bool operator<(const Exact_real& a, const Exact_real& b) { return compare(a, b) == SMALLER; }
   friend bool operator>(const Exact_real& a, const Exact_real& b) { return compare(a, b) == LARGER; }
@@ -285,6 +294,28 @@ private:
     }
   }
 
+  // CORE's sign of e, unless it would rest on a root bound computed from a degree bound past
+  // max_certified_degree_bound. Why: the bounds are products over the expression's square roots in
+  // CORE's extLong; on curved inputs an edge measured through many faces reaches 2^62, where they
+  // overflow to not-a-number and CORE's answer is no longer certain.
+  static Sign certified_sign(const Expression& e) {
+    CORE::ExprRep* rep = e.Rep();
+    if (rep->ffVal.isOK()) return Sign(rep->ffVal.sign());
+    if (!rep->nodeInfo) rep->initNodeInfo();
+    const CORE::extLong degree = rep->degreeBound();
+    if (degree.isNaN() || degree.isInfty() || degree > CORE::extLong(max_certified_degree_bound))
+      throw Exact_computation_limit(
+          "Exact_real: an exact sign over more square roots than CORE's root bounds carry (degree bound " +
+          (degree.isNaN() || degree.isInfty() ? std::string("overflowing") : "2^" + std::to_string(bit_length(degree))) +
+          "); a tie or near-tie of lengths measured across many faces of a curved input");
+    return Sign(e.sign());
+  }
+  static int bit_length(const CORE::extLong& d) {
+    int k = 0;
+    for (long v = d.asLong(); v > 1; v >>= 1) ++k;
+    return k;
+  }
+
   static Exact_real expression_of(const Expression& e, int depth) {
     Exact_real r(e);
     r.depth_ = static_cast<unsigned char>(depth < 0 ? 0 : depth);
@@ -345,6 +376,40 @@ private:
     x.q_ = c;
     x.r_ = r;
     return x;
+  }
+
+  // c sqrt(r1) sqrt(r2), the radicands' common factors g = gcd(numerators) / gcd(denominators) taken
+  // out: sqrt(r1 r2) = g sqrt((r1 / g) (r2 / g)). Why: products of roots in a layout reuse a radicand
+  // where they can (sqrt(b) sqrt(b r) = b sqrt(r)), so that sums stay multiples of one root.
+  static Exact_real product_of_roots(const Rational& c, const Rational& r1, const Rational& r2) {
+    Rational g;
+    mpz_gcd(mpq_numref(g.get_mp()), mpq_numref(r1.get_mp()), mpq_numref(r2.get_mp()));
+    mpz_gcd(mpq_denref(g.get_mp()), mpq_denref(r1.get_mp()), mpq_denref(r2.get_mp()));
+    mpq_canonicalize(g.get_mp());
+    if (is_one(g)) return root_multiple(c, r1 * r2);
+    return root_multiple(c * g, (r1 / g) * (r2 / g));
+  }
+
+  // sqrt(r_ / b.r_) when both are roots and it is rational, so that the two are multiples of one root.
+  // Why: faces laid out in the plane of a flat strip of the input have coordinates in multiples of
+  // roots whose radicands differ by rational squares; kept apart, their sums become expressions whose
+  // ties are costly to decide. The residue tests of mpz_perfect_square_p reject most other pairs
+  // without a division.
+  std::optional<Rational> root_ratio(const Exact_real& b) const {
+    if (form_ != Form::root_of_rational || b.form_ != Form::root_of_rational) return std::nullopt;
+    mpz_t p, q;  // r_ / b.r_ = p / q, a square iff p q is
+    mpz_inits(p, q, nullptr);
+    mpz_mul(p, mpq_numref(r_.get_mp()), mpq_denref(b.r_.get_mp()));
+    mpz_mul(q, mpq_denref(r_.get_mp()), mpq_numref(b.r_.get_mp()));
+    mpz_mul(p, p, q);
+    const bool square = mpz_perfect_square_p(p) != 0;
+    mpz_clears(p, q, nullptr);
+    if (!square) return std::nullopt;
+    const Rational ratio = r_ / b.r_;
+    Rational s;
+    mpz_sqrt(mpq_numref(s.get_mp()), mpq_numref(ratio.get_mp()));
+    mpz_sqrt(mpq_denref(s.get_mp()), mpq_denref(ratio.get_mp()));
+    return s;
   }
 
   bool same_root(const Exact_real& b) const {

@@ -68,6 +68,18 @@ public:
   explicit Non_termination(const std::string& what) : Intrinsic_error(what) {}
 };
 
+/// \ingroup PkgIntrinsicTriangulationsExceptions
+/// An exact sign that `Exact_real` cannot certify: the expression has so many
+/// distinct square roots that CORE's degree bound (2 to their number) is
+/// beyond what its root bounds can carry. The computation stops rather than
+/// trust an uncertified sign; the triangulation is left valid, as before the
+/// operation that asked for the sign.
+class Exact_computation_limit : public Intrinsic_error {
+public:
+  /// Builds the exception from a message naming the bound.
+  explicit Exact_computation_limit(const std::string& what) : Intrinsic_error(what) {}
+};
+
 } // namespace Intrinsic_triangulations
 } // namespace CGAL
 

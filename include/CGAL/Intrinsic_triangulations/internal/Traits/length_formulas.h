@@ -85,8 +85,10 @@ NT sixteen_area_squared_Kahan(NT a, NT b, NT c) {
 template <class NT>
 NT triangle_area(NT a, NT b, NT c) {
   if constexpr (!std::is_floating_point_v<NT>) {
+    // From the squares: with exact sides that are roots of rationals, Heron's sums of the sides would
+    // be expressions over three roots, their product's root nested over them.
     using CGAL::sqrt;
-    return sqrt((a + b + c) * (b + c - a) * (c + a - b) * (a + b - c)) / NT(4);
+    return sqrt(sixteen_area_squared<NT>(a * a, b * b, c * c)) / NT(4);
   } else {
     return std::sqrt(sixteen_area_squared_Kahan(a, b, c)) / NT(4);
   }

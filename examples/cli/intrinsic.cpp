@@ -105,6 +105,8 @@ int main(int argc, char** argv) {
     return run(argc, argv);
   } catch (const Usage_error& e) {
     return error(e.what(), 2);
+  } catch (const IT::Exact_computation_limit& e) {
+    return error(std::string(e.what()) + " (rerun with --kernel filtered: exact predicates on double lengths)", 1);
   } catch (const IT::Intrinsic_error& e) {
     return error(e.what(), 1);
   } catch (const std::bad_alloc&) {

@@ -56,12 +56,6 @@ using Edge_set = std::set<std::pair<unsigned, unsigned>>;
 
 using Kernels =
     ::testing::Types<IT::Double_intrinsic_traits, IT::Filtered_intrinsic_traits, IT::Exact_intrinsic_traits<>>;
-// Whether a test takes its smaller input with these traits: with CORE::Expr lengths every flip
-// deepens the expressions, and a predicate that is exactly zero (a tie of a cocircular grid, the
-// straight corner at a point split on an edge) is decided at their full depth.
-template <class Traits>
-constexpr bool small_inputs = Traits::has_exact_constructions;
-
 struct Kernel_name {
   template <class Traits>
   static std::string GetName(int) { return Traits::name(); }
@@ -201,18 +195,6 @@ inline Flat_domain L_domain_with_hole_and_constraints(unsigned seed, int interio
     for (const Point& q : d.points) near = near || CGAL::squared_distance(p, q) < 0.04;
     if (!near) d.points.push_back(p);
   }
-  d.faces = constrained_domain_faces<CT>(d.points, d.boundary, d.constraints);
-  return d;
-}
-
-// A generic convex quadrilateral (smallest angle about 25 degrees) crossed by a constrained
-// segment between two interior points: the smallest domain with both kinds of segments.
-inline Flat_domain quadrilateral_with_a_constrained_segment() {
-  Flat_domain d;
-  d.name = "quadrilateral with a constrained segment";
-  add_loop(d, {Point(0, 0), Point(1.03, 0.01), Point(1.1, 0.47), Point(0.05, 0.52)});
-  d.points.insert(d.points.end(), {Point(0.3, 0.2), Point(0.75, 0.31)});
-  d.constraints = {{4, 5}};
   d.faces = constrained_domain_faces<CT>(d.points, d.boundary, d.constraints);
   return d;
 }

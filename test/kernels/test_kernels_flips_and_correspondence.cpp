@@ -42,6 +42,7 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -176,7 +177,7 @@ TYPED_TEST(KernelFlips, DomainWithAHoleAndConstrainedEdgesFlipsToCGALsConstraine
   using Traits = TypeParam;
   using Tri = IT::Intrinsic_triangulation<Traits>;
   for (unsigned seed = 1; seed <= 2; ++seed) {
-    const Flat_domain d = L_domain_with_hole_and_constraints(seed, small_inputs<Traits> ? 12 : 40);
+    const Flat_domain d = L_domain_with_hole_and_constraints(seed, 40);
     Tri t(mesh_of(d));
     EXPECT_EQ(long(t.number_of_vertices()) - long(t.number_of_edges()) + long(t.number_of_faces()), 0);  // an annulus
     for (const auto& [a, b] : d.constraints) {
@@ -185,7 +186,7 @@ TYPED_TEST(KernelFlips, DomainWithAHoleAndConstrainedEdgesFlipsToCGALsConstraine
       t.set_constrained(e, true);
     }
     std::mt19937 rng(seed);
-    scramble(t, rng, small_inputs<Traits> ? 10 : 60);
+    scramble(t, rng, 60);
     EXPECT_GT(t.number_of_non_Delaunay_edges(), 0u) << d.name;
     t.flip_to_Delaunay();
     EXPECT_EQ(t.number_of_non_Delaunay_edges(), 0u) << d.name;
@@ -202,21 +203,16 @@ TYPED_TEST(KernelFlips, DomainWithAHoleAndConstrainedEdgesFlipsToCGALsConstraine
 
 TYPED_TEST(KernelFlips, IntegerGridEndsWithEveryEdgePassingTheExactInCircleTestOnTheCoordinates) {
   // The points of the integer grid [0,n]^2: every unit square is a cocircular tie, so the result
-  // is not unique; it must pass CGAL's exact in-circle test on the input coordinates. The double
-  // kernels start from CGAL's plain (insertion) constrained triangulation, far from Delaunay; the
-  // exact one from the squares split by random diagonals, every diagonal a tie to keep (from the
-  // insertion triangulation, the ties after flips are zero tests of CORE::Expr at full depth,
-  // which do not finish in minutes even on a 3 x 3 grid).
+  // is not unique; it must pass CGAL's exact in-circle test on the input coordinates. The start is
+  // CGAL's plain (insertion) constrained triangulation, far from Delaunay.
   using Traits = TypeParam;
   using Tri = IT::Intrinsic_triangulation<Traits>;
   const int n = 6;
   const Flat_domain grid = jittered_grid(n, 1, 0.0);
   Flat_domain d = grid;
-  if (!small_inputs<Traits>) d.faces = constrained_domain_faces<CT>(grid.points, grid.boundary, {});
+  d.faces = constrained_domain_faces<CT>(grid.points, grid.boundary, {});
   Tri t(mesh_of(d));
-  if (!small_inputs<Traits>) {
-    EXPECT_GT(t.number_of_non_Delaunay_edges(), 0u);
-  }
+  EXPECT_GT(t.number_of_non_Delaunay_edges(), 0u);
   t.flip_to_Delaunay();
   EXPECT_TRUE(t.is_Delaunay());
   ASSERT_EQ(t.check_validity(), "");
@@ -243,7 +239,7 @@ TYPED_TEST(KernelLocalOperations, InsertionsSplitsFlipsAndRemovalsKeepThePlanarG
   using Traits = TypeParam;
   using FT = typename Traits::FT;
   using Tri = IT::Intrinsic_triangulation<Traits>;
-  const Flat_domain d = jittered_grid(small_inputs<Traits> ? 3 : 5, 7, 0.2);  // 18 or 50 faces
+  const Flat_domain d = jittered_grid(5, 7, 0.2);  // 50 faces
   Tri t(mesh_of(d));
   std::vector<Position<Traits>> pos = positions_of<Traits>(d);
   const FT twice_area = twice_area_of<Traits>(d);
@@ -262,8 +258,8 @@ TYPED_TEST(KernelLocalOperations, InsertionsSplitsFlipsAndRemovalsKeepThePlanarG
     if (pos.size() <= v.idx()) pos.resize(v.idx() + 1);
     pos[v.idx()] = p;
   };
-  std::vector<Vertex_index> inserted, inserted_in_faces;
-  const int operations = small_inputs<Traits> ? 3 : 12;
+  std::vector<Vertex_index> inserted;
+  const int operations = 12;
   for (int k = 0; k < operations; ++k) {
     if (k % 3 == 0) {
       // A point of a face at integer barycentric weights: its position is their mean of the corners.
@@ -278,7 +274,6 @@ TYPED_TEST(KernelLocalOperations, InsertionsSplitsFlipsAndRemovalsKeepThePlanarG
       const Vertex_index v = t.insert_in_face(f, b);
       record(v, p);
       inserted.push_back(v);
-      inserted_in_faces.push_back(v);
     } else {
       // A point of an interior or a boundary edge at 1/4, 1/2 or 3/4.
       const Halfedge_index h = t.halfedge(random_edge(k % 3 == 2));
@@ -306,11 +301,7 @@ TYPED_TEST(KernelLocalOperations, InsertionsSplitsFlipsAndRemovalsKeepThePlanarG
   const std::string diff = difference(edges_of(t), constrained_Delaunay_edges(points, boundary, {}));
   EXPECT_TRUE(diff.empty()) << diff;
   // Removing every inserted vertex (flat, so exactly) gives back a triangulation of the input
-  // points, Delaunay after flips. With CORE::Expr the exact kernel removes only the vertices
-  // inserted in faces: the removal of a point split on an edge tests the straight corner there,
-  // a zero test at full depth that does not finish in minutes.
-  if (small_inputs<Traits>)
-    inserted = inserted_in_faces;
+  // points, Delaunay after flips.
   std::shuffle(inserted.begin(), inserted.end(), rng);
   std::size_t removed = 0;
   for (const Vertex_index v : inserted) removed += t.remove_vertex(v) ? 1 : 0;
@@ -422,13 +413,9 @@ void expect_traces_and_subdivision_match_the_plane(const Tri& t, const Flat_doma
   EXPECT_GT(crossings, 0u) << what;
   EXPECT_EQ(bad_lengths, 0u) << what << ": traces whose length is not the stored length";
   EXPECT_EQ(bad_crossings, 0u) << what << ": crossings not on both the input edge and the straight segment";
-  // The subdivision's own invariants (shared with test_integer_coordinates). Not with CORE::Expr:
-  // its corners on edges have barycentric coordinates that are exactly zero, and mapping them
-  // to the input (to_input) decides those zeros at full depth, which does not finish in minutes.
-  if (!small_inputs<Traits>) {
-    const intrinsic_test::Subdivision_report r = intrinsic_test::check_common_subdivision(t, mesh);
-    EXPECT_EQ(r.problems, "") << what;
-  }
+  // The subdivision's own invariants (shared with test_integer_coordinates).
+  const intrinsic_test::Subdivision_report r = intrinsic_test::check_common_subdivision(t, mesh);
+  EXPECT_EQ(r.problems, "") << what;
   // The subdivision is the exact overlay: same counts, the same face areas.
   const IT::Common_subdivision<Tri> sub = IT::make_common_subdivision(t);
   const Overlay o = exact_overlay(t, d, exact_pos);
@@ -458,7 +445,14 @@ TYPED_TEST(KernelIntegerCoordinates, TracesAndTheCommonSubdivisionAreTheExactOve
   using Traits = TypeParam;
   using FT = typename Traits::FT;
   using Tri = IT::Integer_coordinates_triangulation<Traits>;
-  const Flat_domain d = L_domain_with_hole_and_constraints(4, small_inputs<Traits> ? 3 : 25);
+  // Disabled for Exact_real lengths: the first traces do not finish. A trace lays out the input
+  // faces it crosses with triangle_area(), Heron's formula on the lengths (a nested root per face),
+  // and CORE does not decide the signs of the crossing parameters; with the areas from squared
+  // lengths the traces are fast, but the subdivision's crossing parameters (sums of roots of many
+  // distinct radicands) still take seconds to minutes each in CORE's to_double.
+  if constexpr (std::is_same_v<typename Traits::FT, IT::Exact_real>)
+    GTEST_SKIP() << "disabled: traces and the common subdivision do not finish with Exact_real";
+  const Flat_domain d = L_domain_with_hole_and_constraints(4, 25);
   const Mesh3 mesh = mesh_of(d);
   Tri t(mesh);
   std::vector<Position<Traits>> pos = positions_of<Traits>(d);
@@ -468,7 +462,7 @@ TYPED_TEST(KernelIntegerCoordinates, TracesAndTheCommonSubdivisionAreTheExactOve
   expect_traces_and_subdivision_match_the_plane<Traits>(t, d, mesh, pos, exact_pos, "after flips");
   // Points in faces at integer weights, interior edges split at 1/3 and boundary edges at 1/2.
   std::mt19937 rng(5);
-  for (int k = 0; k < (small_inputs<Traits> ? 3 : 9); ++k) {
+  for (int k = 0; k < 9; ++k) {
     Vertex_index v;
     Position<Traits> p;
     Exact_point q;

@@ -74,11 +74,8 @@ TYPED_TEST(KernelRefinement, RefinedDomainIsTheConstrainedDelaunayTriangulationO
   using Traits = TypeParam;
   using FT = typename Traits::FT;
   using Tri = IT::Integer_coordinates_triangulation<Traits>;
-  // With the exact kernel, integer coordinates and CORE::Expr, refining the L domain does not
-  // finish in minutes: the smallest domain with a boundary and a constrained segment instead.
-  const double bound = small_inputs<Traits> ? 25 : 28;
-  const Flat_domain d =
-      small_inputs<Traits> ? quadrilateral_with_a_constrained_segment() : L_domain_with_hole_and_constraints(6, 3);
+  const double bound = 28;
+  const Flat_domain d = L_domain_with_hole_and_constraints(6, 3);
   Tri t(mesh_of(d));
   std::vector<bool> constrained(t.complex().edge_capacity(), false);
   for (const auto& [a, b] : d.constraints) {
@@ -93,9 +90,7 @@ TYPED_TEST(KernelRefinement, RefinedDomainIsTheConstrainedDelaunayTriangulationO
   EXPECT_EQ(st.bad_faces_left, 0u);
   EXPECT_EQ(st.exempt_faces(), 0u);  // no input angle below 60 degrees
   EXPECT_GT(st.segment_splits, 0u);
-  if (!small_inputs<Traits>) {
-    EXPECT_GT(st.circumcenter_insertions, 0u);
-  }
+  EXPECT_GT(st.circumcenter_insertions, 0u);
   ASSERT_EQ(IT::check_validity(t), "");
   EXPECT_TRUE(t.is_Delaunay());  // constrained edges aside (is_Delaunay skips them)
 
@@ -160,7 +155,7 @@ TYPED_TEST(KernelSimplification, FlatGridSimplifiesToADelaunayTriangulationWhose
   using Traits = TypeParam;
   using Tri = IT::Intrinsic_triangulation<Traits, IT::Tracked_points>;
   namespace S = IT::Simplification;
-  const int n = small_inputs<Traits> ? 4 : 7;
+  const int n = 7;
   const Flat_domain d = jittered_grid(n, 11, 0.2);  // (n + 1)^2 vertices, 4 n on the boundary
   Tri t(mesh_of(d));
   std::vector<Vertex_index> boundary;
@@ -168,7 +163,7 @@ TYPED_TEST(KernelSimplification, FlatGridSimplifiesToADelaunayTriangulationWhose
     if (t.is_boundary(v)) boundary.push_back(v);
   ASSERT_EQ(boundary.size(), std::size_t(4 * n));
   // The boundary stays, so the coarse triangulation is a triangulation of the same polygon.
-  const std::size_t target = boundary.size() + (small_inputs<Traits> ? 2 : 6);
+  const std::size_t target = boundary.size() + 6;
   const auto res = IT::simplify(t, S::Stop_at_vertex_count(target), IT::parameters::constrained_vertices(boundary));
   EXPECT_EQ(t.number_of_vertices(), target);
   EXPECT_EQ(res.removed_vertices, d.points.size() - target);

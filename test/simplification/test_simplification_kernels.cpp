@@ -26,7 +26,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -128,9 +127,9 @@ TYPED_TEST(SimplificationKernels, ClosedMeshReachesTheTargetValidAndDelaunayByTh
   using Tri = IT::Intrinsic_triangulation<Traits, IT::Tracked_points>;
   const Mesh mesh = bumpy_torus(8, 6);  // 48 vertices
   Tri t(mesh);
-  // 15 removals: the current exact kernel takes seconds beyond (expressions
-  // nest deeper with every scaling and flip).
-  const std::size_t target = 33;
+  // Half of the vertices removed: beyond, the exact kernel takes seconds
+  // (the lengths of scaled vertices are CORE expressions that nest deeper).
+  const std::size_t target = 24;
   const IT::Simplification_result res = IT::simplify(t, S::Stop_at_vertex_count(target));
   EXPECT_EQ(t.number_of_vertices(), target);
   EXPECT_EQ(res.removed_vertices, mesh.number_of_vertices() - target);
@@ -194,11 +193,8 @@ TYPED_TEST(SimplificationKernels, FlatGridKeepsThePlanarMetricAndProlongationRep
     const double l = Traits::to_double(t.length(h)), d = std::sqrt(Traits::to_double(squared_distance));
     if constexpr (Traits::has_exact_constructions) {
       // A flat vertex gets the factor 1 (Newton stops at once), flips and
-      // removals are exact: the coarse metric is the plane's, and the stored
-      // length rounds to the correctly rounded distance within two units in
-      // the last place. (Deciding l * l == squared_distance exactly is the
-      // direct statement, but a zero test at full depth: too slow today.)
-      EXPECT_LE(std::abs(l - d), 2 * std::numeric_limits<double>::epsilon() * d) << "edge " << e.idx();
+      // removals are exact: the coarse metric is the plane's.
+      EXPECT_TRUE(t.length(h) * t.length(h) == squared_distance) << "edge " << e.idx() << ": " << l << " vs " << d;
     } else {
       // Rounded flips and removals: within rounding errors that accumulate.
       EXPECT_NEAR(l, d, 1e-12 * d) << "edge " << e.idx();

@@ -40,6 +40,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/index_names.h"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -57,12 +59,7 @@
 namespace {
 
 namespace IT = CGAL::Intrinsic_triangulations;
-using IT::Edge_index;
-using IT::Face_index;
-using IT::Flip_status;
-using IT::Halfedge_index;
-using IT::size_type;
-using IT::Vertex_index;
+using namespace intrinsic_test::index_names;
 using Tri = IT::Intrinsic_triangulation<>;
 using Exact_tri = IT::Intrinsic_triangulation<IT::Exact_intrinsic_traits<>>;
 using SC = CGAL::Simple_cartesian<double>;

@@ -19,12 +19,14 @@
 
 #include <gtest/gtest.h>
 
+#include "support/edge_set_difference.h"
+#include "support/index_names.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
 #include <set>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,12 +34,8 @@
 namespace {
 
 namespace IT = CGAL::Intrinsic_triangulations;
-using IT::Edge_index;
-using IT::Face_index;
-using IT::Flip_status;
-using IT::Halfedge_index;
-using IT::size_type;
-using IT::Vertex_index;
+using namespace intrinsic_test::index_names;
+using intrinsic_test::edge_set_difference;
 using Tri = IT::Intrinsic_triangulation<>;
 using K = CGAL::Epick;
 using Point = K::Point_2;
@@ -104,18 +102,6 @@ Edge_set edges_of(const Tri& t) {
   return s;
 }
 
-std::string difference(const Edge_set& got, const Edge_set& expected) {
-  std::ostringstream os;
-  std::size_t extra = 0, missing = 0;
-  for (const auto& e : got)
-    if (!expected.count(e) && extra++ < 5) os << " extra " << e.first << "-" << e.second;
-  for (const auto& e : expected)
-    if (!got.count(e) && missing++ < 5) os << " missing " << e.first << "-" << e.second;
-  if (extra + missing == 0) return {};
-  os << " (" << extra << " extra, " << missing << " missing)";
-  return os.str();
-}
-
 // Random legal flips; returns the number done.
 int scramble(Tri& t, std::mt19937& rng, int flips) {
   int done = 0;
@@ -164,7 +150,7 @@ TEST(FlatDelaunay, RandomPointsInGeneralPositionGiveCGALsDelaunayTriangulation) 
       EXPECT_GT(scramble(t, rng, int(2 * t.number_of_edges())), 0);
       EXPECT_GT(t.flip_to_Delaunay(), 0u);
       EXPECT_TRUE(t.is_Delaunay());
-      const std::string diff = difference(edges_of(t), edges_of(dt));
+      const std::string diff = edge_set_difference(edges_of(t), edges_of(dt));
       EXPECT_TRUE(diff.empty()) << "n = " << n << ", seed " << seed << ":" << diff;
       // Thousands of random flips through skinny diamonds accumulate rounding (absolute errors of
       // about 1e-13 on the unit square).
@@ -200,7 +186,7 @@ TEST(FlatDelaunay, AScrambledDelaunayTriangulationFlipsBackToItself) {
     EXPECT_GT(scramble(t, rng, 300), 100);
     EXPECT_FALSE(t.is_Delaunay());
     t.flip_to_Delaunay();
-    const std::string diff = difference(edges_of(t), edges_of(dt));
+    const std::string diff = edge_set_difference(edges_of(t), edges_of(dt));
     EXPECT_TRUE(diff.empty()) << "round " << round << ":" << diff;
   }
   expect_lengths_are_distances(t, pts, 1e-11, 1.0);

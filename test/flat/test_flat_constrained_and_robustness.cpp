@@ -32,6 +32,8 @@
 #include <gtest/gtest.h>
 
 #include "support/cdt_nesting_levels.h"
+#include "support/edge_set_difference.h"
+#include "support/index_names.h"
 
 #include <algorithm>
 #include <array>
@@ -41,7 +43,6 @@
 #include <numbers>
 #include <random>
 #include <set>
-#include <sstream>
 #include <map>
 #include <string>
 #include <utility>
@@ -50,12 +51,8 @@
 namespace {
 
 namespace IT = CGAL::Intrinsic_triangulations;
-using IT::Edge_index;
-using IT::Face_index;
-using IT::Flip_status;
-using IT::Halfedge_index;
-using IT::size_type;
-using IT::Vertex_index;
+using namespace intrinsic_test::index_names;
+using intrinsic_test::edge_set_difference;
 using Tri = IT::Intrinsic_triangulation<>;
 using Double_tri = IT::Intrinsic_triangulation<IT::Double_intrinsic_traits>;
 using K = CGAL::Epick;
@@ -71,18 +68,6 @@ using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predi
 using CT = CGAL::Constrained_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
 
 std::pair<long, long> upair(long a, long b) { return a < b ? std::pair{a, b} : std::pair{b, a}; }
-
-std::string difference(const Edge_set& got, const Edge_set& expected) {
-  std::ostringstream os;
-  std::size_t extra = 0, missing = 0;
-  for (const auto& e : got)
-    if (!expected.count(e) && extra++ < 5) os << " extra " << e.first << "-" << e.second;
-  for (const auto& e : expected)
-    if (!got.count(e) && missing++ < 5) os << " missing " << e.first << "-" << e.second;
-  if (extra + missing == 0) return {};
-  os << " (" << extra << " extra, " << missing << " missing)";
-  return os.str();
-}
 
 // A constrained triangulation of points and constraint segments (pairs of point indices), with
 // its faces' nesting levels: 0 outside, 1 inside the outer boundary, 2 in a hole, ...
@@ -246,7 +231,7 @@ TEST(FlatConstrained, PolygonWithAHoleMatchesCGALsConstrainedDelaunayTriangulati
     EXPECT_TRUE(t.is_Delaunay());
     // Boundary edges are never flipped, and the rest is the constrained Delaunay triangulation.
     EXPECT_EQ(boundary_edges_of(t), boundary);
-    const std::string diff = difference(edges_of(t), edges_of(expected_faces));
+    const std::string diff = edge_set_difference(edges_of(t), edges_of(expected_faces));
     EXPECT_TRUE(diff.empty()) << "seed " << seed << ":" << diff;
     double area = 0;
     for (const auto& f : expected_faces) area += K::Triangle_2(d.points[f[0]], d.points[f[1]], d.points[f[2]]).area();
@@ -325,7 +310,7 @@ TEST(FlatConstrained, SegmentsMarkedWithSetConstrainedMatchCGALsConstrainedDelau
       non_Delaunay_constraints += t.is_Delaunay(e) ? 0 : 1;
     }
     EXPECT_GT(non_Delaunay_constraints, 0);  // the constraints matter
-    const std::string diff = difference(edges_of(t), reference_edges(c));
+    const std::string diff = edge_set_difference(edges_of(t), reference_edges(c));
     EXPECT_TRUE(diff.empty()) << "seed " << seed << ":" << diff;
   }
 }
@@ -364,7 +349,7 @@ TEST(FlatConstrained, SegmentsGivenByTheEdgeIsConstrainedMapNamedParameterMatchC
       ASSERT_TRUE(e.is_valid()) << "constrained edge " << a << "-" << b << " was flipped";
       EXPECT_FALSE(t.is_constrained(e));  // the map does not change the triangulation's own flags
     }
-    const std::string diff = difference(edges_of(t), reference_edges(c));
+    const std::string diff = edge_set_difference(edges_of(t), reference_edges(c));
     EXPECT_TRUE(diff.empty()) << "seed " << seed << ":" << diff;
     // Without the map, the same triangulation continues to the unconstrained Delaunay triangulation.
     EXPECT_GT(t.flip_to_Delaunay(), 0u);
@@ -372,7 +357,7 @@ TEST(FlatConstrained, SegmentsGivenByTheEdgeIsConstrainedMapNamedParameterMatchC
     Edge_set dt;
     for (auto e = plain_delaunay.finite_edges_begin(); e != plain_delaunay.finite_edges_end(); ++e)
       dt.insert(upair(e->first->vertex(CDT::cw(e->second))->info(), e->first->vertex(CDT::ccw(e->second))->info()));
-    EXPECT_TRUE(difference(edges_of(t), dt).empty());
+    EXPECT_TRUE(edge_set_difference(edges_of(t), dt).empty());
   }
 }
 

@@ -30,6 +30,7 @@
 #include <gtest/gtest.h>
 
 #include "support/cdt_nesting_levels.h"
+#include "support/edge_set_difference.h"
 
 #include <algorithm>
 #include <array>
@@ -38,7 +39,6 @@
 #include <map>
 #include <random>
 #include <set>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -53,6 +53,7 @@ using Mesh3 = CGAL::Surface_mesh<K::Point_3>;
 using Faces = std::vector<std::array<unsigned, 3>>;
 using Segments = std::vector<std::pair<unsigned, unsigned>>;
 using Edge_set = std::set<std::pair<unsigned, unsigned>>;
+using intrinsic_test::edge_set_difference;
 
 using Kernels =
     ::testing::Types<IT::Double_intrinsic_traits, IT::Filtered_intrinsic_traits, IT::Exact_intrinsic_traits<>>;
@@ -219,18 +220,6 @@ Edge_set edges_of(const Tri& t) {
     EXPECT_TRUE(inserted) << "a multiple edge";
   }
   return s;
-}
-
-inline std::string difference(const Edge_set& got, const Edge_set& expected) {
-  std::ostringstream os;
-  std::size_t extra = 0, missing = 0;
-  for (const auto& e : got)
-    if (!expected.count(e) && extra++ < 5) os << " extra " << e.first << "-" << e.second;
-  for (const auto& e : expected)
-    if (!got.count(e) && missing++ < 5) os << " missing " << e.first << "-" << e.second;
-  if (extra + missing == 0) return {};
-  os << " (" << extra << " extra, " << missing << " missing)";
-  return os.str();
 }
 
 // A point of the plane in the traits' length type, and exact arithmetic on it (exact for the

@@ -26,6 +26,7 @@
 
 #include "flat_domains.h"
 #include "integer_coordinates/common_subdivision_checks.h"
+#include "support/index_names.h"
 
 #include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
@@ -48,12 +49,7 @@
 namespace {
 
 using namespace kernel_tests;
-using IT::Edge_index;
-using IT::Face_index;
-using IT::Flip_status;
-using IT::Halfedge_index;
-using IT::size_type;
-using IT::Vertex_index;
+using namespace intrinsic_test::index_names;
 
 template <class Traits>
 class KernelFlips : public ::testing::Test {};
@@ -167,7 +163,7 @@ TYPED_TEST(KernelFlips, ScrambledJitteredGridsFlipToCGALsConstrainedDelaunayTria
     EXPECT_GT(t.flip_to_Delaunay(), 0u) << d.name;
     EXPECT_TRUE(t.is_Delaunay()) << d.name;
     EXPECT_EQ(boundary_edges_of(t), as_set(d.boundary)) << d.name;
-    const std::string diff = difference(edges_of(t), constrained_Delaunay_edges(d.points, d.boundary, {}));
+    const std::string diff = edge_set_difference(edges_of(t), constrained_Delaunay_edges(d.points, d.boundary, {}));
     EXPECT_TRUE(diff.empty()) << d.name << ":" << diff;
     expect_planar<Traits>(t, positions_of<Traits>(d), twice_area_of<Traits>(d), d.name);
   }
@@ -193,7 +189,7 @@ TYPED_TEST(KernelFlips, DomainWithAHoleAndConstrainedEdgesFlipsToCGALsConstraine
     for (const auto& [a, b] : d.constraints)
       EXPECT_TRUE(find_edge(t, a, b).is_valid()) << d.name << ": constrained edge " << a << "-" << b << " was flipped";
     EXPECT_EQ(boundary_edges_of(t), as_set(d.boundary)) << d.name;
-    const std::string diff = difference(edges_of(t), constrained_Delaunay_edges(d.points, d.boundary, d.constraints));
+    const std::string diff = edge_set_difference(edges_of(t), constrained_Delaunay_edges(d.points, d.boundary, d.constraints));
     EXPECT_TRUE(diff.empty()) << d.name << ":" << diff;
     // Without the constraints the Delaunay triangulation differs: they matter.
     EXPECT_NE(edges_of(t), constrained_Delaunay_edges(d.points, d.boundary, {})) << d.name;
@@ -298,7 +294,7 @@ TYPED_TEST(KernelLocalOperations, InsertionsSplitsFlipsAndRemovalsKeepThePlanarG
   }
   const Edge_set boundary_set = boundary_edges_of(t);
   const Segments boundary(boundary_set.begin(), boundary_set.end());
-  const std::string diff = difference(edges_of(t), constrained_Delaunay_edges(points, boundary, {}));
+  const std::string diff = edge_set_difference(edges_of(t), constrained_Delaunay_edges(points, boundary, {}));
   EXPECT_TRUE(diff.empty()) << diff;
   // Removing every inserted vertex (flat, so exactly) gives back a triangulation of the input
   // points, Delaunay after flips.
@@ -310,7 +306,7 @@ TYPED_TEST(KernelLocalOperations, InsertionsSplitsFlipsAndRemovalsKeepThePlanarG
   expect_planar<Traits>(t, pos, twice_area, "after the removals");
   t.flip_to_Delaunay();
   if (t.number_of_vertices() == d.points.size()) {
-    const std::string diff_input = difference(edges_of(t), constrained_Delaunay_edges(d.points, d.boundary, {}));
+    const std::string diff_input = edge_set_difference(edges_of(t), constrained_Delaunay_edges(d.points, d.boundary, {}));
     EXPECT_TRUE(diff_input.empty()) << diff_input;
   }
 }

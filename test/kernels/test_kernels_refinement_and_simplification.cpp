@@ -21,6 +21,7 @@
 //    Delaunay by the kernel's own predicate and by CGAL's on the coordinates.
 
 #include "flat_domains.h"
+#include "support/index_names.h"
 
 #include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Tracked_points.h>
@@ -42,10 +43,7 @@
 namespace {
 
 using namespace kernel_tests;
-using IT::Edge_index;
-using IT::Face_index;
-using IT::Halfedge_index;
-using IT::Vertex_index;
+using namespace intrinsic_test::index_names;
 
 template <class Traits>
 class KernelRefinement : public ::testing::Test {};
@@ -134,7 +132,7 @@ TYPED_TEST(KernelRefinement, RefinedDomainIsTheConstrainedDelaunayTriangulationO
   EXPECT_GE(refined_constraints.size(), d.constraints.size());
   // The refined triangulation is CGAL's constrained Delaunay triangulation of its vertices.
   const std::string diff =
-      difference(refined_edges, constrained_Delaunay_edges(points, refined_boundary, refined_constraints));
+      edge_set_difference(refined_edges, constrained_Delaunay_edges(points, refined_boundary, refined_constraints));
   EXPECT_TRUE(diff.empty()) << diff;
   // Chew's guarantee, measured in the plane.
   double smallest = 180;

@@ -28,6 +28,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/prolongation_rows.h"
+
 #include <algorithm>
 #include <chrono>
 #include <complex>
@@ -143,19 +145,7 @@ std::string check_points(const Tri& t) {
   return {};
 }
 
-// Nonnegative rows summing to 1.
-std::string check_prolongation(const Eigen::SparseMatrix<double>& P) {
-  Eigen::SparseMatrix<double, Eigen::RowMajor> R = P;
-  for (Eigen::Index i = 0; i < R.rows(); ++i) {
-    double s = 0;
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, i); it; ++it) {
-      if (!(it.value() >= 0)) return "row " + std::to_string(i) + " has a negative entry";
-      s += it.value();
-    }
-    if (std::abs(s - 1) > 1e-12) return "row " + std::to_string(i) + " sums to " + std::to_string(s);
-  }
-  return {};
-}
+using intrinsic_test::check_prolongation;
 
 std::size_t non_Delaunay_edges(const Tri& t) {
   std::size_t n = 0;

@@ -25,6 +25,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/prolongation_rows.h"
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -95,16 +97,7 @@ std::string check_prolongation(const Tri& t, const Eigen::SparseMatrix<double>& 
   if (std::size_t(P.rows()) != t.correspondence().number_of_input_vertices())
     return "P has " + std::to_string(P.rows()) + " rows";
   if (std::size_t(P.cols()) != t.number_of_vertices()) return "P has " + std::to_string(P.cols()) + " columns";
-  const Eigen::SparseMatrix<double, Eigen::RowMajor> R = P;
-  for (Eigen::Index i = 0; i < R.rows(); ++i) {
-    double s = 0;
-    for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(R, i); it; ++it) {
-      if (!(it.value() >= 0)) return "row " + std::to_string(i) + " has a negative entry";
-      s += it.value();
-    }
-    if (std::abs(s - 1) > 1e-12) return "row " + std::to_string(i) + " sums to " + std::to_string(s);
-  }
-  return {};
+  return intrinsic_test::check_prolongation(P);
 }
 
 template <class Traits>

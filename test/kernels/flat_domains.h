@@ -30,6 +30,7 @@
 #include <gtest/gtest.h>
 
 #include "support/cdt_nesting_levels.h"
+#include "support/edge_set_difference.h"
 
 #include <algorithm>
 #include <array>
@@ -38,7 +39,6 @@
 #include <map>
 #include <random>
 #include <set>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -53,15 +53,10 @@ using Mesh3 = CGAL::Surface_mesh<K::Point_3>;
 using Faces = std::vector<std::array<unsigned, 3>>;
 using Segments = std::vector<std::pair<unsigned, unsigned>>;
 using Edge_set = std::set<std::pair<unsigned, unsigned>>;
+using intrinsic_test::edge_set_difference;
 
 using Kernels =
     ::testing::Types<IT::Double_intrinsic_traits, IT::Filtered_intrinsic_traits, IT::Exact_intrinsic_traits<>>;
-// Whether a test takes its smaller input with these traits: with CORE::Expr lengths every flip
-// deepens the expressions, and a predicate that is exactly zero (a tie of a cocircular grid, the
-// straight corner at a point split on an edge) is decided at their full depth.
-template <class Traits>
-constexpr bool small_inputs = Traits::has_exact_constructions;
-
 struct Kernel_name {
   template <class Traits>
   static std::string GetName(int) { return Traits::name(); }
@@ -205,18 +200,6 @@ inline Flat_domain L_domain_with_hole_and_constraints(unsigned seed, int interio
   return d;
 }
 
-// A generic convex quadrilateral (smallest angle about 25 degrees) crossed by a constrained
-// segment between two interior points: the smallest domain with both kinds of segments.
-inline Flat_domain quadrilateral_with_a_constrained_segment() {
-  Flat_domain d;
-  d.name = "quadrilateral with a constrained segment";
-  add_loop(d, {Point(0, 0), Point(1.03, 0.01), Point(1.1, 0.47), Point(0.05, 0.52)});
-  d.points.insert(d.points.end(), {Point(0.3, 0.2), Point(0.75, 0.31)});
-  d.constraints = {{4, 5}};
-  d.faces = constrained_domain_faces<CT>(d.points, d.boundary, d.constraints);
-  return d;
-}
-
 inline Mesh3 mesh_of(const Flat_domain& d) {
   Mesh3 m;
   for (const Point& p : d.points) m.add_vertex(K::Point_3(p.x(), p.y(), 0));
@@ -237,18 +220,6 @@ Edge_set edges_of(const Tri& t) {
     EXPECT_TRUE(inserted) << "a multiple edge";
   }
   return s;
-}
-
-inline std::string difference(const Edge_set& got, const Edge_set& expected) {
-  std::ostringstream os;
-  std::size_t extra = 0, missing = 0;
-  for (const auto& e : got)
-    if (!expected.count(e) && extra++ < 5) os << " extra " << e.first << "-" << e.second;
-  for (const auto& e : expected)
-    if (!got.count(e) && missing++ < 5) os << " missing " << e.first << "-" << e.second;
-  if (extra + missing == 0) return {};
-  os << " (" << extra << " extra, " << missing << " missing)";
-  return os.str();
 }
 
 // A point of the plane in the traits' length type, and exact arithmetic on it (exact for the

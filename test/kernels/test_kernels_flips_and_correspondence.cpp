@@ -441,11 +441,9 @@ TYPED_TEST(KernelIntegerCoordinates, TracesAndTheCommonSubdivisionAreTheExactOve
   using Traits = TypeParam;
   using FT = typename Traits::FT;
   using Tri = IT::Integer_coordinates_triangulation<Traits>;
-  // Disabled for Exact_real lengths: the first traces do not finish. A trace lays out the input
-  // faces it crosses with triangle_area(), Heron's formula on the lengths (a nested root per face),
-  // and CORE does not decide the signs of the crossing parameters; with the areas from squared
-  // lengths the traces are fast, but the subdivision's crossing parameters (sums of roots of many
-  // distinct radicands) still take seconds to minutes each in CORE's to_double.
+  // Disabled for Exact_real lengths (even on a 3-point jitter of the domain): the subdivision's
+  // crossing parameters are sums of roots of many distinct radicands, whose to_double CORE reaches
+  // only through its exact signs, seconds to minutes each (doc/exactness.md, "Limits").
   if constexpr (std::is_same_v<typename Traits::FT, IT::Exact_real>)
     GTEST_SKIP() << "disabled: traces and the common subdivision do not finish with Exact_real";
   const Flat_domain d = L_domain_with_hole_and_constraints(4, 25);

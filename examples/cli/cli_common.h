@@ -14,6 +14,7 @@
 #ifndef INTRINSIC_CLI_CLI_COMMON_H
 #define INTRINSIC_CLI_CLI_COMMON_H
 
+#include "input_scale.h"
 #include "time_limit.h"
 
 #include <CGAL/Intrinsic_triangulations/IO/itri.h>
@@ -286,7 +287,8 @@ private:
 
 // The mesh as read, with what reading it took.
 struct Loaded_input {
-  Mesh mesh;
+  Mesh mesh;  // rescaled by 2^-scale.exponent (input_scale.h)
+  Input_scale scale;
   IT::Read_report report;
   Clock::time_point t_start;  // before reading: `time_ms.total` counts from here
   double load_ms = 0;
@@ -308,6 +310,7 @@ int run_on_input(const Common_options& o, Make_line&& make_line) {
     ro.repair = o.repair;
     ro.allow_non_manifold_vertex_split = o.allow_non_manifold;
     in.report = IT::read_surface_mesh(o.input, in.mesh, ro);
+    in.scale = normalize_scale(in.mesh);
     in.load_ms = ms_since(in.t_start);
     Time_limit::set_phase("building the triangulation");
     line = make_line(std::as_const(in));
@@ -426,7 +429,7 @@ enum class After_mollify { require_nondegenerate, accept_degenerate };
 // The triangulation as built from the input, before the command works on it.
 struct Prepared_input {
   std::size_t degenerate_faces = 0;  // before mollification
-  double mollify_epsilon = 0;        // the length --mollify added to every edge
+  double mollify_epsilon = 0;        // the length --mollify added to every edge, in the file's unit
   Input_statistics before;
 };
 
@@ -435,8 +438,8 @@ struct Prepared_input {
 // a degenerate face and suggest --mollify): degenerate faces are an error
 // unless --mollify, which then mollifies (timed as `mollify`).
 template <class Tri>
-Prepared_input prepare_input(Tri& tr, const Common_options& o, Clock::time_point t_build, Step_times& time,
-                             After_mollify after_mollify) {
+Prepared_input prepare_input(Tri& tr, const Common_options& o, const Input_scale& scale, Clock::time_point t_build,
+                             Step_times& time, After_mollify after_mollify) {
   Prepared_input p;
   p.degenerate_faces = count_degenerate_faces(tr);
   time.add("build", t_build);
@@ -446,7 +449,7 @@ Prepared_input prepare_input(Tri& tr, const Common_options& o, Clock::time_point
                                ", violate the strict triangle inequality; rerun with --mollify");
   if (o.mollify) {
     const auto t0 = Clock::now();
-    p.mollify_epsilon = Tri::Traits_type::to_double(tr.mollify(o.mollify_delta));
+    p.mollify_epsilon = scale.to_file(Tri::Traits_type::to_double(tr.mollify(o.mollify_delta)));
     time.add("mollify", t0);
     if (after_mollify == After_mollify::require_nondegenerate && count_degenerate_faces(tr) > 0)
       throw IT::Invalid_geometry("'" + o.input + "': " + describe_first_degenerate_face(tr) +
@@ -486,13 +489,14 @@ Result_statistics result_statistics(const Tri& tr, bool check, const std::string
   return s;
 }
 
-// Writes `tr` to `out` in the .itri format (timed as `write`), with the file's vertex numbers.
+// Writes `tr` to `out` in the .itri format (timed as `write`), with the file's vertex numbers and lengths.
 template <class Tri>
-void write_itri_output(const Tri& tr, const std::string& out, const IT::Read_report& rep, Step_times& time) {
+void write_itri_output(const Tri& tr, const std::string& out, const Loaded_input& in, Step_times& time) {
   Time_limit::disarm_active();
   const auto t0 = Clock::now();
   IT::IO::Itri_write_options wo;
-  wo.input_vertex_to_file_vertex = rep.vertex_to_file_vertex;
+  wo.input_vertex_to_file_vertex = in.report.vertex_to_file_vertex;
+  wo.length_exponent = in.scale.exponent;
   IT::IO::write_itri(out, tr, wo);
   time.add("write", t0);
 }

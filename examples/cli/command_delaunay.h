@@ -91,7 +91,7 @@ std::string run_delaunay(const Common_options& opt, const Loaded_input& in) {
 
   auto t0 = Clock::now();
   Tri tr(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
-  const Prepared_input prepared = prepare_input(tr, opt, t0, time, After_mollify::require_nondegenerate);
+  const Prepared_input prepared = prepare_input(tr, opt, in.scale, t0, time, After_mollify::require_nondegenerate);
 
   Time_limit::set_phase("flipping to Delaunay");
   t0 = Clock::now();
@@ -101,8 +101,8 @@ std::string run_delaunay(const Common_options& opt, const Loaded_input& in) {
   Time_limit::set_phase("computing the statistics");
   const Result_statistics after = result_statistics(tr, opt.check, "flipping", time);
   const Common_subdivision_summary subdivision =
-      write_common_subdivision_if_tracked(tr, in.mesh, opt.common_subdivision, time);
-  if (!opt.out.empty()) write_itri_output(tr, opt.out, in.report, time);
+      write_common_subdivision_if_tracked(tr, in.mesh, in.scale, opt.common_subdivision, time);
+  if (!opt.out.empty()) write_itri_output(tr, opt.out, in, time);
 
   Json_object j;
   add_input_keys(j, "delaunay", opt, Traits::name(), in, prepared);

@@ -147,12 +147,12 @@ std::string run_refine(const Refine_options& opt, const Loaded_input& in) {
 
   auto t0 = Clock::now();
   Tri tr(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
-  const Prepared_input prepared = prepare_input(tr, b, t0, time, After_mollify::require_nondegenerate);
+  const Prepared_input prepared = prepare_input(tr, b, in.scale, t0, time, After_mollify::require_nondegenerate);
 
   Time_limit::set_phase("refining");
   t0 = Clock::now();
   auto np = IT::parameters::min_angle(opt.min_angle)
-                .max_circumradius(opt.max_circumradius)
+                .max_circumradius(in.scale.to_computation(opt.max_circumradius))
                 .odt_iterations(opt.odt);
   const IT::Refinement_statistics st =
       opt.have_max_insertions ? IT::delaunay_refine(tr, np.max_insertions(opt.max_insertions))
@@ -162,8 +162,8 @@ std::string run_refine(const Refine_options& opt, const Loaded_input& in) {
   Time_limit::set_phase("computing the statistics");
   const Result_statistics after = result_statistics(tr, b.check, "refinement", time);
   const Common_subdivision_summary subdivision =
-      write_common_subdivision_if_tracked(tr, in.mesh, b.common_subdivision, time);
-  if (!b.out.empty()) write_itri_output(tr, b.out, in.report, time);
+      write_common_subdivision_if_tracked(tr, in.mesh, in.scale, b.common_subdivision, time);
+  if (!b.out.empty()) write_itri_output(tr, b.out, in, time);
 
   Json_object j;
   add_input_keys(j, "refine", b, Traits::name(), in, prepared);

@@ -151,7 +151,7 @@ std::string run_simplify(const Simplify_options& opt, const Loaded_input& in) {
 
   auto t0 = Clock::now();
   Tri tr(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
-  const Prepared_input prepared = prepare_input(tr, b, t0, time, After_mollify::accept_degenerate);
+  const Prepared_input prepared = prepare_input(tr, b, in.scale, t0, time, After_mollify::accept_degenerate);
 
   Time_limit::set_phase("simplifying");
   t0 = Clock::now();
@@ -163,7 +163,7 @@ std::string run_simplify(const Simplify_options& opt, const Loaded_input& in) {
 
   Time_limit::set_phase("computing the statistics");
   const Result_statistics after = result_statistics(tr, b.check, "simplification", time);
-  if (!b.out.empty()) write_itri_output(tr, b.out, in.report, time);
+  if (!b.out.empty()) write_itri_output(tr, b.out, in, time);
   if (!opt.prolongation.empty()) {
     t0 = Clock::now();
     write_matrix_market(opt.prolongation, IT::prolongation_matrix(tr));

@@ -28,17 +28,18 @@ struct Common_subdivision_summary {
   std::size_t vertices = 0, edges = 0, faces = 0;
 };
 
-// Builds the common subdivision of `tr` (built from `mesh`), writes it to
-// `path` and adds its time to `time`.
+// Builds the common subdivision of `tr` (built from `mesh`, in the unit of
+// `scale`), writes it to `path` in the file's unit and adds its time to `time`.
 template <class Tri, class Input_mesh>
-Common_subdivision_summary write_common_subdivision(const Tri& tr, const Input_mesh& mesh, const std::string& path,
-                                                    Step_times& time) {
+Common_subdivision_summary write_common_subdivision(const Tri& tr, const Input_mesh& mesh, const Input_scale& scale,
+                                                    const std::string& path, Step_times& time) {
   Time_limit::set_phase("building the common subdivision");
   const auto t0 = Clock::now();
   const IT::Common_subdivision<Tri> sub = IT::make_common_subdivision(tr);
   const auto points = IT::common_subdivision_points(sub, mesh);
   Input_mesh out;
   IT::copy_common_subdivision(sub, points, out);
+  scale_to_file(out, scale);
   time.add("common_subdivision", t0);
   const auto t1 = Clock::now();
   bool ok = false;
@@ -57,10 +58,11 @@ Common_subdivision_summary write_common_subdivision(const Tri& tr, const Input_m
 // without (the policy has nothing to build it from), reports nothing.
 template <class Tri, class Input_mesh>
 Common_subdivision_summary write_common_subdivision_if_tracked(const Tri& tr, const Input_mesh& mesh,
-                                                               const std::string& path, Step_times& time) {
+                                                               const Input_scale& scale, const std::string& path,
+                                                               Step_times& time) {
   // The exact kernel runs with integer coordinates without --common-subdivision too.
   if constexpr (!std::is_same_v<typename Tri::Correspondence_type, IT::No_correspondence>)
-    return path.empty() ? Common_subdivision_summary{} : write_common_subdivision(tr, mesh, path, time);
+    return path.empty() ? Common_subdivision_summary{} : write_common_subdivision(tr, mesh, scale, path, time);
   else
     return {};
 }

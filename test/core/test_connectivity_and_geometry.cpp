@@ -1425,6 +1425,44 @@ TEST(IntrinsicValidation, ZeroNaNAndInfiniteLengthsAreRejectedEvenWhenDegenerate
   }
 }
 
+TEST(IntrinsicValidation, LengthsOutsideTheSupportedWindowAreRefusedWithTheAdviceToRescale) {
+  // Beyond 2^-200 .. 2^200 a product of four lengths over- or underflows in
+  // the double models' predicates: such an input is refused, by every model,
+  // whatever the check, and the message says how to go on.
+  const auto refused = [](auto make) {
+    try {
+      make();
+    } catch (const IT::Invalid_geometry& e) {
+      return std::string(e.what()).find("rescale the input by a power of two") != std::string::npos;
+    }
+    return false;
+  };
+  for (const Geometry_check check : {Geometry_check::strict, Geometry_check::allow_degenerate_faces})
+    for (const double s : {0x1p-201, 0x1p-400, 0x1p201, 0x1p900, std::numeric_limits<double>::denorm_min()}) {
+      EXPECT_TRUE(refused([&] { return triangle(s, s, s, check); })) << s;
+      EXPECT_TRUE(refused([&] { return triangle(s, 1.5 * s, 2 * s, check); })) << s;
+      EXPECT_TRUE(refused([&] {
+        return Exact_tri(std::vector<std::array<int, 3>>{{0, 1, 2}},
+                         std::vector<std::array<double, 3>>{{s, s, s}}, check);
+      })) << s;
+    }
+  // One edge outside in a mesh of ordinary ones.
+  EXPECT_TRUE(refused([] {
+    return Tri(std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}},
+               std::vector<std::array<double, 3>>{{1, 1, 1}, {1, 1, 0x1p-210}});
+  }));
+  // The window's ends are accepted, and the predicates decide there as at scale 1.
+  for (const double s : {0x1p-200, 0x1p199}) {
+    Tri t(std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}},
+          std::vector<std::array<double, 3>>{{s, s, 1.9 * s}, {1.9 * s, s, s}});
+    Tri unit(std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}},
+             std::vector<std::array<double, 3>>{{1, 1, 1.9}, {1.9, 1, 1}});
+    EXPECT_EQ(t.number_of_non_Delaunay_edges(), 1u);
+    EXPECT_EQ(t.flip_to_Delaunay(), unit.flip_to_Delaunay());
+    for (const Edge_index e : t.edges()) EXPECT_EQ(t.length(e) / s, unit.length(e)) << s;
+  }
+}
+
 TEST(IntrinsicValidation, TheTwoSidesOfAnEdgeMustHaveTheSameLength) {
   EXPECT_THROW(Tri(std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}},
                    std::vector<std::array<double, 3>>{{1, 1, 1.4}, {1.5, 1, 1}}),

@@ -18,6 +18,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -159,8 +160,8 @@ TEST(Itri, RoundTripAfterFlipsIsIdentical) {
 }
 
 TEST(Itri, LengthsRoundTripBitForBit) {
-  // Disjoint triangles with lengths of full-precision mantissas over the whole
-  // range of double, subnormals included.
+  // Disjoint triangles with lengths of full-precision mantissas over the
+  // whole window of lengths a triangulation accepts (2^-200 .. 2^200).
   std::vector<std::array<int, 3>> faces;
   std::vector<std::array<double, 3>> lengths;
   std::uint64_t state = 0x9E3779B97F4A7C15ull;
@@ -171,22 +172,60 @@ TEST(Itri, LengthsRoundTripBitForBit) {
     return double(state >> 11) * 0x1p-53;  // [0, 1)
   };
   int v = 0;
-  for (int ex = -1000; ex <= 1000; ex += 25) {
+  for (int ex = -200; ex <= 198; ex += 7) {
     const double a = std::ldexp(1.0 + next(), ex);
     faces.push_back({v, v + 1, v + 2});
     lengths.push_back({a, a * (1.0 + 0.5 * next()), a * (1.0 + 0.5 * next())});
     v += 3;
   }
-  const double tiny = std::numeric_limits<double>::denorm_min();
   faces.push_back({v, v + 1, v + 2});
-  lengths.push_back({3 * tiny, 4 * tiny, 5 * tiny});
+  lengths.push_back({0x1p-200, 0x1p-200, 0x1p-200});
   faces.push_back({v + 3, v + 4, v + 5});
+  lengths.push_back({0x1p200, 0x1p200, 0x1p200});
+  faces.push_back({v + 6, v + 7, v + 8});
   lengths.push_back({0.1, 0.2, 0.3});  // 0.3 < 0.1 + 0.2 exactly
   const Tri tr(faces, lengths);
   const auto back = from_itri(to_itri(tr));
   EXPECT_EQ(snapshot(back.triangulation), snapshot(tr));
   for (const auto e : tr.edges())
     EXPECT_EQ(std::bit_cast<std::uint64_t>(back.triangulation.length(e)), std::bit_cast<std::uint64_t>(tr.length(e)));
+}
+
+TEST(Itri, NumbersAreWrittenToReadBackBitForBitOverTheWholeRangeOfDouble) {
+  // The writer's number format, subnormals and the extremes included (lengths
+  // are confined to a window, barycentric coordinates and parameters are not).
+  std::uint64_t state = 0x2545F4914F6CDD1Dull;
+  const auto next = [&]() {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  std::vector<double> values = {std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::max(), 0.1, 1.0 / 3.0};
+  for (int k = 0; k < 4000; ++k) {
+    const double x = std::bit_cast<double>(next() & 0x7fffffffffffffffull);
+    if (std::isfinite(x)) values.push_back(x);
+  }
+  for (const double x : values) {
+    std::string text;
+    IO::internal::itri::append_double(text, x);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(std::strtod(text.c_str(), nullptr)), std::bit_cast<std::uint64_t>(x))
+        << text;
+  }
+}
+
+TEST(Itri, LengthsOutsideTheSupportedWindowAreRefusedWithTheAdviceToRescale) {
+  for (const char* length : {"1e-70", "1e70", "4.9e-324"}) {
+    const std::string text = std::string("itri 1\nv V 0\nv V 1\nv V 2\ne ") + length + "\ne " + length + "\ne " +
+                             length + "\nf 0 1 2 0 1 2\n";
+    try {
+      (void)from_itri(text);
+      ADD_FAILURE() << "accepted lengths " << length;
+    } catch (const IT::Intrinsic_error& e) {
+      EXPECT_NE(std::string(e.what()).find("rescale"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Itri, RemovedElementsAreRenumberedCompactly) {

@@ -752,34 +752,31 @@ private:
     length_ = std::move(lengths);
     constrained_.assign(length_.size(), 0);
     input_vertices_ = dc_.vertex_capacity();
-    // Every edge is a side of a face, and a face passing the strict triangle
-    // inequality has positive finite sides: with the strict check, the pass
-    // over the edges is needed only to name a bad edge when a face fails.
+    // Every edge is a side of a face: the double models' face pass certifies
+    // the whole geometry at once; only where it does not are the faces, then
+    // the edges, checked one by one (to name the first bad one).
+    if (internal::every_face_certainly_strict<Traits>(dc_, length_)) return corr_.on_build(*this);
     if (check == Geometry_check::strict) {
-      const Face_index bad = internal::every_face_certainly_strict<Traits>(dc_, length_)
-                                 ? Face_index()
-                                 : internal::first_face_violating_triangle_inequality<Traits>(dc_, length_);
-      if (bad == Face_index()) {
-        corr_.on_build(*this);
-        return;
+      const Face_index bad = internal::first_face_violating_triangle_inequality<Traits>(dc_, length_);
+      if (bad.is_valid()) {
+        require_supported_lengths();
+        const Halfedge_index h = halfedge(bad);
+        throw Invalid_geometry("face " + std::to_string(bad.idx()) + " (vertices " + std::to_string(source(h).idx()) +
+                               ", " + std::to_string(target(h).idx()) + ", " + std::to_string(target(next(h)).idx()) +
+                               ") is degenerate: its lengths violate the strict triangle inequality");
       }
-      require_positive_finite_lengths();
-      const Halfedge_index h = halfedge(bad);
-      throw Invalid_geometry("face " + std::to_string(bad.idx()) + " (vertices " + std::to_string(source(h).idx()) +
-                             ", " + std::to_string(target(h).idx()) + ", " + std::to_string(target(next(h)).idx()) +
-                             ") is degenerate: its lengths violate the strict triangle inequality");
     }
-    require_positive_finite_lengths();
+    require_supported_lengths();
     corr_.on_build(*this);
   }
 
-  void require_positive_finite_lengths() const {
-    const Edge_index e = internal::first_edge_not_positive_finite<Traits>(dc_, length_);
+  // Positive, finite and in the window of internal::is_supported_length.
+  void require_supported_lengths() const {
+    const Edge_index e = internal::first_edge_of_unsupported_length<Traits>(dc_, length_);
     if (!e.is_valid()) return;
-    const std::string a = std::to_string(source(halfedge(e)).idx()), b = std::to_string(target(halfedge(e)).idx());
-    if (!std::isfinite(Traits::to_double(length(e))))
-      throw Invalid_geometry("edge (" + a + ", " + b + ") has a NaN or infinite length");
-    throw Invalid_geometry("zero-length edge between vertices " + a + " and " + b);
+    throw Invalid_geometry(internal::unsupported_length_message(std::to_string(source(halfedge(e)).idx()),
+                                                                std::to_string(target(halfedge(e)).idx()),
+                                                                Traits::to_double(length(e))));
   }
 
   Delta_complex dc_;

@@ -127,6 +127,12 @@ struct Itri_write_options {
   /// Writes `#` comment lines (a generator line and the element counts) after the header.
   bool comments = true;
 
+  /// Lengths are written multiplied by `2^length_exponent` (exact in floating
+  /// point unless it over- or underflows): for a triangulation built from a copy
+  /// of the input rescaled by `2^-length_exponent`, so that the file has the
+  /// input's own lengths.
+  int length_exponent = 0;
+
   /// Writes one `c E` record per constrained edge (an extension of version 1
   /// that version-1 readers not knowing it ignore; `read_itri()` restores the flags).
   bool constrained_edges = true;
@@ -521,7 +527,7 @@ void write_itri(std::ostream& os, const Intrinsic_triangulation<Traits, Correspo
 
   for (const Edge_index e : tr.edges()) {
     buf += "e ";
-    internal::itri::append_double(buf, Traits::to_double(tr.length(e)));
+    internal::itri::append_double(buf, std::ldexp(Traits::to_double(tr.length(e)), opts.length_exponent));
     if constexpr (with_coordinates) {
       const std::int64_t n = tr.correspondence().normal_coordinate(e);
       buf += n < 0 ? " -" : " ";

@@ -14,6 +14,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -29,6 +31,42 @@ Edge_index first_edge_not_positive_finite(const Delta_complex& dc, const std::ve
   return Edge_index();
 }
 
+// The lengths every model's predicates and constructions are exact or
+// accurate for: in [2^-supported_length_exponent, 2^supported_length_exponent].
+// The double models' predicates multiply four lengths (and their error terms
+// carry 2^-106 of that), so beyond this window a product over- or underflows
+// and a sign or an angle comes out wrong without a warning. Intrinsic geometry
+// is scale-invariant and a power-of-two rescaling is exact: an input outside
+// the window is refused with that advice.
+inline constexpr int supported_length_exponent = 200;
+
+inline bool is_supported_length(double l) {
+  return l >= std::ldexp(1.0, -supported_length_exponent) && l <= std::ldexp(1.0, supported_length_exponent);
+}
+
+// The first live edge whose length is outside the supported window, or a null index.
+template <class Traits, class FT>
+Edge_index first_edge_of_unsupported_length(const Delta_complex& dc, const std::vector<FT>& length) {
+  for (const Edge_index e : dc.edges())
+    if (!is_supported_length(Traits::to_double(length[e.idx()]))) return e;
+  return Edge_index();
+}
+
+// The message for edge (a, b) of length `l` (as a double) that is not
+// positive, finite and in the supported window.
+inline std::string unsupported_length_message(const std::string& a, const std::string& b, double l) {
+  const std::string edge = "edge (" + a + ", " + b + ")";
+  if (!std::isfinite(l)) return edge + " has a NaN or infinite length";
+  if (l <= 0) return "zero-length edge between vertices " + a + " and " + b + " (length " + std::to_string(l) + ")";
+  std::ostringstream s;
+  s.precision(3);
+  s << edge << " has length " << l << ", outside the supported range [2^-" << supported_length_exponent << ", 2^"
+    << supported_length_exponent << "] (" << std::ldexp(1.0, -supported_length_exponent) << " to "
+    << std::ldexp(1.0, supported_length_exponent)
+    << "): rescale the input by a power of two (exact in floating point) to bring its lengths near 1";
+  return s.str();
+}
+
 // The first live face whose lengths violate the strict triangle inequality, or a null index.
 template <class Traits, class FT>
 Face_index first_face_violating_triangle_inequality(const Delta_complex& dc, const std::vector<FT>& length) {
@@ -42,7 +80,7 @@ Face_index first_face_violating_triangle_inequality(const Delta_complex& dc, con
 }
 
 // With the double models: whether every live face certainly passes the
-// strict triangle inequality, from the rounded sums (a side below the rounded
+// strict triangle inequality with sides of supported lengths, from the rounded sums (a side below the rounded
 // sum of the other two is below their exact sum), without a branch per face.
 // The double models' test agrees (it is the same for plain double); false
 // only means "not certain" for the default model. Other models: false.
@@ -57,7 +95,8 @@ bool every_face_certainly_strict(const Delta_complex& dc, const std::vector<FT>&
       const Halfedge_index h0 = dc.halfedge(fi), h1 = dc.next(h0), h2 = dc.next(h1);
       const double a = length[h0.idx() / 2], b = length[h1.idx() / 2], c = length[h2.idx() / 2];
       ok &= (a > 0) & (b > 0) & (c > 0) & (a < b + c) & (b < c + a) & (c < a + b) &
-            (a + b + c < std::numeric_limits<double>::infinity());
+            (a + b + c < std::numeric_limits<double>::infinity()) & is_supported_length(a) &
+            is_supported_length(b) & is_supported_length(c);
     }
     return ok;
   } else {

@@ -6,7 +6,9 @@
 /// \file read_surface_mesh.h
 /// Robust reading of OFF / OBJ / PLY / STL files into a triangle surface mesh.
 ///
-/// The file is read as a polygon soup with `CGAL::IO::read_polygon_soup()`.
+/// The file is read as a polygon soup: OFF, OBJ and PLY with CGAL's readers
+/// (`CGAL::IO::read_OFF()`, `read_OBJ()`, `read_PLY()`, plus the PLY triangle
+/// strips they skip), STL by a reader of the package (strict ASCII grammar).
 /// Before CGAL's reader runs, OFF and OBJ text is checked by a light-weight
 /// scanner that mirrors CGAL's parsing rules, so that every malformed input is
 /// reported by a typed exception naming the file, the line and the problem
@@ -35,32 +37,41 @@
 /// `Read_report::vertex_to_file_vertex` and `Read_report::face_to_file_face`.
 
 // The steps of the reading live in IO/internal/ (not part of the manual):
-//   file_format_checks.h     OFF / OBJ / PLY / STL pre-validation (text_scanning.h, read_errors.h)
+//   file_format_checks.h     OFF / OBJ / PLY pre-validation (text_scanning.h, read_errors.h)
+//   stl_reading.h            STL, ASCII and binary (not CGAL's reader)
+//   ply_triangle_strips.h    PLY triangle strips, which CGAL's reader skips
 //   soup.h                   the soup passed between the steps, with file origins
 //   soup_repair.h            order-keeping repair and orientation, diagnosis without repair
-//   polygon_triangulation.h  ear clipping of the faces with more than 3 vertices
+//   polygon_triangulation.h  triangulation of the faces with more than 3 vertices
+//   soup_to_mesh.h           the halfedge structure, in time linear in the soup
 // This header holds the public types, file reading, mesh building and the driver.
 
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/IO/internal/file_format_checks.h>
+#include <CGAL/Intrinsic_triangulations/IO/internal/ply_triangle_strips.h>
 #include <CGAL/Intrinsic_triangulations/IO/internal/polygon_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/IO/internal/read_errors.h>
 #include <CGAL/Intrinsic_triangulations/IO/internal/soup.h>
 #include <CGAL/Intrinsic_triangulations/IO/internal/soup_repair.h>
+#include <CGAL/Intrinsic_triangulations/IO/internal/soup_to_mesh.h>
+#include <CGAL/Intrinsic_triangulations/IO/internal/stl_reading.h>
 #include <CGAL/Intrinsic_triangulations/IO/internal/text_scanning.h>
 
 #include <CGAL/Cartesian_converter.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
+#include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/PLY.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <boost/graph/graph_traits.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstddef>
@@ -198,10 +209,33 @@ inline std::string lower_extension(const std::string& path) {
 // ---------------------------------------------------------------------------
 // Reading the soup
 
-inline std::string read_file(const std::string& path) {
+// Refuses what is not a regular file before opening it: a FIFO would block the
+// read, a character device would never end, a directory has no content.
+inline void check_input_file(const std::string& path) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) fail<Input_error>(path, "no such file");
-  if (std::filesystem::is_directory(path, ec)) fail<Input_error>(path, "is a directory, not a file");
+  const fs::file_status st = fs::status(path, ec);
+  if (ec == std::errc::too_many_symbolic_link_levels)
+    fail<Input_error>(path, "too many levels of symbolic links (a symbolic link loop?)");
+  if (st.type() == fs::file_type::not_found) {
+    std::error_code ec_link;
+    if (fs::is_symlink(fs::symlink_status(path, ec_link)))
+      fail<Input_error>(path, "no such file (a symbolic link to a missing file)");
+    fail<Input_error>(path, "no such file");
+  }
+  if (ec) fail<Input_error>(path, "cannot access the file: " + ec.message());
+  switch (st.type()) {
+    case fs::file_type::regular: return;
+    case fs::file_type::directory: fail<Input_error>(path, "is a directory, not a file");
+    case fs::file_type::character: fail<Input_error>(path, "is not a regular file (a character device)");
+    case fs::file_type::block: fail<Input_error>(path, "is not a regular file (a block device)");
+    case fs::file_type::fifo: fail<Input_error>(path, "is not a regular file (a FIFO)");
+    case fs::file_type::socket: fail<Input_error>(path, "is not a regular file (a socket)");
+    default: fail<Input_error>(path, "is not a regular file");
+  }
+}
+
+inline std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) fail<Input_error>(path, "cannot open the file for reading");
   std::string data;
@@ -214,48 +248,62 @@ inline std::string read_file(const std::string& path) {
   return data;
 }
 
+// CGAL's reader of the format, on the bytes read once (so that it parses what
+// was checked, and the file is opened once).
+inline bool read_soup_with_CGAL(const std::string& ext, const std::string& data, Soup& soup) {
+  std::istringstream is(data, std::ios::in | std::ios::binary);
+  const auto np = CGAL::parameters::verbose(false);
+  if (ext == "off") return ::CGAL::IO::read_OFF(is, soup.points, soup.polygons, np);
+  if (ext == "ply") return ::CGAL::IO::read_PLY(is, soup.points, soup.polygons, np);
+  // OBJ: CGAL skips the rest of a face's "v/vt/vn" token up to a space, so a tab
+  // would hide the indices after it; tabs are whitespace in OBJ.
+  std::string spaced = data;
+  std::replace(spaced.begin(), spaced.end(), '\t', ' ');
+  std::istringstream obj(spaced);
+  return ::CGAL::IO::read_OBJ(obj, soup.points, soup.polygons, np);
+}
+
 inline void read_soup(const std::string& path, Soup& soup, Read_report& rep) {
+  check_input_file(path);
   const std::string ext = lower_extension(path);
-  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl") {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) fail<Input_error>(path, "no such file");
+  if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
     fail<Input_error>(path, ext.empty() ? "the file name has no extension (expected .off, .obj, .ply or .stl)"
                                         : "unknown file extension '." + ext + "' (expected .off, .obj, .ply or .stl)");
-  }
   rep.format = ext;
   const std::string data = read_file(path);
   if (data.empty()) fail<Input_error>(path, "the file is empty");
   if (only_whitespace(data.data(), data.data() + data.size()))
     fail<Input_error>(path, "the file is empty (whitespace only)");
 
+  Ply_layout ply;
   if (ext == "off") validate_off(path, data);
   else if (ext == "obj") validate_obj(path, data);
-  else if (ext == "stl") validate_stl(path, data);
-  else if (ext == "ply") validate_ply(path, data);
+  else if (ext == "ply") ply = validate_ply(path, data);
 
-  bool ok = false;
-  std::string failure;
-  try {
-    ok = ::CGAL::IO::read_polygon_soup(path, soup.points, soup.polygons, CGAL::parameters::verbose(false));
-  } catch (const std::bad_alloc&) {
-    failure = " (out of memory: the sizes declared in the file are not plausible)";
-  } catch (const std::length_error&) {
-    failure = " (the sizes declared in the file are not plausible)";
-  } catch (const std::exception& ex) {
-    failure = std::string(" (") + ex.what() + ")";
-  }
-  if (!ok) {
-    if ((ext == "ply" || ext == "stl")) {
-      std::size_t from = 0;
+  if (ext == "stl") {
+    read_stl(path, data, soup);
+  } else {
+    bool ok = false;
+    std::string failure;
+    try {
+      ok = read_soup_with_CGAL(ext, data, soup);
+    } catch (const std::bad_alloc&) {
+      failure = " (out of memory: the sizes declared in the file are not plausible)";
+    } catch (const std::length_error&) {
+      failure = " (the sizes declared in the file are not plausible)";
+    } catch (const std::exception& ex) {
+      failure = std::string(" (") + ex.what() + ")";
+    }
+    if (!ok) {
       if (ext == "ply") {
         const std::size_t h = data.find("end_header");
-        from = (h == std::string::npos) ? data.size() : h;
+        if (has_non_finite_token(data, h == std::string::npos ? data.size() : h))
+          fail<Invalid_geometry>(path, "the file contains a non-finite coordinate (nan or inf)");
       }
-      if (has_non_finite_token(data, from))
-        fail<Invalid_geometry>(path, "the file contains a non-finite coordinate (nan or inf)");
+      fail<Input_error>(path, "CGAL's " + ext + " reader could not parse the file: it is malformed, "
+                                   "truncated or not a " + ext + " file" + failure);
     }
-    fail<Input_error>(path, "CGAL's " + ext + " reader could not parse the file: it is malformed, "
-                                 "truncated or not a " + ext + " file" + failure);
+    if (ext == "ply") append_ply_triangle_strips(path, data, ply, soup);
   }
   rep.file_vertices = soup.points.size();
   rep.file_faces = soup.polygons.size();
@@ -306,16 +354,8 @@ void build_mesh(const std::string& path, const Soup& soup, Mesh& out, Read_repor
     put(vindex, v, i);
     vds.push_back(v);
   }
-  std::vector<vertex_descriptor> corners(3);
-  for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
-    const Soup_polygon& tri = soup.polygons[f];
-    for (std::size_t t = 0; t < 3; ++t) corners[t] = vds[tri[t]];
-    const face_descriptor fd = CGAL::Euler::add_face(corners, out);
-    if (fd == GT::null_face())
-      fail<Invalid_connectivity>(path, "face " + std::to_string(soup.polygon_origin[f]) +
-                                           " could not be added to the mesh (non-manifold configuration)");
-    put(findex, fd, f);
-  }
+  const std::vector<face_descriptor> fds = add_soup_faces(path, soup, vds, out);
+  for (std::size_t f = 0; f < fds.size(); ++f) put(findex, fds[f], f);
 
   // -- validation
   if (num_faces(out) == 0) fail<Invalid_connectivity>(path, "the mesh has no face");
@@ -425,7 +465,7 @@ Read_report read_surface_mesh(const std::string& path, Mesh& out, const Read_opt
   internal::Soup soup;
   internal::read_soup(path, soup, rep);
   internal::validate_soup(path, soup);
-  if (!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(soup.polygons)) {
+  if (!internal::is_oriented_manifold_soup(soup.polygons)) {
     if (!opts.repair) internal::diagnose_connectivity(path, soup);
     internal::record(internal::repair_soup(path, soup, opts.allow_non_manifold_vertex_split), rep);
   }

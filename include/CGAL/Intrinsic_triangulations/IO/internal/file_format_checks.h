@@ -3,7 +3,7 @@
 #ifndef CGAL_INTRINSIC_TRIANGULATIONS_IO_INTERNAL_FILE_FORMAT_CHECKS_H
 #define CGAL_INTRINSIC_TRIANGULATIONS_IO_INTERNAL_FILE_FORMAT_CHECKS_H
 
-// Pre-validation of OFF, OBJ, STL and PLY file contents, run before CGAL's
+// Pre-validation of OFF, OBJ and PLY file contents (STL: stl_reading.h), run before CGAL's
 // polygon-soup reader. Why: CGAL's readers report most problems only as
 // `false` (no line, no reason), and on some malformed input they have
 // undefined behaviour or allocate what the file declares (a face of 10^12
@@ -128,9 +128,13 @@ inline void validate_off(const std::string& path, const std::string& data) {
     const char* hp = p;
     auto next_int = [&](long long& v) {
       while (p < e && is_space(*p)) ++p;
+      const char* t = p;
       if (!parse_int(p, e, v))
         fail<Input_error>(path, "invalid or truncated OFF header at " + lines.at(hp) +
                                     ": expected vertex, face and edge counts");
+      if (p < e && !is_space(*p) && *p != '#')
+        fail<Input_error>(path, "invalid OFF header at " + lines.at(t) + ": malformed count " +
+                                    token_excerpt(t, e) + " (characters glued after the number)");
     };
     long long ne = 0;
     if (ndim) next_int(dim);
@@ -198,6 +202,9 @@ inline void validate_off(const std::string& path, const std::string& data) {
     find_line_end_and_comment(ls, e, le, ce);
     scan_line_numbers(ls, ce, entries, stop, stop_at);
     const auto where = [&] { return "vertex " + std::to_string(i) + " (" + lines.at(ls) + ")"; };
+    if (stop == Number_status::glued)
+      fail<Input_error>(path, where() + ": malformed number " + token_excerpt(stop_at, ce) +
+                                  " (characters glued after the number)");
     if (entries.size() < n_coords) {
       if (stop == Number_status::non_finite)
         fail<Invalid_geometry>(path, where() + " has a non-finite coordinate " + token_excerpt(stop_at, ce));
@@ -239,6 +246,9 @@ inline void validate_off(const std::string& path, const std::string& data) {
     find_line_end_and_comment(ls, e, le, ce);
     scan_line_numbers(ls, ce, entries, stop, stop_at);
     const auto where = [&] { return "face " + std::to_string(f) + " (" + lines.at(ls) + ")"; };
+    if (stop == Number_status::glued)
+      fail<Input_error>(path, where() + ": malformed number " + token_excerpt(stop_at, ce) +
+                                  " (characters glued after the number)");
     if (entries.empty())
       fail<Input_error>(path, where() + ": expected a vertex count, found " + excerpt(ls, ce));
     const double kd = entries[0];
@@ -260,7 +270,7 @@ inline void validate_off(const std::string& path, const std::string& data) {
     for (std::size_t t = 1; t <= k; ++t) {
       const double id = entries[t];
       if (id != std::floor(id))
-        fail<Input_error>(path, where() + ": vertex index " + std::to_string(id) + " is not an integer");
+        fail<Input_error>(path, where() + ": vertex index " + format_number(id) + " is not an integer");
       if (id < 0.0 || id >= static_cast<double>(nv)) {
         std::ostringstream os;
         os.precision(17);
@@ -336,6 +346,10 @@ inline void validate_obj(const std::string& path, const std::string& data) {
             fail<Input_error>(path, "malformed vertex " + std::to_string(n_vertices) + " (" +
                                         lines.at(ls) + "): " + excerpt(ls, le));
           }
+          if (q < le && !is_space(*q))
+            fail<Input_error>(path, "malformed vertex " + std::to_string(n_vertices) + " (" + lines.at(ls) +
+                                        "): malformed number " + token_excerpt(p, le) +
+                                        " (characters glued after the number)");
           p = q;
         }
         ++n_vertices;
@@ -343,9 +357,20 @@ inline void validate_obj(const std::string& path, const std::string& data) {
         std::size_t k = 0;
         for (;;) {
           while (p < le && is_space(*p)) ++p;
+          if (p >= le || *p == '#') break;  // end of line, or a trailing comment
+          const char* ts_index = p;
           long long i = 0;
-          if (p >= le || !parse_int(p, le, i)) break;
           const auto where = [&] { return "face " + std::to_string(n_faces) + " (" + lines.at(ls) + ")"; };
+          // a vertex token is v, v/vt, v//vn or v/vt/vn, each index an integer
+          bool ok = parse_int(p, le, i);
+          for (int slash = 0; ok && slash < 2 && p < le && *p == '/'; ++slash) {
+            ++p;
+            long long ignored = 0;
+            if (p < le && *p != '/' && !is_space(*p)) ok = parse_int(p, le, ignored);
+          }
+          if (!ok || (p < le && !is_space(*p)))
+            fail<Input_error>(path, where() + ": malformed vertex index " + token_excerpt(ts_index, le) +
+                                        " (expected an integer, or v/vt/vn)");
           if (i == 0)
             fail<Invalid_connectivity>(path, where() + " uses vertex index 0; OBJ indices start at 1");
           if (i < 0 && static_cast<long long>(n_vertices) + i < 0)
@@ -358,9 +383,6 @@ inline void validate_obj(const std::string& path, const std::string& data) {
             max_index_face = n_faces;
           }
           ++k;
-          // CGAL's reader skips the rest of the "v/vt/vn" token: iss.ignore(256, ' ')
-          for (int cnt = 0; p < le && cnt < 256; ++cnt)
-            if (*p++ == ' ') break;
         }
         if (k < 3)
           fail<Invalid_connectivity>(path, "face " + std::to_string(n_faces) + " (" + lines.at(ls) +
@@ -386,34 +408,6 @@ inline void validate_obj(const std::string& path, const std::string& data) {
 }
 
 // ---------------------------------------------------------------------------
-// STL pre-validation: binary STL coordinates are checked for finiteness here,
-// because CGAL's reader merges points through a std::map whose ordering is
-// meaningless for NaN.
-
-inline void validate_stl(const std::string& path, const std::string& data) {
-  if (data.size() < 84) return;
-  std::uint32_t n = 0;
-  const unsigned char* u = reinterpret_cast<const unsigned char*>(data.data());
-  n = std::uint32_t(u[80]) | (std::uint32_t(u[81]) << 8) | (std::uint32_t(u[82]) << 16) |
-      (std::uint32_t(u[83]) << 24);
-  // binary if the size matches exactly, or if it does not start with "solid" and holds the facets
-  const std::uint64_t needed = 84 + 50 * static_cast<std::uint64_t>(n);
-  const bool starts_solid = data.compare(0, 5, "solid") == 0;
-  if (!(data.size() == needed || (!starts_solid && data.size() >= needed))) return;
-  static_assert(sizeof(float) == 4, "32-bit floats expected");
-  for (std::uint32_t t = 0; t < n; ++t) {
-    const unsigned char* f = u + 84 + 50 * static_cast<std::size_t>(t) + 12;
-    for (int c = 0; c < 9; ++c) {
-      float x;
-      std::memcpy(&x, f + 4 * c, 4);
-      if (!std::isfinite(x))
-        fail<Invalid_geometry>(path, "facet " + std::to_string(t) + " of the binary STL file has a "
-                                     "non-finite coordinate");
-    }
-  }
-}
-
-// ---------------------------------------------------------------------------
 // PLY pre-validation: the header is checked the way CGAL's PLY reader parses
 // it (CGAL's reader has undefined behaviour on a 'property' line preceding any
 // 'element' line), then the body is walked to check that every element item,
@@ -429,16 +423,32 @@ inline std::size_t ply_type_size(const std::string& t) {
   return 0;
 }
 
-inline void validate_ply(const std::string& path, const std::string& data) {
-  struct Property {
-    std::size_t size = 0;       // bytes of the value, or of the count of a list
-    std::size_t list_size = 0;  // bytes of one list entry
-    bool list = false;
-    std::string size_type;
-  };
-  struct Element { std::string name; std::size_t count = 0; std::vector<Property> props; };
-  std::vector<Element> elements;
-  enum { ascii, little, big } format = ascii;
+// The layout of a PLY file as its header declares it, for the body walks.
+struct Ply_property {
+  std::size_t size = 0;       // bytes of the value, or of the count of a list
+  std::size_t list_size = 0;  // bytes of one list entry
+  bool list = false;
+  std::string name, size_type, entry_type;
+};
+struct Ply_element {
+  std::string name;
+  std::size_t count = 0;
+  std::vector<Ply_property> props;
+};
+struct Ply_layout {
+  enum Format { ascii, little, big };
+  Format format = ascii;
+  std::vector<Ply_element> elements;
+  std::size_t body = 0;  // offset of the first byte after the header
+};
+
+inline Ply_layout validate_ply(const std::string& path, const std::string& data) {
+  using Property = Ply_property;
+  using Element = Ply_element;
+  Ply_layout layout;
+  std::vector<Element>& elements = layout.elements;
+  Ply_layout::Format& format = layout.format;
+  using enum Ply_layout::Format;
 
   const char* const b = data.data();
   const char* const e = b + data.size();
@@ -493,9 +503,12 @@ inline void validate_ply(const std::string& path, const std::string& data) {
         pr.size_type = size_type;
         pr.size = ply_type_size(size_type);
         pr.list_size = ply_type_size(index_type);
+        pr.entry_type = index_type;
       } else {
         pr.size = ply_type_size(type);
+        pr.size_type = type;
       }
+      pr.name = name;
       elements.back().props.push_back(pr);
     } else if (kw == "end_header") {
       end_header = true;
@@ -503,6 +516,7 @@ inline void validate_ply(const std::string& path, const std::string& data) {
     }
   }
   if (!end_header) fail<Input_error>(path, "truncated PLY file: the header has no 'end_header' line");
+  layout.body = static_cast<std::size_t>(ls - b);
 
   for (const Element& el : elements)
     if (el.count > data.size())
@@ -512,7 +526,7 @@ inline void validate_ply(const std::string& path, const std::string& data) {
   // -- body walk
   for (const Element& el : elements)
     for (const Property& pr : el.props)
-      if (pr.size == 0 || (pr.list && pr.list_size == 0)) return;  // unknown type: let CGAL decide
+      if (pr.size == 0 || (pr.list && pr.list_size == 0)) return layout;  // unknown type: let CGAL decide
   auto truncated = [&](const Element& el, std::size_t item) {
     fail<Input_error>(path, "truncated PLY file: it ends in item " + std::to_string(item) + " of element '" +
                                 el.name + "' (" + std::to_string(el.count) + " declared)");
@@ -552,7 +566,7 @@ inline void validate_ply(const std::string& path, const std::string& data) {
           if (!pr.list) continue;
           long long n = 0;
           const auto res = std::from_chars(ts, p, n);
-          if (res.ec != std::errc() || n < 0) return;  // let CGAL decide
+          if (res.ec != std::errc() || n < 0) return layout;  // let CGAL decide
           if (static_cast<std::uint64_t>(n) > static_cast<std::uint64_t>(e - p) / 2 + 1)
             fail<Input_error>(path, "corrupt or truncated PLY file: item " + std::to_string(item) + " of element '" +
                                         el.name + "' declares a list of " + std::to_string(n) +
@@ -564,6 +578,7 @@ inline void validate_ply(const std::string& path, const std::string& data) {
           }
         }
   }
+  return layout;
 }
 
 }  // namespace internal

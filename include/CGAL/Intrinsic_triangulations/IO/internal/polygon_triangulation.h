@@ -10,12 +10,21 @@
 // is never chosen. Corners are classified with exact 2D orientation
 // predicates in the plane of the polygon (chosen from its Newell normal);
 // the shortest admissible diagonal is cut first, with a combinatorial
-// fallback for degenerate, non-planar or self-overlapping polygons.
+// fallback for degenerate, non-planar or self-overlapping polygons. That is
+// quadratic in the number of vertices: a polygon with more than
+// `large_polygon_vertices` vertices whose projection is simple is instead the
+// inside of a constrained Delaunay triangulation of its projection
+// (n log n), and one that is not simple is ear-clipped only up to
+// `max_ear_clipped_vertices` vertices, refused beyond.
 
 #include <CGAL/Intrinsic_triangulations/IO/internal/read_errors.h>
 #include <CGAL/Intrinsic_triangulations/IO/internal/soup.h>
 
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/enum.h>
 #include <CGAL/number_utils.h>
 
@@ -32,6 +41,88 @@ namespace CGAL {
 namespace Intrinsic_triangulations {
 namespace IO {
 namespace internal {
+
+constexpr std::size_t large_polygon_vertices = 1000;
+constexpr std::size_t max_ear_clipped_vertices = 5000;
+
+// The triangles of a polygon whose projection `p2` (of orientation `sign`) is
+// simple, as the inside of the constrained Delaunay triangulation of its
+// sides, with the polygon's orientation; false (and nothing appended) if the
+// projection is not simple (sides crossing or touching, repeated points) or a
+// diagonal would duplicate an edge of `edges`.
+template <class Edge_set>
+bool triangulate_simple_projection(const Soup_polygon& poly, const std::vector<Soup_kernel::Point_2>& p2,
+                                   CGAL::Orientation sign, const Edge_set& edges,
+                                   std::vector<Soup_polygon>& out) {
+  using K = Soup_kernel;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K>;
+  using Fbb = CGAL::Triangulation_face_base_with_info_2<int, K>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbb>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>;
+  const std::size_t n = poly.size();
+  if (sign == CGAL::COLLINEAR) return false;
+  CDT cdt;
+  std::vector<std::pair<K::Point_2, std::size_t>> with_index;
+  with_index.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) with_index.emplace_back(p2[i], i);
+  cdt.insert(with_index.begin(), with_index.end());
+  if (cdt.number_of_vertices() != n) return false;  // two corners project to one point
+  std::vector<typename CDT::Vertex_handle> vh(n);
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) vh[v->info()] = v;
+  try {
+    for (std::size_t i = 0; i < n; ++i) cdt.insert_constraint(vh[i], vh[(i + 1) % n]);
+  } catch (const typename CDT::Intersection_of_constraints_exception&) {
+    return false;
+  }
+  if (cdt.number_of_vertices() != n) return false;
+  // the inside: odd nesting across the sides, from the infinite face
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+  std::vector<typename CDT::Face_handle> level{cdt.infinite_face()}, next_level;
+  cdt.infinite_face()->info() = 0;
+  for (int depth = 0; !level.empty(); ++depth) {
+    std::vector<typename CDT::Face_handle> stack = level;
+    next_level.clear();
+    while (!stack.empty()) {
+      const auto f = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k) {
+        const auto g = f->neighbor(k);
+        if (g->info() != -1) continue;
+        if (cdt.is_constrained(typename CDT::Edge(f, k))) {
+          g->info() = depth + 1;
+          next_level.push_back(g);
+        } else {
+          g->info() = depth;
+          stack.push_back(g);
+        }
+      }
+    }
+    level.swap(next_level);
+  }
+  std::vector<Soup_polygon> tris;
+  tris.reserve(n - 2);
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (f->info() % 2 == 0) continue;
+    if (f->info() != 1) return false;  // nested sides: the projection folds over itself
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t a = f->vertex(cdt.cw(k))->info(), c = f->vertex(cdt.ccw(k))->info();
+      const bool side = (a + 1) % n == c || (c + 1) % n == a;
+      if (!side && edges.count(std::minmax(poly[a], poly[c]))) return false;
+    }
+    std::size_t i[3] = {f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()};
+    if (sign == CGAL::RIGHT_TURN) std::swap(i[1], i[2]);  // CDT faces turn left
+    std::rotate(i, std::min_element(i, i + 3), i + 3);
+    tris.push_back(Soup_polygon{i[0], i[1], i[2]});
+  }
+  if (tris.size() != n - 2) return false;
+  std::sort(tris.begin(), tris.end());  // positions, then file vertices: deterministic
+  for (Soup_polygon& t : tris) {
+    for (std::size_t& c : t) c = poly[c];
+    out.push_back(std::move(t));
+  }
+  return true;
+}
 
 class Polygon_triangulator {
 public:
@@ -76,6 +167,19 @@ public:
     }
     prev_.resize(n);
     next_.resize(n);
+    too_large_ = false;
+    if (n > large_polygon_vertices) {
+      const std::size_t before = out.size();
+      if (triangulate_simple_projection(poly, p2_, sign_, edges_, out)) {
+        for (std::size_t t = before; t < out.size(); ++t)
+          for (std::size_t k = 0; k < 3; ++k) edges_.insert(key(out[t][k], out[t][(k + 1) % 3]));
+        return true;
+      }
+      if (n > max_ear_clipped_vertices) {
+        too_large_ = true;
+        return false;
+      }
+    }
     for (std::size_t i = 0; i < n; ++i) {
       prev_[i] = (i + n - 1) % n;
       next_[i] = (i + 1) % n;
@@ -130,6 +234,8 @@ public:
   }
 
   static Edge key(std::size_t a, std::size_t b) { return a < b ? Edge(a, b) : Edge(b, a); }
+  // After a failure: the polygon is not simple in projection and too large for ear clipping.
+  bool too_large() const { return too_large_; }
 
 private:
   // Class of corner i: 0 strictly convex ear with no other vertex in the
@@ -164,6 +270,7 @@ private:
   std::vector<char> alive_;
   std::vector<int> cls_;
   std::vector<double> len_;
+  bool too_large_ = false;
 };
 
 // What `triangulate_soup()` did; the driver copies it into the matching fields
@@ -200,7 +307,15 @@ inline Triangulation_counts triangulate_soup(const std::string& path, Soup& soup
     }
     const std::size_t before = tris.size();
     bool degenerate = false;
-    if (!triangulate(poly, tris, degenerate))
+    const bool triangulated = triangulate(poly, tris, degenerate);
+    if (!triangulated && triangulate.too_large())
+      fail<Invalid_connectivity>(path, "face " + std::to_string(soup.polygon_origin[f]) + " (" +
+                                           std::to_string(poly.size()) +
+                                           " vertices) is not a simple polygon in its projection plane, or its "
+                                           "triangulation would duplicate an existing edge, and the ear clipping "
+                                           "of such polygons is limited to " +
+                                           std::to_string(max_ear_clipped_vertices) + " vertices");
+    if (!triangulated)
       fail<Invalid_connectivity>(path, "face " + std::to_string(soup.polygon_origin[f]) + " (" +
                                            std::to_string(poly.size()) +
                                            " vertices) cannot be triangulated without duplicating an "
@@ -211,7 +326,7 @@ inline Triangulation_counts triangulate_soup(const std::string& path, Soup& soup
   }
   soup.polygons = std::move(tris);
   soup.polygon_origin = std::move(origin);
-  if (!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(soup.polygons))
+  if (!is_oriented_manifold_soup(soup.polygons))
     fail<Invalid_connectivity>(path, "triangulating the polygonal faces did not give a valid triangle mesh");
   return rep;
 }

@@ -11,6 +11,7 @@
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 
 #include <cstddef>
+#include <sstream>
 #include <string>
 
 namespace CGAL {
@@ -35,6 +36,14 @@ inline std::string excerpt(const char* b, const char* e, std::size_t max_chars =
   }
   if (e - b > static_cast<std::ptrdiff_t>(max_chars)) s += "...";
   return "'" + s + "'";
+}
+
+// A number as a message shows it: shortest round-trip form, no trailing zeros.
+inline std::string format_number(double x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << x;
+  return os.str();
 }
 
 // The whitespace-delimited token starting at b.

@@ -32,6 +32,71 @@ namespace IO {
 namespace internal {
 
 // ---------------------------------------------------------------------------
+// Orientability: across every edge of exactly two faces, the faces are given
+// the relative orientation that makes them agree; a cycle of faces that cannot
+// agree (a Moebius strip) makes the surface non-orientable. Finds one such
+// edge (its two faces and vertices), or returns false.
+struct Non_orientable_edge { std::size_t face[2] = {0, 0}; std::size_t vertex[2] = {0, 0}; };
+
+inline bool find_non_orientable_edge(const Soup& soup, Non_orientable_edge& out) {
+  struct Use { std::size_t count = 0; std::size_t face[2] = {0, 0}; bool forward[2] = {false, false}; };
+  std::unordered_map<std::pair<std::size_t, std::size_t>, Use, Pair_hash> edges;
+  edges.reserve(soup.polygons.size() * 2);
+  for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
+    const Soup_polygon& poly = soup.polygons[f];
+    for (std::size_t t = 0; t < poly.size(); ++t) {
+      const std::size_t a = poly[t], c = poly[(t + 1) % poly.size()];
+      Use& u = edges[a < c ? std::make_pair(a, c) : std::make_pair(c, a)];
+      if (u.count < 2) { u.face[u.count] = f; u.forward[u.count] = a < c; }
+      ++u.count;
+    }
+  }
+  // per face, its neighbours across two-face edges and whether one of the two must be reversed
+  struct Link { std::size_t other; bool flip; std::pair<std::size_t, std::size_t> edge; };
+  std::vector<std::vector<Link>> links(soup.polygons.size());
+  for (const auto& kv : edges) {
+    const Use& u = kv.second;
+    if (u.count != 2 || u.face[0] == u.face[1]) continue;
+    const bool flip = u.forward[0] == u.forward[1];
+    links[u.face[0]].push_back({u.face[1], flip, kv.first});
+    links[u.face[1]].push_back({u.face[0], flip, kv.first});
+  }
+  std::vector<signed char> reversed(soup.polygons.size(), -1);
+  std::vector<std::size_t> stack;
+  for (std::size_t seed = 0; seed < soup.polygons.size(); ++seed) {
+    if (reversed[seed] != -1) continue;
+    reversed[seed] = 0;
+    stack.push_back(seed);
+    while (!stack.empty()) {
+      const std::size_t f = stack.back();
+      stack.pop_back();
+      for (const Link& l : links[f]) {
+        const signed char want = static_cast<signed char>(reversed[f] ^ (l.flip ? 1 : 0));
+        if (reversed[l.other] == -1) {
+          reversed[l.other] = want;
+          stack.push_back(l.other);
+        } else if (reversed[l.other] != want) {
+          out.face[0] = std::min(f, l.other);
+          out.face[1] = std::max(f, l.other);
+          out.vertex[0] = l.edge.first;
+          out.vertex[1] = l.edge.second;
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+inline std::string non_orientable_message(const Soup& soup, const Non_orientable_edge& ne) {
+  return "the surface is not orientable (like a Moebius strip): faces " +
+         std::to_string(soup.polygon_origin[ne.face[0]]) + " and " + std::to_string(soup.polygon_origin[ne.face[1]]) +
+         " cannot be oriented consistently with the faces around them (edge between vertices " +
+         std::to_string(soup.point_origin[ne.vertex[0]]) + " and " + std::to_string(soup.point_origin[ne.vertex[1]]) +
+         ")";
+}
+
+// ---------------------------------------------------------------------------
 // Connectivity diagnosis, used when repair is disabled
 
 struct Recording_orientation_visitor : public CGAL::Polygon_mesh_processing::Default_orientation_visitor {
@@ -110,6 +175,9 @@ struct Recording_orientation_visitor : public CGAL::Polygon_mesh_processing::Def
                                            std::to_string(soup.point_origin[worst_edge.first]) + " and " +
                                            std::to_string(soup.point_origin[worst_edge.second]) +
                                            ": it is shared by " + std::to_string(worst) + " faces" + hint);
+    Non_orientable_edge ne;
+    if (bad_orientation && find_non_orientable_edge(soup, ne))
+      fail<Invalid_connectivity>(path, non_orientable_message(soup, ne) + hint);
     if (bad_orientation) {
       const auto& u = bad_orientation->second;
       std::size_t a = bad_orientation->first.first, c = bad_orientation->first.second;
@@ -251,7 +319,10 @@ inline Repair_counts repair_soup(const std::string& path, Soup& soup, bool allow
     fail<Invalid_connectivity>(path, "no valid face is left after removing degenerate and duplicate faces");
 
   // 6. orientation and non-manifold simplices
-  if (!PMP::is_polygon_soup_a_polygon_mesh(soup.polygons)) {
+  if (!is_oriented_manifold_soup(soup.polygons)) {
+    // before the orientation, which cuts a non-orientable surface open
+    Non_orientable_edge ne;
+    const bool non_orientable = !allow_non_manifold_vertex_split && find_non_orientable_edge(soup, ne);
     Recording_orientation_visitor::State st;
     PMP::orient_polygon_soup(soup.points, soup.polygons,
                              CGAL::parameters::visitor(Recording_orientation_visitor(&st)));
@@ -265,6 +336,12 @@ inline Repair_counts repair_soup(const std::string& path, Soup& soup, bool allow
       soup.point_origin.push_back(soup.point_origin[d.first]);
     }
     if (!allow_non_manifold_vertex_split && !st.duplicated.empty()) {
+      const std::string option =
+          " (Read_options::allow_non_manifold_vertex_split; the CLI's --allow-non-manifold)";
+      if (st.non_manifold_edges.empty() && non_orientable)
+        fail<Invalid_connectivity>(path, non_orientable_message(soup, ne) +
+                                             ": it can only be read cut open along a seam, by duplicating vertices, "
+                                             "which is not allowed" + option);
       const auto& nm = st.non_manifold_vertices.front();
       std::string why;
       if (!st.non_manifold_edges.empty()) {
@@ -275,9 +352,9 @@ inline Repair_counts repair_soup(const std::string& path, Soup& soup, bool allow
       }
       fail<Invalid_connectivity>(path, "non-manifold vertex " + std::to_string(soup.point_origin[nm.first]) +
                                            " would have to be split" + why +
-                                           ", but allow_non_manifold_vertex_split is false");
+                                           ", which is not allowed" + option);
     }
-    if (!PMP::is_polygon_soup_a_polygon_mesh(soup.polygons))
+    if (!is_oriented_manifold_soup(soup.polygons))
       fail<Invalid_connectivity>(path, "the faces could not be repaired into an oriented manifold polygon mesh");
   }
   return rep;

@@ -32,7 +32,9 @@ inline bool is_blank(char c) {  // whitespace inside a line
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
 
-enum class Number_status { ok, non_finite, failed };
+// `glued`: a number directly followed by other characters (`0.30-017`, `0abc`),
+// which `>>` would split silently into a number and the rest.
+enum class Number_status { ok, non_finite, failed, glued };
 
 // Parses a floating point number at `p` (no leading whitespace). On success
 // advances `p`. Detects words that `>>` would reject but that denote
@@ -108,7 +110,8 @@ inline bool only_whitespace(const char* p, const char* e) {
 }
 
 // Reads all numbers of a line [p, e) like CGAL's OFF scanner (`while(iss >> d)`),
-// stopping at the first token that is not a number. `stop` and `stop_at`
+// stopping at the first token that is not a number (or a number with other
+// characters glued after it). `stop` and `stop_at`
 // receive the status and position of that token, if any.
 inline void scan_line_numbers(const char* p, const char* e, std::vector<double>& out,
                               Number_status& stop, const char*& stop_at) {
@@ -121,6 +124,11 @@ inline void scan_line_numbers(const char* p, const char* e, std::vector<double>&
     double d = 0;
     const char* q = p;
     const Number_status s = parse_double(q, e, d);
+    if (s == Number_status::ok && q < e && !is_space(*q)) {
+      stop = Number_status::glued;
+      stop_at = p;
+      return;
+    }
     if (s != Number_status::ok) {
       stop = s;
       stop_at = p;

@@ -779,7 +779,9 @@ private:
     const std::string a = std::to_string(source(halfedge(e)).idx()), b = std::to_string(target(halfedge(e)).idx());
     if (!std::isfinite(Traits::to_double(length(e))))
       throw Invalid_geometry("edge (" + a + ", " + b + ") has a NaN or infinite length");
-    throw Invalid_geometry("zero-length edge between vertices " + a + " and " + b);
+    // a length of 0 here may be a positive length whose square underflows: not "zero-length"
+    throw Invalid_geometry("edge (" + a + ", " + b + ") has length 0 in the number type (its end points coincide, "
+                           "or its squared length is below the smallest positive value)");
   }
 
   Delta_complex dc_;

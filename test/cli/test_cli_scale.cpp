@@ -210,7 +210,8 @@ void expect_scaled_outputs(const Outputs& ref, const Outputs& got, int k, const 
 
 const fs::path demo_mesh = fs::path(INTRINSIC_TEST_DATA_DIR) / ".." / ".." / "examples" / "data" / "cad_needles.off";
 
-TEST(CliScale, PowerOfTwoScalingsGiveTheSameResultsAndFiles) {
+// Slow under the sanitizers (77 runs of the CLI): the Release suite runs it.
+TEST(CliScaleSlow, PowerOfTwoScalingsGiveTheSameResultsAndFiles) {
   const Off_mesh cad = read_off(demo_mesh), degenerate = read_off(cli_data / "collinear_face.off");
   const std::vector<std::pair<const Off_mesh*, Command_case>> cases = {
       {&cad, {{"delaunay"}, true, true, false}},

@@ -57,7 +57,11 @@ Edge_index first_edge_of_unsupported_length(const Delta_complex& dc, const std::
 inline std::string unsupported_length_message(const std::string& a, const std::string& b, double l) {
   const std::string edge = "edge (" + a + ", " + b + ")";
   if (!std::isfinite(l)) return edge + " has a NaN or infinite length";
-  if (l <= 0) return "zero-length edge between vertices " + a + " and " + b + " (length " + std::to_string(l) + ")";
+  // A length of 0 may be a positive length whose square underflowed: not "zero-length".
+  if (l == 0)
+    return edge + " has length 0 in the number type (its end points coincide, or its squared length is below the "
+                  "smallest positive value)";
+  if (l < 0) return edge + " has a negative length";
   std::ostringstream s;
   s.precision(3);
   s << edge << " has length " << l << ", outside the supported range [2^-" << supported_length_exponent << ", 2^"

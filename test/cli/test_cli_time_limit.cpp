@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
 // `--time-limit S`, run as a subprocess: a command that cannot finish in S
-// seconds (a FIFO nobody writes to; the exact kernel on a CAD mesh whose exact
-// ties are beyond CORE's root bounds) ends soon after S with the error
+// seconds (the exact kernel on a CAD mesh whose exact ties are beyond CORE's
+// root bounds; a FIFO, which is refused at once) ends soon after S with the error
 // contract (status 1, nothing on stdout, one stderr line naming the phase) and
 // no output file; a command that finishes in time is unchanged by the limit;
 // a limit that is not a positive number is a usage error.
@@ -68,18 +68,26 @@ void expect_ended_by_the_limit(const Cli_run& r, const std::string& limit, const
   EXPECT_EQ(lines[0].rfind("intrinsic: error: time limit of " + limit + " s reached while " + phase, 0), 0u);
 }
 
-TEST(CliTimeLimit, AnInputThatNeverArrivesEndsAtTheLimitWhileReading) {
+TEST(CliTimeLimit, AFifoAsInputIsRefusedAtOnceWithOrWithoutALimit) {
+  // An input that may never arrive is not waited for: a FIFO is not a regular
+  // file, refused before it is opened (which would block until a writer comes).
   const fs::path fifo = scratch_file("input", ".off");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const fs::path out = scratch_file("out", ".itri");
-  for (const std::string command : {"delaunay", "refine", "simplify"}) {
-    std::vector<std::string> args{command, fifo.string(), "--time-limit", "1", "--out", out.string()};
-    if (command == "simplify") args.insert(args.end(), {"--target-vertices", "10"});
-    const Timed_run t = timed_cli(args);
-    expect_ended_by_the_limit(t.run, "1", "reading the input");
-    EXPECT_LT(t.seconds, 20.0);
-    EXPECT_FALSE(fs::exists(out));
-  }
+  for (const std::string command : {"delaunay", "refine", "simplify"})
+    for (const bool limit : {false, true}) {
+      std::vector<std::string> args{command, fifo.string(), "--out", out.string()};
+      if (limit) args.insert(args.end(), {"--time-limit", "100"});
+      if (command == "simplify") args.insert(args.end(), {"--target-vertices", "10"});
+      const Timed_run t = timed_cli(args);
+      SCOPED_TRACE(describe(t.run));
+      EXPECT_EQ(t.run.status, 1);
+      EXPECT_TRUE(t.run.out.empty());
+      ASSERT_EQ(t.run.err_lines().size(), 1u);
+      EXPECT_NE(t.run.err.find("is not a regular file (a FIFO)"), std::string::npos);
+      EXPECT_LT(t.seconds, 20.0);
+      EXPECT_FALSE(fs::exists(out));
+    }
   fs::remove(fifo);
 }
 

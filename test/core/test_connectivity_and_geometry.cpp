@@ -1463,6 +1463,47 @@ TEST(IntrinsicValidation, LengthsOutsideTheSupportedWindowAreRefusedWithTheAdvic
   }
 }
 
+TEST(IntrinsicFlips, AFlipNeverLeavesAFaceThinnerThanADoubleCanRepresent) {
+  // Two needles of sides 1e34 and 1e-8 (a binary STL found by fuzzing): the
+  // flipped diagonal rounded to double made a new face violate the strict
+  // triangle inequality. Every kernel now ends with valid faces, or refuses
+  // the flip with Invalid_geometry.
+  const std::array<std::array<double, 3>, 4> p = {{{7.681846387076256e+31, 5.837875183267727e-10, 1.8593938618228926e+34},
+                                                   {5.827605065178432e-10, 5.827621163412289e-10, 5.027391836165407e-10},
+                                                   {1.3563127992606555e-19, 7.681846387076256e+31, 7.271675265012815e+31},
+                                                   {9.340600293228363e-09, 5.827600624286333e-10, 1.3577024626897446e-19}}};
+  const auto d = [&](int i, int j) {
+    double s = 0;
+    for (int k = 0; k < 3; ++k) s += (p[i][k] - p[j][k]) * (p[i][k] - p[j][k]);
+    return std::sqrt(s);
+  };
+  const std::vector<std::array<int, 3>> faces = {{0, 1, 2}, {1, 0, 3}};
+  std::vector<std::array<double, 3>> sides;
+  for (const auto& f : faces) sides.push_back({d(f[0], f[1]), d(f[1], f[2]), d(f[2], f[0])});
+  const auto run = [&](auto tag, bool exact_predicates) {
+    using T = IT::Intrinsic_triangulation<decltype(tag)>;
+    // 1e34 + 1e-8 rounds to 1e34: plain double predicates find the input's needle degenerate.
+    try {
+      (void)T(faces, sides);
+    } catch (const IT::Invalid_geometry& e) {
+      EXPECT_FALSE(exact_predicates) << e.what();
+      return;
+    }
+    try {
+      T t(faces, sides);
+      for (const Edge_index e : t.edges())
+        if (t.can_flip(e)) t.flip(e);
+      EXPECT_EQ(t.check_validity(), "") << decltype(tag)::name();
+      t.flip_to_Delaunay();
+      EXPECT_EQ(t.check_validity(), "") << decltype(tag)::name();
+    } catch (const IT::Invalid_geometry& e) {
+      EXPECT_NE(std::string(e.what()).find("thinner than a double can represent"), std::string::npos) << e.what();
+    }
+  };
+  run(IT::Filtered_intrinsic_traits{}, true);
+  run(IT::Double_intrinsic_traits{}, false);
+}
+
 TEST(IntrinsicValidation, TheTwoSidesOfAnEdgeMustHaveTheSameLength) {
   EXPECT_THROW(Tri(std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}},
                    std::vector<std::array<double, 3>>{{1, 1, 1.4}, {1.5, 1, 1}}),

@@ -389,7 +389,8 @@ private:
   std::array<FT, 4> flip_reading_sides(Edge_index e) {
     const Halfedge_index h = halfedge(e), t = opposite(h);
     const FT bc = length(next(h)), ca = length(prev(h)), ad = length(next(t)), db = length(prev(t));
-    const FT l = Traits::flipped_length(length(h), bc, ca, ad, db);
+    FT l = Traits::flipped_length(length(h), bc, ca, ad, db);
+    if constexpr (std::is_floating_point_v<FT>) l = internal::flipped_length_keeping_triangles<Traits>(l, ca, ad, db, bc);
     const bool ill_conditioned = internal::flip_needs_length_from_input(*this, corr_, e);
     corr_.before_flip(*this, e);
     dc_.flip(e);

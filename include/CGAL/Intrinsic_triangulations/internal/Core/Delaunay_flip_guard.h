@@ -8,13 +8,16 @@
 // function of the lengths alone, so that the core writes the result and
 // tells its correspondence policy.
 
+#include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Traits/length_formulas.h>
 
 #include <CGAL/enum.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace CGAL {
 namespace Intrinsic_triangulations {
@@ -48,6 +51,32 @@ double Delaunay_flipped_length(double l, const std::array<double, 4>& side) {
     l = shorter;
   }
   return l;
+}
+
+// The length to store for the diagonal l of a flip, rounded to double, whose
+// new faces have the other sides a, b and c, d: l, or the nearest double that
+// keeps both faces strictly triangular. The exact diagonal of a strictly convex
+// diamond makes two triangles, but its rounding may not, where a new face is a
+// needle thinner than a unit in the last place of its long sides (fuzzing
+// found sides of 1e34 and 1e-8). Throws if no double near l does.
+template <class Traits>
+double flipped_length_keeping_triangles(double l, double a, double b, double c, double d) {
+  const auto triangles = [&](double x) {
+    return Traits::strict_triangle_inequality(x, a, b) && Traits::strict_triangle_inequality(x, c, d);
+  };
+  if (triangles(l)) return l;
+  double up = l, down = l;
+  for (int k = 0; k < 64; ++k) {
+    up = std::nextafter(up, std::numeric_limits<double>::infinity());
+    if (triangles(up)) return up;
+    down = std::nextafter(down, 0.0);
+    if (down > 0 && triangles(down)) return down;
+  }
+  std::ostringstream s;
+  s.precision(17);
+  s << "a flip would make a face thinner than a double can represent (its diagonal " << l << " with sides " << a
+    << ", " << b << " and " << c << ", " << d << "): use the exact kernel";
+  throw Invalid_geometry(s.str());
 }
 
 } // namespace internal

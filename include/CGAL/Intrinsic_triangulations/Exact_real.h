@@ -217,8 +217,11 @@ public:
     return Sign(mpq_sgn(q_.get_mp()));
   }
 
-  /// The exact comparison.
-  friend Comparison_result compare(const Exact_real& a, const Exact_real& b) {
+private:
+  // The operators call this, not compare(a, b): clang's overload resolution of that
+  // call also deduces CGAL::compare's return type, which instantiates
+  // Real_embeddable_traits<Exact_real> before its specialization below.
+  static Comparison_result compare_exactly(const Exact_real& a, const Exact_real& b) {
     if (a.form_ == Form::rational && b.form_ == Form::rational) return Comparison_result(CGAL::sign(cmp(a.q_, b.q_)));
     if (a.has_rational_square() && b.has_rational_square()) {
       const Sign sa = a.sign(), sb = b.sign();
@@ -230,12 +233,16 @@ public:
     }
     return Comparison_result(certified_sign(a.expression() - b.expression()));
   }
-  friend bool operator<(const Exact_real& a, const Exact_real& b) { return compare(a, b) == SMALLER; }
-  friend bool operator>(const Exact_real& a, const Exact_real& b) { return compare(a, b) == LARGER; }
-  friend bool operator<=(const Exact_real& a, const Exact_real& b) { return compare(a, b) != LARGER; }
-  friend bool operator>=(const Exact_real& a, const Exact_real& b) { return compare(a, b) != SMALLER; }
-  friend bool operator==(const Exact_real& a, const Exact_real& b) { return compare(a, b) == EQUAL; }
-  friend bool operator!=(const Exact_real& a, const Exact_real& b) { return compare(a, b) != EQUAL; }
+
+public:
+  /// The exact comparison.
+  friend Comparison_result compare(const Exact_real& a, const Exact_real& b) { return compare_exactly(a, b); }
+  friend bool operator<(const Exact_real& a, const Exact_real& b) { return compare_exactly(a, b) == SMALLER; }
+  friend bool operator>(const Exact_real& a, const Exact_real& b) { return compare_exactly(a, b) == LARGER; }
+  friend bool operator<=(const Exact_real& a, const Exact_real& b) { return compare_exactly(a, b) != LARGER; }
+  friend bool operator>=(const Exact_real& a, const Exact_real& b) { return compare_exactly(a, b) != SMALLER; }
+  friend bool operator==(const Exact_real& a, const Exact_real& b) { return compare_exactly(a, b) == EQUAL; }
+  friend bool operator!=(const Exact_real& a, const Exact_real& b) { return compare_exactly(a, b) != EQUAL; }
 
   /// An approximation by a `double`: the nearest for rationals, within two
   /// units in the last place for roots, CORE's for expressions.

@@ -9,6 +9,7 @@ packages=(
   libboost-graph-dev libgmp-dev libmpfr-dev libeigen3-dev
   googletest libgtest-dev libbenchmark-dev
   doxygen
+  clang libclang-rt-dev  # scripts/fuzz.sh: libFuzzer
 )
 
 is_installed() {

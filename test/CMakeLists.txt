@@ -52,6 +52,8 @@ foreach(_theme IN LISTS _intrinsic_test_children)
     continue()
   endif()
   file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_theme}/*.cpp")
+  # The libFuzzer targets (fuzz/fuzz_<target>.cpp) are built by scripts/fuzz.sh.
+  list(FILTER _sources EXCLUDE REGEX "/fuzz/fuzz_[^/]*\\.cpp$")
   if(NOT _sources)
     continue()
   endif()

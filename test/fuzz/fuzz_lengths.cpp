@@ -1,0 +1,20 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// libFuzzer target: the triangulation constructors from faces plus lengths, on
+// faces and lengths decoded from the bytes (built by scripts/fuzz.sh; see
+// test/fuzz/README.md).
+
+#include "entry_points.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string finding = intrinsic_fuzz::construct_from_lengths(data, size);
+  if (!finding.empty()) {
+    std::fprintf(stderr, "fuzz_lengths finding: %s\n", finding.c_str());
+    std::abort();
+  }
+  return 0;
+}

@@ -9,13 +9,17 @@
 
 #include "entry_points.h"
 
+#include <CGAL/Intrinsic_triangulations/internal/Core/glue_faces.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -54,6 +58,28 @@ TEST_P(FuzzCorpus, EveryKeptInputMeetsTheContract) {
     const std::vector<std::uint8_t> bytes = file_bytes(p);
     EXPECT_EQ(run(bytes.data(), bytes.size()), "") << p;
   }
+}
+
+// Found by fuzz_lengths: two faces sharing a side of NaN length were reported
+// as "the two sides of edge (0, 1) have different lengths".
+TEST(FuzzFindings, SharedSideOfNaNLengthIsNamedNaN) {
+  namespace IT = CGAL::Intrinsic_triangulations;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::array<int, 3>> faces = {{0, 1, 2}, {1, 0, 3}};
+  for (const auto& sides : {std::vector<std::array<double, 3>>{{nan, 1, 1}, {nan, 1, 1}},
+                            std::vector<std::array<double, 3>>{{1, 1, 1}, {nan, 1, 1}},
+                            std::vector<std::array<double, 3>>{{nan, 1, 1}, {1, 1, 1}}}) {
+    try {
+      IT::internal::glue_faces_at_vertex_pairs<double>(faces, sides, [](double x) { return x; });
+      ADD_FAILURE() << "a NaN side was glued";
+    } catch (const IT::Invalid_geometry& e) {
+      EXPECT_EQ(std::string(e.what()), "edge (1, 0) has a NaN length");  // named as the second face meets it
+    }
+  }
+  // Different finite sides keep their message.
+  EXPECT_THROW(IT::internal::glue_faces_at_vertex_pairs<double>(
+                   faces, std::vector<std::array<double, 3>>{{1, 1, 1}, {2, 1, 1}}, [](double x) { return x; }),
+               IT::Invalid_geometry);
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, FuzzCorpus, ::testing::ValuesIn(targets),

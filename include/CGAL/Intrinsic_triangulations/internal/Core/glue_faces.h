@@ -56,6 +56,9 @@ Glued_faces<FT> glue_faces_at_vertex_pairs(const std::vector<std::array<Index, 3
       if (inserted) {
         g.lengths.push_back(l);
       } else if (!(g.lengths[it->second] == l)) {
+        // NaN equals nothing, itself included: name it rather than call the sides different.
+        if (!(l == l) || !(g.lengths[it->second] == g.lengths[it->second]))
+          throw Invalid_geometry("edge (" + std::to_string(a) + ", " + std::to_string(b) + ") has a NaN length");
         throw Invalid_geometry("the two sides of edge (" + std::to_string(a) + ", " + std::to_string(b) +
                                ") have different lengths");
       }

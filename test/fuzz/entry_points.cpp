@@ -133,9 +133,13 @@ std::string read_mesh(const std::uint8_t* data, std::size_t size, const char* ex
       IT::Intrinsic_triangulation<> t(mesh);
       return exercise(t, false);
     });
-    if (!finding.empty()) return (repair ? "repair on: " : "repair off: ") + finding;
+    if (!finding.empty()) {
+      finding = (repair ? "repair on: " : "repair off: ") + finding;
+      break;
+    }
   }
-  return {};
+  std::remove(path.c_str());
+  return finding;
 }
 
 // Decodes the bytes of the `lengths` target. Past the end, every read gives

@@ -10,7 +10,8 @@
 #                 test/fuzz/corpus/<target>/ (libFuzzer -merge=1; by hand only,
 #                 never in CI)
 #
-# Environment: FUZZ_SECONDS per target (default 10; 0: build only), CXX
+# Environment: FUZZ_SECONDS per target (default 10; 0: build only), FUZZ_SEED
+# (default 1: the same mutations on every run, so that CI is reproducible), CXX
 # (default clang++).
 # Exits non-zero on any crash, leak, timeout (-timeout=5: a hang), memory
 # excess or sanitizer report, and prints the path of the reproducer.
@@ -88,7 +89,7 @@ for target in "${targets[@]}"; do
   phase "fuzz_$target for ${seconds} s ($(ls "$work" | wc -l) seeds)"
   rc=0
   "$out/fuzz_$target" "$work" -max_len="$max_len" -timeout=5 -rss_limit_mb=2048 \
-    -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$artifacts/" \
+    -max_total_time="$seconds" -seed="${FUZZ_SEED:-1}" -print_final_stats=1 -artifact_prefix="$artifacts/" \
     >"$log" 2>&1 || rc=$?
   grep -E '^(#[0-9]+[[:space:]]+(INITED|DONE)|stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb))' "$log" || true
   if ((rc != 0)) || grep -qE 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:' "$log"; then

@@ -675,8 +675,13 @@ public:
     if (!(relative_delta > 0) || !std::isfinite(relative_delta))
       throw Invalid_argument("mollify needs a positive finite relative delta");
     const FT eps = internal::mollification_epsilon<Traits>(dc_, length_, relative_delta);
-    if (eps > FT(0))
+    if (eps > FT(0)) {
+      if (const Edge_index e = internal::first_edge_of_lengths_plus_unsupported<Traits>(dc_, length_, eps); e.is_valid())
+        throw Invalid_argument("mollify with relative delta " + std::to_string(relative_delta) + ": " +
+                               internal::unsupported_length_message(std::to_string(source(halfedge(e)).idx()),
+                                   std::to_string(target(halfedge(e)).idx()), Traits::to_double(length(e) + eps)));
       for (const Edge_index e : edges()) length_[e.idx()] = length_[e.idx()] + eps;
+    }
     if constexpr (requires { corr_.after_mollify(*this); }) corr_.after_mollify(*this);
     return eps;
   }

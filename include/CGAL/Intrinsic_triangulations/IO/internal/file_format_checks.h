@@ -184,6 +184,17 @@ inline void validate_off(const std::string& path, const std::string& data) {
     return;
   }
 
+  // CGAL converts a color to unsigned char (integers as they are, other
+  // values times 255): a component outside that range is undefined behaviour
+  // there (found by fuzzing: a COFF vertex color 889).
+  const auto check_color = [&](const double* c, const std::string& where) {
+    const bool integers = c[0] == std::floor(c[0]) && c[1] == std::floor(c[1]) && c[2] == std::floor(c[2]);
+    for (int k = 0; k < 3; ++k)
+      if (integers ? !(c[k] >= 0 && c[k] <= 255) : !(c[k] * 255 > -1 && c[k] * 255 < 256))
+        fail<Input_error>(path, where + " has a color component " + format_number(c[k]) +
+                                    " outside 0..255 (integers) or 0..1 (other values)");
+  };
+
   // -- ASCII vertices
   const std::size_t n_coords = 3 + H;
   const std::size_t required = n_coords + (normals ? 3 + H : 0) + (textures ? 2 + H : 0);
@@ -229,6 +240,7 @@ inline void validate_off(const std::string& path, const std::string& data) {
           fail<Input_error>(path, where() + " has an invalid color (2 components)");
         if (color_entries == 1 && !(entries[required] >= 0.0 && entries[required] < 2147483647.0))
           fail<Input_error>(path, where() + " has an invalid color map index");
+        if (color_entries >= 3) check_color(&entries[required], where());
       }
     }
     p = le;
@@ -291,6 +303,7 @@ inline void validate_off(const std::string& path, const std::string& data) {
           fail<Input_error>(path, where() + " has an invalid color (2 components)");
         if (color_entries == 1 && !(entries[k + 1] >= 0.0 && entries[k + 1] < 2147483647.0))
           fail<Input_error>(path, where() + " has an invalid color map index");
+        if (color_entries >= 3) check_color(&entries[k + 1], where());
       }
     }
     p = le;
@@ -518,6 +531,17 @@ inline Ply_layout validate_ply(const std::string& path, const std::string& data)
   if (!end_header) fail<Input_error>(path, "truncated PLY file: the header has no 'end_header' line");
   layout.body = static_cast<std::size_t>(ls - b);
 
+  // CGAL's PLY reader dereferences a null property for integer coordinates
+  // (found by fuzzing: a segmentation fault on 'property int y').
+  for (const Element& el : elements)
+    if (el.name == "vertex")
+      for (const Property& pr : el.props)
+        if ((pr.name == "x" || pr.name == "y" || pr.name == "z") &&
+            (pr.list || (pr.size_type != "float" && pr.size_type != "float32" && pr.size_type != "double" &&
+                         pr.size_type != "float64")))
+          fail<Input_error>(path, "PLY vertex coordinate '" + pr.name + "' has type '" +
+                                      (pr.list ? std::string("list") : pr.size_type) +
+                                      "': only float and double coordinates are read");
   for (const Element& el : elements)
     if (el.count > data.size())
       fail<Input_error>(path, "corrupt PLY header: element '" + el.name + "' declares " + std::to_string(el.count) +

@@ -52,6 +52,14 @@ Edge_index first_edge_of_unsupported_length(const Delta_complex& dc, const std::
   return Edge_index();
 }
 
+// The first live edge whose length plus eps is outside the supported window, or a null index.
+template <class Traits, class FT>
+Edge_index first_edge_of_lengths_plus_unsupported(const Delta_complex& dc, const std::vector<FT>& length, const FT& eps) {
+  for (const Edge_index e : dc.edges())
+    if (!is_supported_length(Traits::to_double(length[e.idx()] + eps))) return e;
+  return Edge_index();
+}
+
 // The message for edge (a, b) of length `l` (as a double) that is not
 // positive, finite and in the supported window.
 inline std::string unsupported_length_message(const std::string& a, const std::string& b, double l) {

@@ -1473,6 +1473,24 @@ TEST(IntrinsicValidation, MollifyRepairsAMeshWithAnInvertedFace) {
   EXPECT_TRUE(t.is_valid());
 }
 
+TEST(IntrinsicValidation, MollifyRefusesADeltaThatMakesTheLengthsOverflowAndChangesNothing) {
+  Tri t = triangle(1.0, 1.0, 2.5, Geometry_check::allow_degenerate_faces);
+  const std::vector<double> before = t.lengths();
+  // delta = 1e300 times the mean length: the mollified lengths' squares overflow double.
+  EXPECT_THROW(t.mollify(1e300), IT::Invalid_argument);
+  EXPECT_EQ(t.lengths(), before);
+  EXPECT_THROW(t.mollify(std::numeric_limits<double>::max()), IT::Invalid_argument);
+  EXPECT_EQ(t.lengths(), before);
+  const double eps = t.mollify(1.0);  // the largest delta the CLI accepts
+  EXPECT_TRUE(std::isfinite(eps));
+  EXPECT_TRUE(t.is_valid()) << t.check_validity();
+  for (const Halfedge_index h : t.halfedges()) {
+    if (t.face(h).is_valid()) {
+      EXPECT_TRUE(std::isfinite(t.corner_angle(h)));
+    }
+  }
+}
+
 // ===========================================================================
 // Laplacian
 // ===========================================================================

@@ -669,11 +669,15 @@ public:
   /// `epsilon >= 0` to every length such that every corner has
   /// `l_ij + l_jk - l_ki >= delta`, with `delta = relative_delta * mean length`.
   /// Returns `epsilon` (0 when nothing had to change). An explicit step:
-  /// nothing mollifies silently.
+  /// nothing mollifies silently. \throws Invalid_argument if the square of a new length would overflow double.
   FT mollify(double relative_delta = 1e-5) {
     if (!(relative_delta > 0) || !std::isfinite(relative_delta))
       throw Invalid_argument("mollify needs a positive finite relative delta");
     const FT eps = internal::mollification_epsilon<Traits>(dc_, length_, relative_delta);
+    double longest = 0;  // checked before any length changes; every formula squares the lengths
+    for (const Edge_index e : edges()) longest = std::fmax(longest, Traits::to_double(length_[e.idx()]));
+    if (const double l = longest + Traits::to_double(eps); eps > FT(0) && !std::isfinite(l * l))
+      throw Invalid_argument("mollify: the delta makes the lengths overflow (use a relative delta in (0, 1])");
     if (eps > FT(0))
       for (const Edge_index e : edges()) length_[e.idx()] = length_[e.idx()] + eps;
     if constexpr (requires { corr_.after_mollify(*this); }) corr_.after_mollify(*this);

@@ -67,7 +67,7 @@ struct Refinement_statistics {
   /// The number of exempt faces: faces below the angle bound left alone by the exemption rule.
   std::size_t exempt_faces() const { return exempt_small_input_angle_corner + exempt_small_input_angle_segments; }
 
-  std::size_t odt_iterations = 0;     ///< smoothing iterations run
+  std::size_t odt_iterations = 0;     ///< smoothing iterations run (fewer than asked once converged)
   std::size_t odt_moves = 0;          ///< vertex moves made by smoothing
   std::size_t odt_lost_vertices = 0;  ///< vertices removed by smoothing and not reinserted (numerical failures)
   Face_quality_summary before_odt;    ///< quality before smoothing (only when smoothing ran)

@@ -159,9 +159,10 @@ Face_quality_summary face_quality(const Tri& t) {
 ///     for `n` vertices); `Refinement_statistics::max_insertions_reached` tells
 ///     whether it stopped the refinement;
 ///   - `edge_is_constrained_map`: segments besides the boundary;
-///   - `odt_iterations`: iterations of optimal Delaunay smoothing of the
-///     inserted vertices after refinement (default 0; see
-///     `optimal_Delaunay_smoothing()`).
+///   - `odt_iterations`: the largest number of iterations of optimal Delaunay
+///     smoothing of the inserted vertices after refinement (default 0; fewer
+///     run once a round moves no vertex by more than 1e-6 of its star's size;
+///     see `optimal_Delaunay_smoothing()`).
 /// \throws Invalid_argument for an angle outside (0, 35], a NaN or
 ///         non-positive circumradius bound.
 template <class Tri, class NamedParameters = CGAL::parameters::Default_named_parameters>

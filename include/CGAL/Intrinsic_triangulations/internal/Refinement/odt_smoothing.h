@@ -9,7 +9,8 @@
 // move is a removal followed by an insertion at the new point (located in the
 // retriangulated star by the same layout), then local Delaunay flips: every
 // change goes through the triangulation's public operations, so the
-// correspondence policy hears it.
+// correspondence policy hears it. The rounds stop early once they have
+// converged: a round in which no vertex moves by more than 1e-6 of its star's size.
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
 #include <CGAL/Intrinsic_triangulations/Refinement/Refinement_statistics.h>
@@ -41,15 +42,21 @@ class Odt_smoother {
 public:
   Odt_smoother(Tri& t, Refinement_statistics& st) : t_(t), st_(st), flipper_(t) {}
 
+  // A round in which no vertex moves by more than this fraction of the size
+  // of its star (the square root of its area) ends the smoothing: it has converged.
+  static constexpr double converged_displacement = 1e-6;
+
   void run(std::size_t iterations) {
     for (std::size_t it = 0; it < iterations; ++it) {
       std::vector<Vertex_index> movable;
       for (const Vertex_index v : t_.vertices())
         if (!t_.is_input_vertex(v) && !is_segment_vertex(v)) movable.push_back(v);
       if (movable.empty()) break;
+      double largest_move = 0;
       for (const Vertex_index v : movable)
-        if (!t_.complex().is_removed(v)) move(v);
+        if (!t_.complex().is_removed(v)) largest_move = (std::max)(largest_move, move(v));
       ++st_.odt_iterations;
+      if (!(largest_move > converged_displacement)) break;
     }
   }
 
@@ -58,29 +65,30 @@ private:
   bool is_segment(Edge_index e) const { return internal::is_segment(t_, e); }
   bool is_segment_vertex(Vertex_index v) const { return internal::is_segment_vertex(t_, v); }
 
-  void move(Vertex_index v) {
+  // Moves v; returns the distance moved relative to the size of its star (0 if it stays).
+  double move(Vertex_index v) {
     // The star, laid out flat around the origin: p[i] = source(in[i]); face i is (p[i], v, p[i+1]).
     std::vector<Halfedge_index> in;
     const Halfedge_index h0 = t_.halfedge(v);
     Halfedge_index h = h0;
     do {
-      if (!t_.face(h).is_valid()) return;
+      if (!t_.face(h).is_valid()) return 0;
       in.push_back(h);
       h = t_.complex().next_around_target(h);
     } while (h != h0 && in.size() < 4096);
     const std::size_t n = in.size();
-    if (n < 3 || h != h0) return;
+    if (n < 3 || h != h0) return 0;
     std::unordered_map<size_type, P> position;
     std::vector<P> p(n);
     double beta = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const Vertex_index u = t_.source(in[i]);
-      if (u == v || position.count(u.idx())) return;  // a loop or a repeated neighbour: no flat polygon
+      if (u == v || position.count(u.idx())) return 0;  // a loop or a repeated neighbour: no flat polygon
       p[i] = P{len(in[i]) * std::cos(beta), len(in[i]) * std::sin(beta)};
       position[u.idx()] = p[i];
       beta -= t_.corner_angle(in[i]);
     }
-    if (std::abs(-beta - 2 * std::numbers::pi) > 1e-9) return;  // not flat
+    if (std::abs(-beta - 2 * std::numbers::pi) > 1e-9) return 0;  // not flat
     // The area-weighted mean of the circumcenters.
     P x{0, 0};
     double total = 0;
@@ -88,9 +96,9 @@ private:
       const P& a = p[i];
       const P& b = p[(i + 1) % n];
       const double area = -0.5 * cross(a, b);  // (a, 0, b) is counterclockwise
-      if (!(area > 0)) return;
+      if (!(area > 0)) return 0;
       const std::optional<P> c = circumcenter_with_origin(a, b);
-      if (!c) return;
+      if (!c) return 0;
       x = x + area * *c;
       total += area;
     }
@@ -99,9 +107,10 @@ private:
     for (std::size_t i = 0; i < n; ++i) {
       const P& a = p[i];
       const P& b = p[(i + 1) % n];
-      if (!(twice_signed_area(a, x, b) > 1e-6 * squared_distance(b, a))) return;
+      if (!(twice_signed_area(a, x, b) > 1e-6 * squared_distance(b, a))) return 0;
     }
-    if (std::hypot(x.x, x.y) < 1e-9 * std::sqrt(total)) return;  // already there
+    if (std::hypot(x.x, x.y) < 1e-9 * std::sqrt(total)) return 0;  // already there
+    const double displacement = std::hypot(x.x, x.y) / std::sqrt(total);
     std::vector<Halfedge_index> link(n);
     for (std::size_t i = 0; i < n; ++i) link[i] = t_.prev(in[i]);  // p[i+1] -> p[i]
     std::vector<Vertex_index> ring;
@@ -109,7 +118,7 @@ private:
     if (!remove_flat_vertex(t_, v, st_.flips)) {
       for (const Vertex_index u : ring) flipper_.push_edges_around(u);
       st_.flips += flipper_.run(touched_);
-      return;
+      return 0;
     }
     Vertex_index w = insert_in_star(link, position, x);
     if (!w.is_valid()) w = insert_in_star(link, position, P{0, 0});  // back where it was
@@ -122,6 +131,7 @@ private:
     }
     st_.flips += flipper_.run(touched_);
     touched_.clear();
+    return displacement;
   }
 
   // Inserts the point x of the star's layout in the face of the
@@ -182,7 +192,8 @@ private:
   std::vector<Face_index> touched_;
 };
 
-// Runs `iterations` rounds of smoothing over the free inserted vertices of t.
+// Runs at most `iterations` rounds of smoothing over the free inserted
+// vertices of t, fewer once a round moves no vertex noticeably.
 template <class Tri>
 void optimal_Delaunay_smoothing(Tri& t, std::size_t iterations, Refinement_statistics& st) {
   Odt_smoother<Tri>(t, st).run(iterations);

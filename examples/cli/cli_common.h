@@ -14,6 +14,8 @@
 #ifndef INTRINSIC_CLI_CLI_COMMON_H
 #define INTRINSIC_CLI_CLI_COMMON_H
 
+#include "core_diagnostics.h"
+#include "output_files.h"
 #include "time_limit.h"
 
 #include <CGAL/Intrinsic_triangulations/IO/itri.h>
@@ -61,10 +63,43 @@ inline double ms_since(Clock::time_point t0) {
 // ---------------------------------------------------------------------------
 // A minimal JSON object writer (one line).
 
+// The length of the well-formed UTF-8 sequence at s[i] (no overlong form, no
+// surrogate, at most U+10FFFF), or 0 if the byte there starts none.
+inline std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return k < s.size() ? static_cast<unsigned char>(s[k]) : 0u; };
+  const auto tail = [&](std::size_t k) { return (byte(k) & 0xC0u) == 0x80u; };
+  const unsigned c = byte(i), d = byte(i + 1);
+  if (c < 0x80) return 1;
+  if (c >= 0xC2 && c <= 0xDF) return tail(i + 1) ? 2 : 0;
+  if (c >= 0xE0 && c <= 0xEF) {
+    const bool second = (c == 0xE0) ? (d >= 0xA0 && d <= 0xBF) : (c == 0xED) ? (d >= 0x80 && d <= 0x9F) : tail(i + 1);
+    return second && tail(i + 2) ? 3 : 0;
+  }
+  if (c >= 0xF0 && c <= 0xF4) {
+    const bool second = (c == 0xF0) ? (d >= 0x90 && d <= 0xBF) : (c == 0xF4) ? (d >= 0x80 && d <= 0x8F) : tail(i + 1);
+    return second && tail(i + 2) && tail(i + 3) ? 4 : 0;
+  }
+  return 0;
+}
+
+// A JSON string literal. Valid UTF-8 is kept as is; each byte that does not
+// belong to a well-formed UTF-8 sequence (a file name can hold any byte) becomes
+// U+FFFD, so that the line is always valid JSON.
 inline std::string json_string(std::string_view s) {
   std::string o = "\"";
-  for (const char ch : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char ch = s[i];
     const unsigned char c = static_cast<unsigned char>(ch);
+    if (c >= 0x80) {
+      const std::size_t n = utf8_sequence_length(s, i);
+      if (n == 0) {
+        o += "\xEF\xBF\xBD";
+      } else {
+        o.append(s.substr(i, n));
+        i += n - 1;
+      }
+      continue;
+    }
     switch (c) {
     case '"': o += "\\\""; break;
     case '\\': o += "\\\\"; break;
@@ -156,6 +191,17 @@ inline double parse_real_option(const std::string& v, std::string_view name) {
   const auto r = std::from_chars(v.data(), v.data() + v.size(), d);
   if (r.ec != std::errc() || r.ptr != v.data() + v.size() || !std::isfinite(d))
     throw Usage_error("bad value '" + v + "' for '" + std::string(name) + "' (expected a number)");
+  return d;
+}
+
+// --mollify-delta D: the relative delta of mollify(), in (0, 1] (a delta of
+// the mean length itself already makes every face nearly equilateral; larger
+// ones only inflate the lengths, towards overflow).
+inline double parse_mollify_delta(const std::string& v) {
+  double d = 0;
+  const auto r = std::from_chars(v.data(), v.data() + v.size(), d);
+  if (r.ec != std::errc() || r.ptr != v.data() + v.size() || !(d > 0) || !(d <= 1))
+    throw Usage_error("bad value '" + v + "' for '--mollify-delta' (expected a number in (0, 1])");
   return d;
 }
 
@@ -312,8 +358,7 @@ int run_on_input(const Common_options& o, Make_line&& make_line) {
     Time_limit::set_phase("building the triangulation");
     line = make_line(std::as_const(in));
   }
-  std::cout << line << '\n' << std::flush;
-  return std::cout ? 0 : 1;
+  return print_json_line(line);
 }
 
 // Calls `run.template operator()<Traits>()` with the traits of `o.kernel`.
@@ -321,6 +366,7 @@ template <class Run>
 std::string dispatch_traits(const Common_options& o, Run&& run) {
   if (o.kernel == "filtered") return run.template operator()<IT::Filtered_intrinsic_traits>();
   if (o.kernel == "double") return run.template operator()<IT::Double_intrinsic_traits>();
+  const Core_diagnostics_directory core_diagnostics;  // where CORE's warnings go, not the user's directory
   return run.template operator()<IT::Exact_intrinsic_traits<>>();
 }
 
@@ -489,7 +535,6 @@ Result_statistics result_statistics(const Tri& tr, bool check, const std::string
 // Writes `tr` to `out` in the .itri format (timed as `write`), with the file's vertex numbers.
 template <class Tri>
 void write_itri_output(const Tri& tr, const std::string& out, const IT::Read_report& rep, Step_times& time) {
-  Time_limit::disarm_active();
   const auto t0 = Clock::now();
   IT::IO::Itri_write_options wo;
   wo.input_vertex_to_file_vertex = rep.vertex_to_file_vertex;

@@ -36,7 +36,7 @@ constexpr const char* delaunay_usage_text =
     "  --out FILE, -o FILE  also write the triangulation to FILE in the .itri format\n"
     "  --mollify            accept degenerate faces and mollify the lengths first\n"
     "                       (intrinsic mollification, relative delta 1e-5)\n"
-    "  --mollify-delta D    like --mollify with relative delta D > 0\n"
+    "  --mollify-delta D    like --mollify with relative delta D in (0, 1]\n"
     "  --no-repair          reject a file that needs connectivity repair\n"
     "  --allow-non-manifold repair non-manifold edges and vertices by duplicating\n"
     "                       vertices (rejected by default)\n"
@@ -71,21 +71,15 @@ inline bool parse_delaunay(int argc, char** argv, Common_options& opt) {
                          [&](std::string_view a, int& i) {
                            if (parse_common_option(a, i, argc, argv, opt, Kernel_options::accepted)) return true;
                            if (!matches_option(a, "--mollify-delta")) return false;
-                           const std::string v = option_value(a, "--mollify-delta", i, argc, argv);
-                           double d = 0;
-                           const auto r = std::from_chars(v.data(), v.data() + v.size(), d);
-                           if (r.ec != std::errc() || r.ptr != v.data() + v.size() || !(d > 0) || !std::isfinite(d))
-                             throw Usage_error("bad value '" + v +
-                                               "' for '--mollify-delta' (expected a positive number)");
+                           opt.mollify_delta = parse_mollify_delta(option_value(a, "--mollify-delta", i, argc, argv));
                            opt.mollify = true;
-                           opt.mollify_delta = d;
                            return true;
                          });
 }
 
 // The delaunay command, for one kernel and correspondence.
 template <class Traits, class Correspondence>
-std::string run_delaunay(const Common_options& opt, const Loaded_input& in) {
+std::string run_delaunay(const Common_options& opt, const Output_files& outputs, const Loaded_input& in) {
   using Tri = IT::Intrinsic_triangulation<Traits, Correspondence>;
   Step_times time(in.load_ms);
 
@@ -101,8 +95,9 @@ std::string run_delaunay(const Common_options& opt, const Loaded_input& in) {
   Time_limit::set_phase("computing the statistics");
   const Result_statistics after = result_statistics(tr, opt.check, "flipping", time);
   const Common_subdivision_summary subdivision =
-      write_common_subdivision_if_tracked(tr, in.mesh, opt.common_subdivision, time);
-  if (!opt.out.empty()) write_itri_output(tr, opt.out, in.report, time);
+      write_common_subdivision_if_tracked(tr, in.mesh, opt.common_subdivision, outputs, time);
+  if (!opt.out.empty())
+    outputs.write(opt.out, [&](const std::string& path) { write_itri_output(tr, path, in.report, time); });
 
   Json_object j;
   add_input_keys(j, "delaunay", opt, Traits::name(), in, prepared);
@@ -119,10 +114,11 @@ inline int command_delaunay(int argc, char** argv) {
     std::cout << delaunay_usage_text;
     return 0;
   }
+  Output_files outputs(opt.input, {{"--out", opt.out}, {"--common-subdivision", opt.common_subdivision}});
   return run_on_input(opt, [&](const Loaded_input& in) {
-    return dispatch_kernel(opt, [&]<class Traits, class Correspondence>() {
-      return run_delaunay<Traits, Correspondence>(opt, in);
-    });
+    return outputs.commit(dispatch_kernel(opt, [&]<class Traits, class Correspondence>() {
+      return run_delaunay<Traits, Correspondence>(opt, outputs, in);
+    }));
   });
 }
 

@@ -37,7 +37,8 @@ constexpr const char* refine_usage_text =
     "                          guaranteed where cone and boundary angles are >= 60)\n"
     "  --max-circumradius R    also refine faces of circumradius above R > 0\n"
     "  --max-insertions N      budget of vertex insertions (default 20 n + 100000)\n"
-    "  --odt ITERATIONS        optimal Delaunay smoothing of the inserted vertices\n"
+    "  --odt ITERATIONS        optimal Delaunay smoothing of the inserted vertices, at\n"
+    "                          most ITERATIONS <= 1000 rounds (fewer once converged)\n"
     "  --kernel K              'filtered' (default), 'double' or 'exact' (slow)\n"
     "  --out FILE, -o FILE     also write the result in the .itri format (with the\n"
     "                          integer coordinates when --common-subdivision is given)\n"
@@ -57,6 +58,11 @@ constexpr const char* refine_usage_text =
     "(with --odt), time_ms.refine; with --common-subdivision also\n"
     "common_subdivision_vertices, common_subdivision_edges, common_subdivision_faces,\n"
     "time_ms.common_subdivision.\n";
+
+// The largest --odt: the smoothing stops by itself once no vertex moves
+// (internal/Refinement/odt_smoothing.h), so more would only bound a run
+// that does not converge.
+constexpr std::size_t max_odt_iterations = 1000;
 
 struct Refine_options {
   Common_options base;
@@ -85,12 +91,14 @@ inline bool parse_refine(int argc, char** argv, Refine_options& opt) {
       opt.max_insertions = parse_count_option(option_value(a, "--max-insertions", i, argc, argv), "--max-insertions");
       opt.have_max_insertions = true;
     } else if (matches_option(a, "--odt")) {
-      opt.odt = parse_count_option(option_value(a, "--odt", i, argc, argv), "--odt");
+      const std::string v = option_value(a, "--odt", i, argc, argv);
+      opt.odt = parse_count_option(v, "--odt");
+      if (opt.odt > max_odt_iterations)
+        throw Usage_error("bad value '" + v + "' for '--odt' (at most " + std::to_string(max_odt_iterations) +
+                          " iterations; the smoothing stops earlier once it has converged)");
     } else if (matches_option(a, "--mollify-delta")) {
-      const double d = parse_real_option(option_value(a, "--mollify-delta", i, argc, argv), "--mollify-delta");
-      if (!(d > 0)) throw Usage_error("bad value for '--mollify-delta' (expected a positive number)");
+      b.mollify_delta = parse_mollify_delta(option_value(a, "--mollify-delta", i, argc, argv));
       b.mollify = true;
-      b.mollify_delta = d;
     } else {
       return parse_common_option(a, i, argc, argv, b, Kernel_options::accepted);
     }
@@ -140,7 +148,7 @@ inline void add_refinement_keys(Json_object& j, const Refine_options& opt, const
 }
 
 template <class Traits, class Correspondence>
-std::string run_refine(const Refine_options& opt, const Loaded_input& in) {
+std::string run_refine(const Refine_options& opt, const Output_files& outputs, const Loaded_input& in) {
   using Tri = IT::Intrinsic_triangulation<Traits, Correspondence>;
   const Common_options& b = opt.base;
   Step_times time(in.load_ms);
@@ -162,8 +170,9 @@ std::string run_refine(const Refine_options& opt, const Loaded_input& in) {
   Time_limit::set_phase("computing the statistics");
   const Result_statistics after = result_statistics(tr, b.check, "refinement", time);
   const Common_subdivision_summary subdivision =
-      write_common_subdivision_if_tracked(tr, in.mesh, b.common_subdivision, time);
-  if (!b.out.empty()) write_itri_output(tr, b.out, in.report, time);
+      write_common_subdivision_if_tracked(tr, in.mesh, b.common_subdivision, outputs, time);
+  if (!b.out.empty())
+    outputs.write(b.out, [&](const std::string& path) { write_itri_output(tr, path, in.report, time); });
 
   Json_object j;
   add_input_keys(j, "refine", b, Traits::name(), in, prepared);
@@ -181,10 +190,12 @@ inline int command_refine(int argc, char** argv) {
     std::cout << refine_usage_text;
     return 0;
   }
+  Output_files outputs(opt.base.input,
+                       {{"--out", opt.base.out}, {"--common-subdivision", opt.base.common_subdivision}});
   return run_on_input(opt.base, [&](const Loaded_input& in) {
-    return dispatch_kernel(opt.base, [&]<class Traits, class Correspondence>() {
-      return run_refine<Traits, Correspondence>(opt, in);
-    });
+    return outputs.commit(dispatch_kernel(opt.base, [&]<class Traits, class Correspondence>() {
+      return run_refine<Traits, Correspondence>(opt, outputs, in);
+    }));
   });
 }
 

@@ -117,7 +117,6 @@ inline bool parse_simplify(int argc, char** argv, Simplify_options& opt) {
 
 // Writes P in Matrix Market coordinate format (1-based indices).
 inline void write_matrix_market(const std::string& path, const Eigen::SparseMatrix<double>& P) {
-  Time_limit::disarm_active();
   std::ofstream os(path, std::ios::binary | std::ios::trunc);
   if (!os) throw IT::Intrinsic_error("cannot open '" + path + "' for writing");
   std::string buf = "%%MatrixMarket matrix coordinate real general\n% prolongation: input vertices x coarse vertices\n";
@@ -144,7 +143,7 @@ IT::Simplification_result run_simplification(IT::Intrinsic_triangulation<Traits,
 }
 
 template <class Traits>
-std::string run_simplify(const Simplify_options& opt, const Loaded_input& in) {
+std::string run_simplify(const Simplify_options& opt, const Output_files& outputs, const Loaded_input& in) {
   using Tri = IT::Intrinsic_triangulation<Traits, IT::Tracked_points>;
   const Common_options& b = opt.base;
   Step_times time(in.load_ms);
@@ -163,10 +162,12 @@ std::string run_simplify(const Simplify_options& opt, const Loaded_input& in) {
 
   Time_limit::set_phase("computing the statistics");
   const Result_statistics after = result_statistics(tr, b.check, "simplification", time);
-  if (!b.out.empty()) write_itri_output(tr, b.out, in.report, time);
+  if (!b.out.empty())
+    outputs.write(b.out, [&](const std::string& path) { write_itri_output(tr, path, in.report, time); });
   if (!opt.prolongation.empty()) {
     t0 = Clock::now();
-    write_matrix_market(opt.prolongation, IT::prolongation_matrix(tr));
+    const Eigen::SparseMatrix<double> P = IT::prolongation_matrix(tr);
+    outputs.write(opt.prolongation, [&](const std::string& path) { write_matrix_market(path, P); });
     time.add("prolongation", t0);
   }
 
@@ -196,8 +197,10 @@ inline int command_simplify(int argc, char** argv) {
     std::cout << simplify_usage_text;
     return 0;
   }
+  Output_files outputs(opt.base.input, {{"--out", opt.base.out}, {"--prolongation", opt.prolongation}});
   return run_on_input(opt.base, [&](const Loaded_input& in) {
-    return dispatch_traits(opt.base, [&]<class Traits>() { return run_simplify<Traits>(opt, in); });
+    return outputs.commit(
+        dispatch_traits(opt.base, [&]<class Traits>() { return run_simplify<Traits>(opt, outputs, in); }));
   });
 }
 

@@ -29,10 +29,10 @@ struct Common_subdivision_summary {
 };
 
 // Builds the common subdivision of `tr` (built from `mesh`), writes it to
-// `path` and adds its time to `time`.
+// the output `path` (through `outputs`) and adds its time to `time`.
 template <class Tri, class Input_mesh>
 Common_subdivision_summary write_common_subdivision(const Tri& tr, const Input_mesh& mesh, const std::string& path,
-                                                    Step_times& time) {
+                                                    const Output_files& outputs, Step_times& time) {
   Time_limit::set_phase("building the common subdivision");
   const auto t0 = Clock::now();
   const IT::Common_subdivision<Tri> sub = IT::make_common_subdivision(tr);
@@ -41,14 +41,10 @@ Common_subdivision_summary write_common_subdivision(const Tri& tr, const Input_m
   IT::copy_common_subdivision(sub, points, out);
   time.add("common_subdivision", t0);
   const auto t1 = Clock::now();
-  bool ok = false;
-  Time_limit::disarm_active();
-  try {
-    ok = CGAL::IO::write_polygon_mesh(path, out, CGAL::parameters::stream_precision(17));
-  } catch (const std::exception&) {
-    ok = false;
-  }
-  if (!ok) throw IT::Intrinsic_error("cannot write the common subdivision to '" + path + "'");
+  outputs.write(path, [&](const std::string& write_path) {
+    if (!CGAL::IO::write_polygon_mesh(write_path, out, CGAL::parameters::stream_precision(17)))
+      throw IT::Intrinsic_error("cannot write the common subdivision");
+  });
   time.add("write_common_subdivision", t1);
   return {sub.number_of_vertices(), sub.number_of_edges(), sub.number_of_faces()};
 }
@@ -57,10 +53,11 @@ Common_subdivision_summary write_common_subdivision(const Tri& tr, const Input_m
 // without (the policy has nothing to build it from), reports nothing.
 template <class Tri, class Input_mesh>
 Common_subdivision_summary write_common_subdivision_if_tracked(const Tri& tr, const Input_mesh& mesh,
-                                                               const std::string& path, Step_times& time) {
+                                                               const std::string& path, const Output_files& outputs,
+                                                               Step_times& time) {
   // The exact kernel runs with integer coordinates without --common-subdivision too.
   if constexpr (!std::is_same_v<typename Tri::Correspondence_type, IT::No_correspondence>)
-    return path.empty() ? Common_subdivision_summary{} : write_common_subdivision(tr, mesh, path, time);
+    return path.empty() ? Common_subdivision_summary{} : write_common_subdivision(tr, mesh, path, outputs, time);
   else
     return {};
 }

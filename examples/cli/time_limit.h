@@ -4,8 +4,10 @@
 // --time-limit S: a wall-clock limit on a command. An exact computation has
 // no point where it could give up by itself (CORE decides a tie at whatever
 // precision its root bounds ask), so a watchdog thread ends the process with
-// the CLI's one error line, naming what the command was doing. It is disarmed
-// before the first output file is written: a file is never left half written.
+// the CLI's one error line, naming what the command was doing, after removing
+// the temporary files of the outputs (temporary_files.h). It covers writing the
+// outputs too and is disarmed before they are renamed into place, so that past
+// the limit no output exists, half written or not.
 #ifndef INTRINSIC_CLI_TIME_LIMIT_H
 #define INTRINSIC_CLI_TIME_LIMIT_H
 
@@ -16,6 +18,11 @@
 #include <cstdlib>
 #include <mutex>
 #include <thread>
+
+#include "temporary_files.h"
+
+#include <pthread.h>
+#include <signal.h>
 
 namespace {
 
@@ -40,7 +47,7 @@ public:
   static void set_phase(const char* phase) {
     if (Time_limit* t = active()) t->phase_.store(phase);
   }
-  // Ends the limit of the running command, if any (before writing outputs).
+  // Ends the limit of the running command, if any (before renaming its outputs into place).
   static void disarm_active() {
     if (Time_limit* t = active()) t->disarm();
   }
@@ -58,9 +65,16 @@ private:
     cv_.notify_all();
   }
   void watch() {
+    // The signals that remove temporary files go to the main thread, which holds them back while renaming outputs.
+    sigset_t held;
+    sigemptyset(&held);
+    for (const int sig : Temporary_files::handled_signals) sigaddset(&held, sig);
+    pthread_sigmask(SIG_BLOCK, &held, nullptr);
     std::unique_lock<std::mutex> lock(m_);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds_);
     if (cv_.wait_until(lock, deadline, [this] { return done_; })) return;
+    // The lock is kept until _Exit: a disarm() that returned means the limit never fires.
+    remove_temporary_files();
     // stderr directly: the command silences the C++ streams while it runs.
     std::fprintf(stderr,
                  "intrinsic: error: time limit of %g s reached while %s; nothing was written (raise --time-limit, "

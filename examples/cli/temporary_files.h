@@ -1,0 +1,101 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The files and directories the tool creates for itself while a command runs
+// (outputs under temporary names, CORE's diagnostics directory), and their
+// removal however the process ends: by the owner's destructor on success or
+// on an exception, by `remove_temporary_files()` before std::_Exit (the time
+// limit), by an atexit handler when a library calls std::exit (CORE on an
+// error), and by a handler of SIGINT, SIGTERM and SIGHUP, which removes them
+// and re-raises the signal with its default action. The handler only reads
+// atomic slots and calls unlink/rmdir, signal and raise: async-signal-safe.
+
+#ifndef INTRINSIC_CLI_TEMPORARY_FILES_H
+#define INTRINSIC_CLI_TEMPORARY_FILES_H
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+class Temporary_files {
+public:
+  // What a slot names: a file (unlinked) or an empty-once-cleaned directory (rmdir).
+  enum class Kind { file, directory };
+
+  // Registers `path` for removal; returns its slot. The copy of the path is
+  // never freed (a handler may be reading it); a command registers a few.
+  static int add(const std::string& path, Kind kind) {
+    install_handlers();
+    for (int i = 0; i < capacity; ++i) {
+      if (slots()[i].load() != nullptr) continue;
+      char* copy = new char[path.size() + 2];
+      copy[0] = kind == Kind::directory ? 'd' : 'f';
+      std::memcpy(copy + 1, path.c_str(), path.size() + 1);
+      slots()[i].store(copy);
+      return i;
+    }
+    throw std::length_error("too many temporary files");
+  }
+  // Forgets the slot without removing its path (the file was renamed or removed by its owner).
+  static void release(int slot) {
+    if (slot >= 0) slots()[slot].store(nullptr);
+  }
+  // Removes every registered path (files first, then directories) and forgets them.
+  static void remove_all() {
+    for (const char kind : {'f', 'd'})
+      for (int i = 0; i < capacity; ++i) {
+        const char* p = slots()[i].load();
+        if (p == nullptr || p[0] != kind) continue;
+        if (kind == 'f') ::unlink(p + 1);
+        else ::rmdir(p + 1);
+        release(i);
+      }
+  }
+
+private:
+  static constexpr int capacity = 16;
+  static std::atomic<const char*>* slots() {
+    static std::atomic<const char*> s[capacity] = {};
+    return s;
+  }
+  static void on_signal(int sig) {
+    remove_all();
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+  }
+  static void at_exit() { remove_all(); }
+
+public:
+  // The signals whose default action ends the process and whose handler removes the paths first.
+  static constexpr int handled_signals[3] = {SIGINT, SIGTERM, SIGHUP};
+
+private:
+  static void install_handlers() {
+    static const bool installed = [] {
+      for (const int sig : handled_signals) {
+        struct sigaction now {};
+        // A signal ignored by whoever started the tool (nohup) stays ignored.
+        if (::sigaction(sig, nullptr, &now) == 0 && now.sa_handler == SIG_IGN) continue;
+        std::signal(sig, &Temporary_files::on_signal);
+      }
+      std::atexit(&Temporary_files::at_exit);
+      return true;
+    }();
+    (void)installed;
+  }
+};
+
+// Before std::_Exit: removes what the command created for itself.
+inline void remove_temporary_files() { Temporary_files::remove_all(); }
+
+} // namespace
+
+#endif // INTRINSIC_CLI_TEMPORARY_FILES_H

@@ -30,6 +30,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -39,11 +40,20 @@ using namespace cli_test;
 
 const fs::path blob = cli_data / "blob.off";
 
-// An empty directory of its own for one test case.
+// An empty directory of its own for one test case, removed with the test's scratch directories at exit.
 fs::path fresh_dir(const std::string& name) {
+  struct Scratch {
+    std::vector<fs::path> dirs;
+    ~Scratch() {
+      std::error_code ec;
+      for (const fs::path& d : dirs) fs::remove_all(d, ec);
+    }
+  };
+  static Scratch scratch;
   const fs::path d = scratch_file(name, ".d");
   fs::remove_all(d);
   fs::create_directories(d);
+  scratch.dirs.push_back(d);
   return d;
 }
 

@@ -226,11 +226,12 @@ TEST(CliOutputs, AFailureAfterTheFirstOutputLeavesNothingAndExistingTargetsUntou
 
 // Past the time limit (the input never arrives) the checked outputs' temporary files are removed.
 TEST(CliOutputs, TheTimeLimitLeavesNoTemporaryFile) {
+  // An exact refinement of thousands of insertions: far longer than the limit.
   const fs::path dir = fresh_dir("limit");
-  ASSERT_EQ(::mkfifo((dir / "in.off").c_str(), 0600), 0);
+  write_text(dir / "in.off", grid_off(20));
   write_text(dir / "old.itri", "old");
-  const Cli_run r = run_cli_in(dir, {"refine", "in.off", "--time-limit", "0.5", "--out", "old.itri",
-                                     "--common-subdivision", "cs.off"});
+  const Cli_run r = run_cli_in(dir, {"refine", "in.off", "--kernel", "exact", "--max-circumradius", "0.1",
+                                     "--time-limit", "0.5", "--out", "old.itri", "--common-subdivision", "cs.off"});
   expect_output_error(r, {"time limit"});
   EXPECT_EQ(listing(dir), (std::set<std::string>{"in.off", "old.itri"}));
   EXPECT_EQ(slurp(dir / "old.itri"), "old");

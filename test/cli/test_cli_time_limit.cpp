@@ -106,11 +106,7 @@ TEST(CliTimeLimit, TheExactKernelOnACadMeshFinishesOrEndsAtTheLimitWithoutOutput
     EXPECT_TRUE(fs::exists(out));
     EXPECT_TRUE(fs::exists(sub));
   } else {
-    const std::vector<std::string> lines = t.run.err_lines();
-    ASSERT_EQ(lines.size(), 1u);
-    EXPECT_EQ(lines[0].rfind("intrinsic: error: time limit of 3 s reached while ", 0), 0u);
-    EXPECT_EQ(t.run.status, 1);
-    EXPECT_TRUE(t.run.out.empty());
+    expect_ended_by_the_limit(t.run, "3", "");
     EXPECT_FALSE(fs::exists(out));
     EXPECT_FALSE(fs::exists(sub));
     EXPECT_LT(t.seconds, 20.0);

@@ -348,7 +348,8 @@ int run_on_input(const Common_options& o, Make_line&& make_line) {
   std::string line;
   {
     Silence_streams silence;
-    const Time_limit limit(o.time_limit_s);
+    const Time_limit limit(o.time_limit_s, o.kernel == "exact");
+    Temporary_files::install_handlers();
     Time_limit::set_phase("reading the input");
     Loaded_input in;
     in.t_start = Clock::now();

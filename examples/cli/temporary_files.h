@@ -44,6 +44,11 @@ public:
     }
     throw std::length_error("too many temporary files");
   }
+  // What the command does now (a string literal), named by the messages of an interruption and of the time limit.
+  static std::atomic<const char*>& phase() {
+    static std::atomic<const char*> p{"starting"};
+    return p;
+  }
   // Forgets the slot without removing its path (the file was renamed or removed by its owner).
   static void release(int slot) {
     if (slot >= 0) slots()[slot].store(nullptr);
@@ -68,6 +73,11 @@ private:
   }
   static void on_signal(int sig) {
     remove_all();
+    // One line, as every error of the tool: what it was doing when stopped (write(2) is async-signal-safe).
+    const char* what = phase().load();
+    const char* name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP";
+    for (const char* part : {"intrinsic: error: interrupted by ", name, " while ", what, "; no output file was left behind or half written\n"})
+      if (::write(2, part, std::strlen(part)) < 0) break;
     std::signal(sig, SIG_DFL);
     std::raise(sig);
   }
@@ -77,7 +87,8 @@ public:
   // The signals whose default action ends the process and whose handler removes the paths first.
   static constexpr int handled_signals[3] = {SIGINT, SIGTERM, SIGHUP};
 
-private:
+  // Installs the handlers of the signals (once): done by every command before
+  // it starts, so that an interruption always says what it stopped.
   static void install_handlers() {
     static const bool installed = [] {
       for (const int sig : handled_signals) {

@@ -29,7 +29,8 @@ namespace {
 class Time_limit {
 public:
   // No limit for `seconds <= 0`.
-  explicit Time_limit(double seconds) : seconds_(seconds) {
+  // `exact_kernel`: the message then suggests the filtered kernel.
+  explicit Time_limit(double seconds, bool exact_kernel = false) : seconds_(seconds), exact_kernel_(exact_kernel) {
     if (seconds > 0) {
       active() = this;
       watchdog_ = std::thread([this] { watch(); });
@@ -44,9 +45,7 @@ public:
   Time_limit& operator=(const Time_limit&) = delete;
 
   // What the command does now, for the message (a string literal).
-  static void set_phase(const char* phase) {
-    if (Time_limit* t = active()) t->phase_.store(phase);
-  }
+  static void set_phase(const char* phase) { Temporary_files::phase().store(phase); }
   // Ends the limit of the running command, if any (before renaming its outputs into place).
   static void disarm_active() {
     if (Time_limit* t = active()) t->disarm();
@@ -76,16 +75,17 @@ private:
     // The lock is kept until _Exit: a disarm() that returned means the limit never fires.
     remove_temporary_files();
     // stderr directly: the command silences the C++ streams while it runs.
-    std::fprintf(stderr,
-                 "intrinsic: error: time limit of %g s reached while %s; nothing was written (raise --time-limit, "
-                 "or use --kernel filtered: the exact kernel can take very long on exact ties, see doc/exactness.md)\n",
-                 seconds_, phase_.load());
+    std::fprintf(stderr, "intrinsic: error: time limit of %g s reached while %s; nothing was written (raise --time-limit%s)\n",
+                 seconds_, Temporary_files::phase().load(),
+                 exact_kernel_ ? ", or use --kernel filtered: the exact kernel can take very long on exact ties, see "
+                                 "doc/exactness.md"
+                               : "");
     std::fflush(stderr);
     std::_Exit(1);
   }
 
   double seconds_;
-  std::atomic<const char*> phase_{"running"};
+  bool exact_kernel_;
   std::mutex m_;
   std::condition_variable cv_;
   bool done_ = false;

@@ -237,8 +237,9 @@ TEST(CliOutputs, TheTimeLimitLeavesNoTemporaryFile) {
   EXPECT_EQ(slurp(dir / "old.itri"), "old");
 }
 
-// Starts the CLI in `cwd` with TMPDIR=`tmp`, output discarded; returns its pid.
-pid_t spawn_cli(const fs::path& cwd, const fs::path& tmp, const std::vector<std::string>& args) {
+// Starts the CLI in `cwd` with TMPDIR=`tmp`, stdout discarded, stderr to `err`; returns its pid.
+pid_t spawn_cli(const fs::path& cwd, const fs::path& tmp, const std::vector<std::string>& args,
+                const fs::path& err = "/dev/null") {
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
   if (::chdir(cwd.c_str()) != 0) ::_exit(127);
@@ -246,7 +247,8 @@ pid_t spawn_cli(const fs::path& cwd, const fs::path& tmp, const std::vector<std:
   const int null = ::open("/dev/null", O_RDWR);
   ::dup2(null, 0);
   ::dup2(null, 1);
-  ::dup2(null, 2);
+  const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  ::dup2(e >= 0 ? e : null, 2);
   std::vector<char*> argv{const_cast<char*>(INTRINSIC_CLI_PATH)};
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -266,16 +268,17 @@ bool wait_for_name(const fs::path& dir, const std::string& prefix, double second
 }
 
 // SIGINT or SIGTERM while the exact kernel refines (a long run): the process
-// ends by that signal, its temporary files and CORE's directory are removed,
-// an existing target is untouched.
+// says what it was doing in one line and ends by that signal, its temporary
+// files and CORE's directory are removed, an existing target is untouched.
 TEST(CliOutputs, ASignalDuringALongRunLeavesNoTemporaryFile) {
   for (const int sig : {SIGINT, SIGTERM}) {
     SCOPED_TRACE("signal " + std::to_string(sig));
     const fs::path dir = fresh_dir("signal"), tmp = fresh_dir("tmpdir");
     write_text(dir / "grid.off", grid_off(20));
     write_text(dir / "old.itri", "old");
+    const fs::path err = fresh_dir("stderr") / "stderr.txt";
     const pid_t pid = spawn_cli(dir, tmp, {"refine", "grid.off", "--kernel", "exact", "--max-circumradius", "0.1",
-                                           "--out", "old.itri", "--common-subdivision", "cs.off"});
+                                           "--out", "old.itri", "--common-subdivision", "cs.off"}, err);
     ASSERT_GT(pid, 0);
     EXPECT_TRUE(wait_for_name(dir, ".old.tmp-", 10));
     EXPECT_TRUE(wait_for_name(tmp, "intrinsic-core-", 10));  // the exact kernel is at work
@@ -287,6 +290,11 @@ TEST(CliOutputs, ASignalDuringALongRunLeavesNoTemporaryFile) {
     EXPECT_EQ(listing(dir), (std::set<std::string>{"grid.off", "old.itri"}));
     EXPECT_EQ(slurp(dir / "old.itri"), "old");
     EXPECT_TRUE(listing(tmp).empty());
+    // One line that says what the command was doing.
+    const std::string said = slurp(err);
+    EXPECT_EQ(std::count(said.begin(), said.end(), '\n'), 1) << said;
+    EXPECT_EQ(said.rfind(std::string("intrinsic: error: interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                             " while refining;", 0), 0u) << said;
   }
 }
 

@@ -40,9 +40,10 @@ Edge_index first_edge_not_positive_finite(const Delta_complex& dc, const std::ve
 // the window is refused with that advice.
 inline constexpr int supported_length_exponent = 200;
 
-inline bool is_supported_length(double l) {
-  return l >= std::ldexp(1.0, -supported_length_exponent) && l <= std::ldexp(1.0, supported_length_exponent);
-}
+inline constexpr double smallest_supported_length = 0x1p-200, largest_supported_length = 0x1p200;
+static_assert(supported_length_exponent == 200);
+
+inline bool is_supported_length(double l) { return l >= smallest_supported_length && l <= largest_supported_length; }
 
 // The first live edge whose length is outside the supported window, or a null index.
 template <class Traits, class FT>
@@ -107,8 +108,9 @@ bool every_face_certainly_strict(const Delta_complex& dc, const std::vector<FT>&
       const Halfedge_index h0 = dc.halfedge(fi), h1 = dc.next(h0), h2 = dc.next(h1);
       const double a = length[h0.idx() / 2], b = length[h1.idx() / 2], c = length[h2.idx() / 2];
       ok &= (a > 0) & (b > 0) & (c > 0) & (a < b + c) & (b < c + a) & (c < a + b) &
-            (a + b + c < std::numeric_limits<double>::infinity()) & is_supported_length(a) &
-            is_supported_length(b) & is_supported_length(c);
+            (a + b + c < std::numeric_limits<double>::infinity()) & (a >= smallest_supported_length) &
+            (b >= smallest_supported_length) & (c >= smallest_supported_length) & (a <= largest_supported_length) &
+            (b <= largest_supported_length) & (c <= largest_supported_length);
     }
     return ok;
   } else {

@@ -231,17 +231,22 @@ inline std::string slurp(const fs::path& p) {
   return os.str();
 }
 
-inline Cli_run run_cli(const std::vector<std::string>& args) {
+// Runs `prefix` (shell words before the tool, e.g. "cd DIR && TMPDIR=... ") and
+// the tool with `args`, stdin from /dev/null, stdout to `stdout_to` (captured
+// from a scratch file if empty), stderr captured.
+inline Cli_run run_cli_with(const std::string& prefix, const std::vector<std::string>& args,
+                            const std::string& stdout_to = "") {
   const fs::path out = scratch_file("stdout", ".txt"), err = scratch_file("stderr", ".txt");
   Cli_run r;
-  r.command = shell_quote(INTRINSIC_CLI_PATH);
+  r.command = prefix + shell_quote(INTRINSIC_CLI_PATH);
   // Appended piecewise: `" " + std::string&&` trips a GCC 12 -Wrestrict false positive.
   for (const auto& a : args) {
     r.command += ' ';
     r.command += shell_quote(a);
   }
   std::string cmd = r.command;
-  cmd.append(" </dev/null >").append(shell_quote(out.string())).append(" 2>").append(shell_quote(err.string()));
+  cmd.append(" </dev/null >").append(shell_quote(stdout_to.empty() ? out.string() : stdout_to));
+  cmd.append(" 2>").append(shell_quote(err.string()));
   const int w = std::system(cmd.c_str());
   r.status = (w != -1 && WIFEXITED(w)) ? WEXITSTATUS(w) : -1;
   r.out = slurp(out);
@@ -250,6 +255,8 @@ inline Cli_run run_cli(const std::vector<std::string>& args) {
   fs::remove(err);
   return r;
 }
+
+inline Cli_run run_cli(const std::vector<std::string>& args) { return run_cli_with("", args); }
 
 inline std::string describe(const Cli_run& r) {
   return "command: " + r.command + "\nstatus: " + std::to_string(r.status) + "\nstdout: " + r.out +

@@ -87,24 +87,7 @@ std::string grid_off(int n) {
 // unless empty.
 Cli_run run_cli_in(const fs::path& cwd, const std::vector<std::string>& args, const std::string& env = "",
                    const std::string& stdout_to = "") {
-  const fs::path out = scratch_file("stdout", ".txt"), err = scratch_file("stderr", ".txt");
-  Cli_run r;
-  r.command = "cd " + shell_quote(cwd.string()) + " && " + env + (env.empty() ? "" : " ") +
-              shell_quote(INTRINSIC_CLI_PATH);
-  for (const auto& a : args) {
-    r.command += ' ';
-    r.command += shell_quote(a);
-  }
-  std::string cmd = r.command;
-  cmd.append(" </dev/null >").append(shell_quote(stdout_to.empty() ? out.string() : stdout_to));
-  cmd.append(" 2>").append(shell_quote(err.string()));
-  const int w = std::system(cmd.c_str());
-  r.status = (w != -1 && WIFEXITED(w)) ? WEXITSTATUS(w) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+  return run_cli_with("cd " + shell_quote(cwd.string()) + " && " + env + (env.empty() ? "" : " "), args, stdout_to);
 }
 
 // The error contract with status 1 and a line holding every needle.

@@ -113,7 +113,7 @@ inline void validate_off(const std::string& path, const std::string& data) {
   }
 
   const std::size_t H = homogeneous ? 1 : 0;
-  long long nv = 0, nf = 0, dim = 3;
+  long long nv = 0, nf = 0, ne = 0, dim = 3;
 
   if (binary) {
     const std::size_t n_ints = ndim ? 4 : 3;
@@ -123,6 +123,7 @@ inline void validate_off(const std::string& path, const std::string& data) {
     if (ndim) { dim = static_cast<std::int32_t>(read_be32(u)); u += 4; }
     nv = static_cast<std::int32_t>(read_be32(u));
     nf = static_cast<std::int32_t>(read_be32(u + 4));
+    ne = static_cast<std::int32_t>(read_be32(u + 8));
     p = reinterpret_cast<const char*>(u + 12);
   } else {
     const char* hp = p;
@@ -136,7 +137,6 @@ inline void validate_off(const std::string& path, const std::string& data) {
         fail<Input_error>(path, "invalid OFF header at " + lines.at(t) + ": malformed count " +
                                     token_excerpt(t, e) + " (characters glued after the number)");
     };
-    long long ne = 0;
     if (ndim) next_int(dim);
     next_int(nv);
     next_int(nf);
@@ -146,6 +146,10 @@ inline void validate_off(const std::string& path, const std::string& data) {
     fail<Input_error>(path, "nOFF file of dimension " + std::to_string(dim) + " (only 3 is supported)");
   if (nv < 0 || nf < 0)
     fail<Input_error>(path, "negative vertex or face count in the OFF header");
+  // CGAL doubles the edge count in an int (found by fuzzing: an overflow).
+  if (ne < 0 || ne >= (1ll << 30))
+    fail<Input_error>(path, "invalid edge count " + std::to_string(ne) + " in the OFF header (expected 0 or the number "
+                                "of edges)");
   if (nv == 0) fail<Input_error>(path, "the OFF header declares no vertex");
   if (nf == 0) fail<Input_error>(path, "the OFF header declares no face (point cloud?)");
 

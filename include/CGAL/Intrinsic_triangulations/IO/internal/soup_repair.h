@@ -32,6 +32,25 @@ namespace IO {
 namespace internal {
 
 // ---------------------------------------------------------------------------
+// The faces using each vertex pair of the soup (the first two, with whether
+// each runs from the smaller index to the larger) and how many use it.
+struct Edge_use { std::size_t count = 0; std::size_t face[2] = {0, 0}; bool forward[2] = {false, false}; };
+
+inline std::unordered_map<std::pair<std::size_t, std::size_t>, Edge_use, Pair_hash> edge_uses(const Soup& soup) {
+  std::unordered_map<std::pair<std::size_t, std::size_t>, Edge_use, Pair_hash> edges;
+  edges.reserve(soup.polygons.size() * 2);
+  for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
+    const Soup_polygon& poly = soup.polygons[f];
+    for (std::size_t t = 0; t < poly.size(); ++t) {
+      const std::size_t a = poly[t], c = poly[(t + 1) % poly.size()];
+      Edge_use& u = edges[a < c ? std::make_pair(a, c) : std::make_pair(c, a)];
+      if (u.count < 2) { u.face[u.count] = f; u.forward[u.count] = a < c; }
+      ++u.count;
+    }
+  }
+  return edges;
+}
+
 // Orientability: across every edge of exactly two faces, the faces are given
 // the relative orientation that makes them agree; a cycle of faces that cannot
 // agree (a Moebius strip) makes the surface non-orientable. Finds one such
@@ -39,23 +58,12 @@ namespace internal {
 struct Non_orientable_edge { std::size_t face[2] = {0, 0}; std::size_t vertex[2] = {0, 0}; };
 
 inline bool find_non_orientable_edge(const Soup& soup, Non_orientable_edge& out) {
-  struct Use { std::size_t count = 0; std::size_t face[2] = {0, 0}; bool forward[2] = {false, false}; };
-  std::unordered_map<std::pair<std::size_t, std::size_t>, Use, Pair_hash> edges;
-  edges.reserve(soup.polygons.size() * 2);
-  for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
-    const Soup_polygon& poly = soup.polygons[f];
-    for (std::size_t t = 0; t < poly.size(); ++t) {
-      const std::size_t a = poly[t], c = poly[(t + 1) % poly.size()];
-      Use& u = edges[a < c ? std::make_pair(a, c) : std::make_pair(c, a)];
-      if (u.count < 2) { u.face[u.count] = f; u.forward[u.count] = a < c; }
-      ++u.count;
-    }
-  }
+  const auto edges = edge_uses(soup);
   // per face, its neighbours across two-face edges and whether one of the two must be reversed
   struct Link { std::size_t other; bool flip; std::pair<std::size_t, std::size_t> edge; };
   std::vector<std::vector<Link>> links(soup.polygons.size());
   for (const auto& kv : edges) {
-    const Use& u = kv.second;
+    const Edge_use& u = kv.second;
     if (u.count != 2 || u.face[0] == u.face[1]) continue;
     const bool flip = u.forward[0] == u.forward[1];
     links[u.face[0]].push_back({u.face[1], flip, kv.first});
@@ -145,19 +153,8 @@ struct Recording_orientation_visitor : public CGAL::Polygon_mesh_processing::Def
   }
   // 3. non-manifold edges and inconsistent orientation
   {
-    struct Use { std::size_t count = 0; std::size_t face[2] = {0, 0}; bool forward[2] = {false, false}; };
-    std::unordered_map<std::pair<std::size_t, std::size_t>, Use, Pair_hash> edges;
-    edges.reserve(soup.polygons.size() * 2);
-    for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
-      const Soup_polygon& poly = soup.polygons[f];
-      for (std::size_t t = 0; t < poly.size(); ++t) {
-        const std::size_t a = poly[t], c = poly[(t + 1) % poly.size()];
-        Use& u = edges[a < c ? std::make_pair(a, c) : std::make_pair(c, a)];
-        if (u.count < 2) { u.face[u.count] = f; u.forward[u.count] = a < c; }
-        ++u.count;
-      }
-    }
-    const std::pair<const std::pair<std::size_t, std::size_t>, Use>* bad_orientation = nullptr;
+    const auto edges = edge_uses(soup);
+    const std::pair<const std::pair<std::size_t, std::size_t>, Edge_use>* bad_orientation = nullptr;
     std::pair<std::size_t, std::size_t> worst_edge{0, 0};
     std::size_t worst = 0;
     for (const auto& kv : edges) {

@@ -18,6 +18,8 @@
 #include "command_refine.h"
 #include "command_simplify.h"
 
+#include <cerrno>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <new>
@@ -102,7 +104,14 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   try {
-    return run(argc, argv);
+    errno = 0;
+    const int status = run(argc, argv);
+    // The help and the version too: a standard output that cannot take them is an error, not silence.
+    if (!(std::cout << std::flush)) {
+      const int e = errno;
+      return error(std::string("cannot write to standard output: ") + (e != 0 ? std::strerror(e) : "write error"), 1);
+    }
+    return status;
   } catch (const Usage_error& e) {
     return error(e.what(), 2);
   } catch (const IT::Exact_computation_limit& e) {

@@ -290,6 +290,15 @@ TEST(CliOutputs, AFullStandardOutputIsOneErrorLine) {
   expect_output_error(r, {"cannot write the JSON line to standard output"});
 }
 
+TEST(CliOutputs, HelpAndVersionIntoAFullStandardOutputAreOneErrorLine) {
+  const fs::path dir = fresh_dir("full_help");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--help"}, {"--version"}, {"help", "refine"}, {"delaunay", "--help"}}) {
+    const Cli_run r = run_cli_in(dir, args, "", "/dev/full");
+    expect_output_error(r, {"cannot write to standard output"});
+  }
+}
+
 // Whether `s` is well-formed UTF-8 (Unicode's table 3-7).
 bool is_utf8(const std::string& s) {
   for (std::size_t i = 0; i < s.size();) {

@@ -670,7 +670,8 @@ public:
   /// `epsilon >= 0` to every length such that every corner has
   /// `l_ij + l_jk - l_ki >= delta`, with `delta = relative_delta * mean length`.
   /// Returns `epsilon` (0 when nothing had to change). An explicit step:
-  /// nothing mollifies silently. \throws Invalid_argument if the square of a new length would overflow double.
+  /// nothing mollifies silently. \throws Invalid_argument if a new length would leave the supported window
+  /// (`2^-200 .. 2^200`, see the constructors); the lengths are then unchanged.
   FT mollify(double relative_delta = 1e-5) {
     if (!(relative_delta > 0) || !std::isfinite(relative_delta))
       throw Invalid_argument("mollify needs a positive finite relative delta");

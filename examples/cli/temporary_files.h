@@ -30,8 +30,9 @@ public:
   // What a slot names: a file (unlinked) or an empty-once-cleaned directory (rmdir).
   enum class Kind { file, directory };
 
-  // Registers `path` for removal; returns its slot. The copy of the path is
-  // never freed (a handler may be reading it); a command registers a few.
+  // Registers `path` for removal; returns its slot. Whoever takes a path out
+  // of its slot (an atomic exchange) owns the copy: release() frees it, the
+  // handler of a signal and the time limit, which end the process, leave it.
   static int add(const std::string& path, Kind kind) {
     install_handlers();
     for (int i = 0; i < capacity; ++i) {
@@ -51,28 +52,31 @@ public:
   }
   // Forgets the slot without removing its path (the file was renamed or removed by its owner).
   static void release(int slot) {
-    if (slot >= 0) slots()[slot].store(nullptr);
+    if (slot >= 0) delete[] slots()[slot].exchange(nullptr);
   }
-  // Removes every registered path (files first, then directories) and forgets them.
-  static void remove_all() {
+  // Removes every registered path (files first, then directories) and forgets
+  // them; frees their copies unless called where freeing is not allowed (a
+  // signal handler) or not needed (just before _Exit).
+  static void remove_all(bool free_copies = true) {
     for (const char kind : {'f', 'd'})
       for (int i = 0; i < capacity; ++i) {
-        const char* p = slots()[i].load();
-        if (p == nullptr || p[0] != kind) continue;
+        if (const char* q = slots()[i].load(); q == nullptr || q[0] != kind) continue;
+        char* p = slots()[i].exchange(nullptr);
+        if (p == nullptr) continue;  // taken meanwhile by its owner
         if (kind == 'f') ::unlink(p + 1);
         else ::rmdir(p + 1);
-        release(i);
+        if (free_copies) delete[] p;
       }
   }
 
 private:
   static constexpr int capacity = 16;
-  static std::atomic<const char*>* slots() {
-    static std::atomic<const char*> s[capacity] = {};
+  static std::atomic<char*>* slots() {
+    static std::atomic<char*> s[capacity] = {};
     return s;
   }
   static void on_signal(int sig) {
-    remove_all();
+    remove_all(false);
     // One line, as every error of the tool: what it was doing when stopped (write(2) is async-signal-safe).
     const char* what = phase().load();
     const char* name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP";
@@ -105,7 +109,7 @@ public:
 };
 
 // Before std::_Exit: removes what the command created for itself.
-inline void remove_temporary_files() { Temporary_files::remove_all(); }
+inline void remove_temporary_files() { Temporary_files::remove_all(false); }
 
 } // namespace
 

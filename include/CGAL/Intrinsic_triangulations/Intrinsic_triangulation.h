@@ -677,7 +677,7 @@ public:
       throw Invalid_argument("mollify needs a positive finite relative delta");
     const FT eps = internal::mollification_epsilon<Traits>(dc_, length_, relative_delta);
     if (eps > FT(0)) {
-      if (const Edge_index e = internal::first_edge_of_lengths_plus_unsupported<Traits>(dc_, length_, eps); e.is_valid())
+      if (const Edge_index e = internal::first_edge_of_unsupported_length<Traits>(dc_, length_, eps); e.is_valid())
         throw Invalid_argument("mollify with relative delta " + std::to_string(relative_delta) + ": " +
                                internal::unsupported_length_message(std::to_string(source(halfedge(e)).idx()),
                                    std::to_string(target(halfedge(e)).idx()), Traits::to_double(length(e) + eps)));

@@ -53,14 +53,10 @@ double Delaunay_flipped_length(double l, const std::array<double, 4>& side) {
   return l;
 }
 
-// The length to store for the diagonal l of a flip, rounded to double, whose
-// new faces have the other sides a, b and c, d: l, or the nearest double that
-// keeps both faces strictly triangular. The exact diagonal of a strictly convex
-// diamond makes two triangles, but its rounding may not, where a new face is a
-// needle thinner than a unit in the last place of its long sides (fuzzing
-// found sides of 1e34 and 1e-8). Throws if no double near l does.
+// The nearest double to l within 64 units in the last place that makes both
+// faces (x, a, b) and (x, c, d) strictly triangular; throws if none does.
 template <class Traits>
-double flipped_length_keeping_triangles(double l, double a, double b, double c, double d) {
+double nearest_length_keeping_triangles(double l, double a, double b, double c, double d) {
   const auto triangles = [&](double x) {
     return Traits::strict_triangle_inequality(x, a, b) && Traits::strict_triangle_inequality(x, c, d);
   };
@@ -77,6 +73,20 @@ double flipped_length_keeping_triangles(double l, double a, double b, double c, 
   s << "a flip would make a face thinner than a double can represent (its diagonal " << l << " with sides " << a
     << ", " << b << " and " << c << ", " << d << "): use the exact kernel";
   throw Invalid_geometry(s.str());
+}
+
+// The length to store for the diagonal l of a flip, rounded to double, whose
+// new faces have the other sides a, b and c, d: l, or the nearest double that
+// keeps both faces strictly triangular. The exact diagonal of a strictly convex
+// diamond makes two triangles, but its rounding may not, where a new face is a
+// needle thinner than a unit in the last place of its long sides (fuzzing
+// found sides of 1e34 and 1e-8).
+template <class Traits>
+inline double flipped_length_keeping_triangles(double l, double a, double b, double c, double d) {
+  // The common case without a branch per test: a double below the rounded sum of two
+  // positive doubles is below their exact sum (and this excludes l <= 0 and NaN).
+  if ((l < a + b) & (a < l + b) & (b < l + a) & (l < c + d) & (c < l + d) & (d < l + c)) return l;
+  return nearest_length_keeping_triangles<Traits>(l, a, b, c, d);
 }
 
 } // namespace internal

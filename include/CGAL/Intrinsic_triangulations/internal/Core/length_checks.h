@@ -11,6 +11,7 @@
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation_traits.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -23,12 +24,28 @@ namespace CGAL {
 namespace Intrinsic_triangulations {
 namespace internal {
 
+// The first live edge whose length fails `is_acceptable`, or a null index.
+template <class FT, class Predicate>
+Edge_index first_edge_whose_length_fails(const Delta_complex& dc, const std::vector<FT>& length,
+                                         const Predicate& is_acceptable) {
+  for (const Edge_index e : dc.edges())
+    if (!is_acceptable(length[e.idx()])) return e;
+  return Edge_index();
+}
+
 // The first live edge whose length is not positive and finite, or a null index.
 template <class Traits, class FT>
 Edge_index first_edge_not_positive_finite(const Delta_complex& dc, const std::vector<FT>& length) {
-  for (const Edge_index e : dc.edges())
-    if (!std::isfinite(Traits::to_double(length[e.idx()])) || !(length[e.idx()] > FT(0))) return e;
-  return Edge_index();
+  return first_edge_whose_length_fails(
+      dc, length, [](const FT& l) { return std::isfinite(Traits::to_double(l)) && l > FT(0); });
+}
+
+// 2^k, exactly, in a constant expression (std::ldexp is not constexpr).
+constexpr double power_of_two(int k) {
+  double x = 1;
+  for (; k > 0; --k) x *= 2;
+  for (; k < 0; ++k) x /= 2;
+  return x;
 }
 
 // The lengths every model's predicates and constructions are exact or
@@ -39,26 +56,17 @@ Edge_index first_edge_not_positive_finite(const Delta_complex& dc, const std::ve
 // is scale-invariant and a power-of-two rescaling is exact: an input outside
 // the window is refused with that advice.
 inline constexpr int supported_length_exponent = 200;
-
-inline constexpr double smallest_supported_length = 0x1p-200, largest_supported_length = 0x1p200;
-static_assert(supported_length_exponent == 200);
+inline constexpr double smallest_supported_length = power_of_two(-supported_length_exponent);
+inline constexpr double largest_supported_length = power_of_two(supported_length_exponent);
 
 inline bool is_supported_length(double l) { return l >= smallest_supported_length && l <= largest_supported_length; }
 
-// The first live edge whose length is outside the supported window, or a null index.
+// The first live edge whose length plus `offset` is outside the supported window, or a null index.
 template <class Traits, class FT>
-Edge_index first_edge_of_unsupported_length(const Delta_complex& dc, const std::vector<FT>& length) {
-  for (const Edge_index e : dc.edges())
-    if (!is_supported_length(Traits::to_double(length[e.idx()]))) return e;
-  return Edge_index();
-}
-
-// The first live edge whose length plus eps is outside the supported window, or a null index.
-template <class Traits, class FT>
-Edge_index first_edge_of_lengths_plus_unsupported(const Delta_complex& dc, const std::vector<FT>& length, const FT& eps) {
-  for (const Edge_index e : dc.edges())
-    if (!is_supported_length(Traits::to_double(length[e.idx()] + eps))) return e;
-  return Edge_index();
+Edge_index first_edge_of_unsupported_length(const Delta_complex& dc, const std::vector<FT>& length,
+                                            const FT& offset = FT(0)) {
+  return first_edge_whose_length_fails(
+      dc, length, [&](const FT& l) { return is_supported_length(Traits::to_double(l + offset)); });
 }
 
 // The message for edge (a, b) of length `l` (as a double) that is not
@@ -107,10 +115,10 @@ bool every_face_certainly_strict(const Delta_complex& dc, const std::vector<FT>&
       if (dc.is_removed(fi)) continue;
       const Halfedge_index h0 = dc.halfedge(fi), h1 = dc.next(h0), h2 = dc.next(h1);
       const double a = length[h0.idx() / 2], b = length[h1.idx() / 2], c = length[h2.idx() / 2];
-      ok &= (a > 0) & (b > 0) & (c > 0) & (a < b + c) & (b < c + a) & (c < a + b) &
-            (a + b + c < std::numeric_limits<double>::infinity()) & (a >= smallest_supported_length) &
-            (b >= smallest_supported_length) & (c >= smallest_supported_length) & (a <= largest_supported_length) &
-            (b <= largest_supported_length) & (c <= largest_supported_length);
+      // The window bounds the smallest side below (so every side is positive) and the
+      // largest above (so the sums are finite); NaN fails every comparison.
+      ok &= (a < b + c) & (b < c + a) & (c < a + b) & (std::min({a, b, c}) >= smallest_supported_length) &
+            (std::max({a, b, c}) <= largest_supported_length);
     }
     return ok;
   } else {

@@ -108,14 +108,17 @@ public:
   void write(const std::string& path, Writer&& writer) const {
     const Output& o = find(path);
     errno = 0;
+    std::string why;
     try {
       writer(o.write_path);
       return;
+    } catch (const IT::Invalid_argument& ex) {
+      why = ex.what();  // what the data cannot be written as (the writer's I/O errors name the temporary file)
     } catch (const std::exception&) {
     }
-    const int e = errno;
+    if (const int e = errno; why.empty() && e != 0) why = std::strerror(e);
     throw IT::Intrinsic_error("cannot write the '" + o.flag + "' output '" + o.path + "'" +
-                              (e != 0 ? std::string(": ") + std::strerror(e) : std::string()));
+                              (why.empty() ? std::string() : ": " + why));
   }
 
   // The command succeeded and `json_line` is ready: ends the time limit and

@@ -16,5 +16,8 @@ if(_intrinsic_cli_sources)
   intrinsic_add_executable(intrinsic ${_intrinsic_cli_sources})
   target_include_directories(intrinsic PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/cli")
   target_compile_definitions(intrinsic PRIVATE INTRINSIC_VERSION="${PROJECT_VERSION}")
+  # three.js, compiled in for `intrinsic view` (cmake/IntrinsicThreeJs.cmake).
+  include("${PROJECT_SOURCE_DIR}/cmake/IntrinsicThreeJs.cmake")
+  intrinsic_add_three_js(intrinsic)
   install(TARGETS intrinsic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

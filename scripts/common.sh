@@ -10,6 +10,20 @@ phase() { printf '\n=== %s (t=%ds)\n' "$1" $((SECONDS - start)); }
 install_dependencies() {
   phase "dependencies"
   ./scripts/install-deps.sh
+  install_npm
+}
+
+# npm, with which CMake fetches three.js (pinned in cmake/IntrinsicThreeJs.cmake)
+# at configure time for `intrinsic view`: Debian's package, unless a Node.js
+# distribution already brings npm (Debian's would conflict with it).
+install_npm() {
+  command -v npm >/dev/null 2>&1 && return 0
+  local sudo=()
+  [[ "$(id -u)" -eq 0 ]] || sudo=(sudo)
+  echo "common.sh: installing npm"
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive \
+    apt-get install -y -qq --no-install-recommends npm >/dev/null
 }
 
 # CMAKE_GENERATOR if set, else Ninja when installed, else Unix Makefiles.

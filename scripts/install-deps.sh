@@ -5,10 +5,11 @@ set -euo pipefail
 
 packages=(
   cmake g++ make ninja-build
-  libcgal-dev libcgal-demo
+  libcgal-dev libcgal-demo zlib1g-dev
   libboost-graph-dev libgmp-dev libmpfr-dev libeigen3-dev
   googletest libgtest-dev libbenchmark-dev
   doxygen
+  chromium  # the test of `intrinsic view` and scripts/make_pictures.sh: headless, WebGL on SwiftShader
   clang libclang-rt-dev  # scripts/fuzz.sh: libFuzzer
 )
 

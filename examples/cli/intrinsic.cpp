@@ -17,6 +17,7 @@
 #include "command_delaunay.h"
 #include "command_refine.h"
 #include "command_simplify.h"
+#include "command_view.h"
 
 #include <cerrno>
 #include <cstring>
@@ -43,6 +44,7 @@ constexpr const char* usage_text =
     "                          and print one JSON line of statistics on stdout\n"
     "  refine IN [options]     intrinsic Delaunay refinement (see 'intrinsic refine --help')\n"
     "  simplify IN --target-vertices N [options]  intrinsic simplification of IN\n"
+    "  view IN [--refine DEG | --simplify N] [--out VIEW.html]  an HTML page (three.js) of the result\n"
     "  help [COMMAND]          print this help (or the help of COMMAND)\n"
     "\n"
     "  --help, -h              print this help\n"
@@ -83,8 +85,12 @@ int run(int argc, char** argv) {
         std::cout << simplify_usage_text;
         return 0;
       }
+      if (topic == "view") {
+        std::cout << view_usage_text;
+        return 0;
+      }
       if (topic != "help")
-        throw Usage_error("unknown command '" + std::string(topic) + "' (expected delaunay, refine or simplify)");
+        throw Usage_error("unknown command '" + std::string(topic) + "' (expected delaunay, refine, simplify or view)");
     }
     std::cout << usage_text;
     return 0;
@@ -96,8 +102,9 @@ int run(int argc, char** argv) {
   if (cmd == "delaunay") return command_delaunay(argc, argv);
   if (cmd == "refine") return command_refine(argc, argv);
   if (cmd == "simplify") return command_simplify(argc, argv);
+  if (cmd == "view") return command_view(argc, argv);
   if (cmd.size() > 1 && cmd[0] == '-') throw Usage_error("unknown option '" + std::string(cmd) + "' (try 'intrinsic --help')");
-  throw Usage_error("unknown command '" + std::string(cmd) + "' (expected delaunay, refine, simplify or help)");
+  throw Usage_error("unknown command '" + std::string(cmd) + "' (expected delaunay, refine, simplify, view or help)");
 }
 
 } // namespace

@@ -78,6 +78,12 @@ foreach(_theme IN LISTS _intrinsic_test_children)
     PROPERTIES LABELS "${_theme}_slow")
 endforeach()
 
+# test/cli/test_cli_view.cpp decodes Chromium's PNG screenshots with zlib.
+if(TARGET test_cli)
+  find_package(ZLIB REQUIRED)
+  target_link_libraries(test_cli PRIVATE ZLIB::ZLIB)
+endif()
+
 # --- install + find_package consumer -----------------------------------------
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND}

@@ -31,7 +31,7 @@ picture() {
     if [[ "$1" == "--" ]]; then fragment="#$2"; shift 2; else options+=("$1"); shift; fi
   done
   "$intrinsic" view "$mesh" "${options[@]}" --out "$work/$name.html" >"$work/$name.json"
-  "$chromium" --headless --no-sandbox --no-first-run --disable-extensions --hide-scrollbars \
+  "$chromium" --headless --no-sandbox --no-first-run --disable-extensions --disable-dev-shm-usage --hide-scrollbars \
     --use-gl=angle --use-angle=swiftshader --enable-unsafe-swiftshader \
     --user-data-dir="$work/profile" --virtual-time-budget=5000 --window-size=800,600 \
     --screenshot="$work/$name.png" "file://$work/$name.html$fragment" 2>/dev/null >/dev/null

@@ -74,7 +74,8 @@ struct View_run {
   Json scene;
 };
 
-View_run run_view(std::vector<std::string> args, const fs::path& page) {
+// Runs `intrinsic view ARGS --out PAGE` and reads the page (removed after unless `keep_page`).
+View_run run_view(std::vector<std::string> args, const fs::path& page, bool keep_page = false) {
   args.insert(args.begin(), "view");
   args.push_back("--out");
   args.push_back(page.string());
@@ -84,18 +85,20 @@ View_run run_view(std::vector<std::string> args, const fs::path& page) {
   v.json = v.run.json();
   v.html = slurp(page);
   v.scene = page_scene(v.html);
+  if (!keep_page) fs::remove(page);
   return v;
 }
 
 TEST(CliView, WritesOneSelfContainedPageThatAgreesWithTheJsonLine) {
   const fs::path page = scratch_file("blob", ".html");
-  const View_run v = run_view({blob.string()}, page);
+  const View_run v = run_view({blob.string()}, page, true);
   const Json& j = v.json;
   EXPECT_EQ(j["command"].str, "view");
   EXPECT_EQ(j["mode"].str, "delaunay");
   EXPECT_TRUE(j["edges_traced"].b);
   EXPECT_EQ(j["out"].str, page.string());
   EXPECT_EQ(j["page_bytes"].count(), fs::file_size(page));
+  fs::remove(page);
   EXPECT_FALSE(j["three_js_version"].str.empty());
   EXPECT_EQ(j["inserted_vertices"].count(), 0u);
   EXPECT_EQ(j["vertices"].count(), j["input_vertices"].count());
@@ -134,7 +137,9 @@ TEST(CliView, WritesOneSelfContainedPageThatAgreesWithTheJsonLine) {
 // traced polyline runs straight from its first point to its last.
 TEST(CliView, TracedEdgesOfAFlatInputAreStraight) {
   const fs::path page = scratch_file("grid", ".html");
-  const View_run v = run_view({sheared_grid().string()}, page);
+  const fs::path grid = sheared_grid();
+  const View_run v = run_view({grid.string()}, page);
+  fs::remove(grid);
   EXPECT_GT(v.json["flips"].count(), 0u);
   const std::vector<double> P = numbers(v.scene["positions"]);
   const std::vector<double> pts = numbers(v.scene["edgePoints"]), off = numbers(v.scene["edgeOffsets"]);
@@ -231,7 +236,8 @@ int run_chromium(const std::string& chromium, const std::string& options, const 
                  const fs::path& stdout_to) {
   const fs::path profile = scratch_file("chromium_profile", ".d");
   const std::string cmd = "timeout 120 " + shell_quote(chromium) +
-                          " --headless --no-sandbox --no-first-run --disable-extensions --hide-scrollbars"
+                          " --headless --no-sandbox --no-first-run --disable-extensions --disable-dev-shm-usage"
+                          " --hide-scrollbars"
                           " --use-gl=angle --use-angle=swiftshader --enable-unsafe-swiftshader"
                           " --user-data-dir=" + shell_quote(profile.string()) + " " + options + " " +
                           shell_quote("file://" + fs::absolute(page).string()) + " >" +
@@ -314,7 +320,7 @@ TEST(CliView, ChromiumDrawsThePageSlow) {
   const std::string chromium = find_chromium();
   ASSERT_FALSE(chromium.empty()) << "headless Chromium is needed (scripts/install-deps.sh installs Debian's chromium)";
   const fs::path page = scratch_file("blob_browser", ".html");
-  const View_run v = run_view({blob.string(), "--refine", "30"}, page);
+  run_view({blob.string(), "--refine", "30"}, page, true);
 
   const fs::path dom = scratch_file("dom", ".html");
   ASSERT_EQ(run_chromium(chromium, "--virtual-time-budget=5000 --dump-dom", page, dom), 0);
@@ -326,9 +332,9 @@ TEST(CliView, ChromiumDrawsThePageSlow) {
   EXPECT_NE(root_tag.find("data-rendered=\"1\""), std::string::npos) << root_tag;
   EXPECT_EQ(root_tag.find("data-error"), std::string::npos) << root_tag;
 
-  const fs::path png = scratch_file("screenshot", ".png");
+  const fs::path png = scratch_file("screenshot", ".png"), log = scratch_file("screenshot", ".txt");
   ASSERT_EQ(run_chromium(chromium, "--virtual-time-budget=5000 --window-size=640,480 --screenshot=" +
-                                       shell_quote(png.string()), page, scratch_file("screenshot", ".txt")), 0);
+                                       shell_quote(png.string()), page, log), 0);
   const Image im = decode_png(slurp(png));
   ASSERT_EQ(im.width, 640u);
   ASSERT_EQ(im.height, 480u);
@@ -344,7 +350,7 @@ TEST(CliView, ChromiumDrawsThePageSlow) {
     }
   EXPECT_GT(drawn, pixels / 20) << "the picture is nearly blank";
   EXPECT_GT(colours.size(), 32u);
-  for (const fs::path& f : {page, dom, png}) fs::remove(f);
+  for (const fs::path& f : {page, dom, png, log}) fs::remove(f);
 }
 
 } // namespace

@@ -39,7 +39,7 @@ function(_intrinsic_find_three_js out_dir)
     execute_process(
       COMMAND "${INTRINSIC_NPM}" install --no-save --no-audit --no-fund --no-package-lock
               --prefix "${_prefix}" "three@${INTRINSIC_THREE_JS_VERSION}"
-      RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err TIMEOUT 300)
+      RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err TIMEOUT 120)
     if(NOT _rc EQUAL 0)
       message(STATUS "Intrinsic_triangulations: 'npm install three@${INTRINSIC_THREE_JS_VERSION}' failed "
                      "(${_rc}): 'intrinsic view' is built without three.js\n${_err}")

@@ -39,6 +39,9 @@ if ((sanitize)); then
     -DINTRINSIC_WERROR=OFF
     -DINTRINSIC_BUILD_TESTS=ON
     -DINTRINSIC_BUILD_EXAMPLES=ON
+    # The CLI only (its tests need it): the example programs call the library
+    # that the tests check here, and each costs a translation unit.
+    -DINTRINSIC_BUILD_EXAMPLE_PROGRAMS=OFF
     -DINTRINSIC_BUILD_BENCHMARKS=OFF
   )
   # Tests labelled slow are skipped under sanitizers, and so is the install

@@ -47,7 +47,7 @@ struct Stats {
   std::size_t vertices = 0, edges = 0, faces = 0;
   double min_angle_deg = 0, max_angle_deg = 0;
   std::size_t angles_below_5_deg = 0, angles_above_150_deg = 0;
-  std::size_t negative_cotan_weights = 0;           // below -1e-12 (|cot a| + |cot b|)
+  std::size_t negative_cotan_weights = 0;           // below -1e-12 (1 + |cot a| + |cot b|)
   std::size_t rounding_level_negative_weights = 0;  // negative, but only by rounding
   std::size_t non_delaunay_edges = 0;
   double total_area = 0;
@@ -72,12 +72,13 @@ Stats statistics(const Tri& tri) {
   }
   s.min_angle_deg = lo;
   s.max_angle_deg = hi;
-  // A nearly cocircular diamond has a weight of about +-1e-16 (|cot a| + |cot b|)
-  // whatever its diagonal: count those separately from the real negative weights.
+  // A nearly cocircular diamond has a weight of about +-1e-16 (1 + |cot a| + |cot b|)
+  // whatever its diagonal (the 1: a right angle's cotangent is 0 only up to 1e-16,
+  // which a rectangle's diagonal has twice): count those apart from the real negative weights.
   for (const auto e : tri.edges()) {
     const auto h = tri.halfedge(e);
     const double w = Tri::Traits_type::to_double(tri.cotan_weight(e));
-    const double scale = std::abs(Tri::Traits_type::to_double(tri.cotan(h))) +
+    const double scale = 1 + std::abs(Tri::Traits_type::to_double(tri.cotan(h))) +
                          std::abs(Tri::Traits_type::to_double(tri.cotan(tri.opposite(h))));
     if (w < -1e-12 * scale) ++s.negative_cotan_weights;
     else if (w < 0) ++s.rounding_level_negative_weights;

@@ -44,18 +44,17 @@ Outcome flip_and_compare(const Mesh& mesh) {
     // s strictly inside the circle through p, q, r: not Delaunay; on it: a tie.
     const CGAL::Bounded_side side = CGAL::coplanar_side_of_bounded_circle(
         point(tri.source(h)), point(tri.target(h)), point(tri.target(tri.next(h))), point(tri.target(tri.next(t))));
-    const CGAL::Sign oracle = side == CGAL::ON_BOUNDED_SIDE ? CGAL::NEGATIVE
-                              : side == CGAL::ON_BOUNDARY  ? CGAL::ZERO
-                                                           : CGAL::POSITIVE;
+    const CGAL::Sign oracle =
+        side == CGAL::ON_BOUNDARY ? CGAL::ZERO : side == CGAL::ON_BOUNDED_SIDE ? CGAL::NEGATIVE : CGAL::POSITIVE;
     if (kernel == CGAL::ZERO) ++o.ties;
     if (kernel != oracle) ++o.disagreements;
   }
   return o;
 }
 
-void print(const char* name, const Outcome& o) {
-  std::cout << "  " << name << ": " << o.flips << " flips" << (o.cycle ? " (stopped: flip cycle)" : "") << ", "
-            << o.ties << " ties found, " << o.disagreements << " Delaunay tests disagreeing with the oracle\n";
+std::ostream& operator<<(std::ostream& out, const Outcome& o) {
+  return out << o.flips << " flips" << (o.cycle ? " (stopped: flip cycle)" : "") << ", " << o.ties << " ties found, "
+             << o.disagreements << " Delaunay tests disagreeing with the oracle\n";
 }
 
 int main(int argc, char** argv) {
@@ -71,8 +70,7 @@ int main(int argc, char** argv) {
     std::cout << filename << ": " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces\n";
     const Outcome exact = flip_and_compare<IT::Exact_intrinsic_traits<>>(mesh);
     const Outcome floating = flip_and_compare<IT::Double_intrinsic_traits>(mesh);
-    print("exact ", exact);
-    print("double", floating);
+    std::cout << "  exact : " << exact << "  double: " << floating;
 
     if (exact.cycle || exact.disagreements != 0) {
       std::cout << "check FAILED\n";

@@ -3,10 +3,11 @@
 # passes when the output matches its PASS_REGULAR_EXPRESSION (the self-checking
 # examples print "checks passed" only when every check held; CTest then ignores
 # the exit status, so a failed check or a sanitizer report must print something
-# that FAIL_REGULAR_EXPRESSION catches).
+# that FAIL_REGULAR_EXPRESSION catches). No ';' in an expression: CMake would
+# split it into a list of alternatives, any of which passes.
 
 set(_intrinsic_example_data "${CMAKE_CURRENT_SOURCE_DIR}/data")
-set(_intrinsic_example_failure "FAILED|[Ee]rror|ERROR|runtime error")
+set(_intrinsic_example_failure "check FAILED|[Ee]rror:|ERROR|runtime error")
 
 # intrinsic_example_test(<example> PASS <regex> [ARGS <arg>...])
 function(intrinsic_example_test example)
@@ -28,7 +29,7 @@ endfunction()
 intrinsic_example_test(common_subdivision
   PASS "common subdivision: [1-9][0-9]* vertices, [^\n]*\nEuler characteristic: -2 \\(input: -2\\)\nchecks passed")
 intrinsic_example_test(refine_with_constraints
-  PASS "\n[1-9][0-9]* crease edges, covered by [0-9]+ constrained intrinsic edges; 0 off a crease, 0 creases not tiled\nchecks passed")
+  PASS "\n[1-9][0-9]* crease edges, covered by [0-9]+ constrained intrinsic edges. 0 off a crease, 0 creases not tiled\nchecks passed")
 intrinsic_example_test(simplify_and_prolong
   PASS "simplified to 60 [^\n]*\nprolongation 264 x 60: rows nonnegative: yes[^\n]*\nchecks passed")
 intrinsic_example_test(function_transfer

@@ -13,6 +13,7 @@
 #include <CGAL/Intrinsic_triangulations/Common_subdivision/transfer_functions.h>
 #include <CGAL/Intrinsic_triangulations/Refinement/delaunay_refine.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>

@@ -11,6 +11,7 @@
 #include <CGAL/Intrinsic_triangulations/Simplification/Intrinsic_simplification.h>
 #include <CGAL/Intrinsic_triangulations/Simplification/Prolongation.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>

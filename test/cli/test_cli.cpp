@@ -368,7 +368,7 @@ TEST(Cli, OutWritesAnItriThatReadsBackIdentically) {
     ASSERT_TRUE(j.has("out"));
     EXPECT_EQ(j["out"].str, out.string());
     ASSERT_TRUE(fs::exists(out));
-    EXPECT_EQ(slurp(out).rfind("itri 1\n", 0), 0u);
+    EXPECT_EQ(slurp(out).rfind("itri 2\n", 0), 0u);
     const auto back = IT::IO::read_itri(out.string());
     const auto& t = back.triangulation;
     EXPECT_EQ(t.number_of_vertices(), j["vertices"].count());

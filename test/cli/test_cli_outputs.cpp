@@ -172,7 +172,7 @@ TEST(CliOutputs, ASuccessLeavesTheTargetsOnlyAndReplacesAnExistingOne) {
   SCOPED_TRACE(describe(r));
   ASSERT_EQ(r.status, 0);
   EXPECT_EQ(listing(dir), (std::set<std::string>{"in.off", "t.itri", "cs.ply"}));
-  EXPECT_EQ(slurp(dir / "t.itri").rfind("itri 1", 0), 0u);
+  EXPECT_EQ(slurp(dir / "t.itri").rfind("itri 2", 0), 0u);
   EXPECT_NE(slurp(dir / "cs.ply"), "old");
   EXPECT_EQ(slurp(dir / "cs.ply").rfind("ply", 0), 0u);
   const Cli_run s = run_cli_in(dir, {"simplify", "in.off", "--target-vertices", "20", "--out", "t.itri",

@@ -7,9 +7,14 @@
 // compatibility (comments, unknown records, extra fields) and malformed input.
 
 #include <CGAL/Intrinsic_triangulations/IO/itri.h>
+#include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation_traits.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <gtest/gtest.h>
 
@@ -110,7 +115,7 @@ std::size_t count(const std::string& text, const std::string& prefix) {
 TEST(Itri, WritesTheDocumentedRecords) {
   const Tri tr = octahedron();
   const std::string text = to_itri(tr);
-  EXPECT_EQ(text.rfind("itri 1\n", 0), 0u);
+  EXPECT_EQ(text.rfind("itri 2\n", 0), 0u);
   EXPECT_EQ(count(text, "v V "), 6u);
   EXPECT_EQ(count(text, "e "), 12u);
   EXPECT_EQ(count(text, "f "), 8u);
@@ -415,7 +420,7 @@ TEST(Itri, MalformedInputThrowsInputErrorWithLine) {
       {"# comment first\nitri 1\n", "test:1:"},
       {"itri\n", "test:1: the header has no version"},
       {"itri x\n", "test:1: bad version"},
-      {"itri 2\nv V 0\n", "test:1: unsupported .itri version 2"},
+      {"itri 3\nv V 0\n", "test:1: unsupported .itri version 3"},
       {"OFF\n3 1 0\n", "test:1: the first line must be the header"},
       {"itri 1\nv\n", "test:2:"},
       {"itri 1\nv V\n", "test:2:"},
@@ -496,6 +501,142 @@ TEST(Itri, FileOverloads) {
   }
   std::filesystem::remove(path);
   EXPECT_THROW(IO::write_itri((dir / "no-such-dir" / "x.itri").string(), tr), IT::Intrinsic_error);
+}
+
+// ---------------------------------------------------------------------------
+// Version 2: locations in the input's own numbering and order; version 1 still read
+
+TEST(Itri, VersionOneRecordsKeepTheirMeaningAndVersionTwoNamesEdgesByTheirEnds) {
+  const std::string tail = "e 1\ne 1\ne 1\nf 0 1 2 0 1 2\n";
+  const auto v1 = from_itri("itri 1\nv V 0\nv V 1\nv E 5 0.25\n" + tail);
+  EXPECT_EQ(v1.version, 1u);
+  EXPECT_EQ(v1.vertices[2], IO::Itri_vertex_record::halfedge_point(5, 0.25));
+  const auto v2 = from_itri("itri 2\nv V 0\nv V 1\nv E 3 4 0.25\n" + tail);
+  EXPECT_EQ(v2.version, 2u);
+  EXPECT_EQ(v2.vertices[2], IO::Itri_vertex_record::edge_point(3, 4, 0.25));
+  EXPECT_FALSE(v2.vertices[2] == IO::Itri_vertex_record::edge_point(4, 3, 0.25));
+  for (const char* bad : {"v E 3 0.25", "v E 3 3 0.5", "v E 3 4 nan"})
+    EXPECT_THROW(from_itri(std::string("itri 2\nv V 0\nv V 1\n") + bad + "\n" + tail), IT::Input_error) << bad;
+  EXPECT_THROW(from_itri("itri 3\nv V 0\nv V 1\nv V 2\n" + tail), IT::Input_error);
+  // The writer writes version 2 only: a version-1 halfedge location is refused.
+  Tri tr = octahedron();
+  tr.insert_in_face(IT::Face_index(0), {1, 1, 1});
+  IO::Itri_write_options o;
+  o.inserted_vertex_location = [](IT::Vertex_index) { return IO::Itri_vertex_record::halfedge_point(1, 0.5); };
+  EXPECT_THROW(to_itri(tr, o), IT::Invalid_argument);
+  o.inserted_vertex_location = [](IT::Vertex_index) { return IO::Itri_vertex_record::edge_point(0, 2, 0.5); };
+  EXPECT_NE(to_itri(tr, o).find("\nv E 0 2 0.5\n"), std::string::npos);
+}
+
+using Point = CGAL::Epick::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Coordinates_tri = IT::Integer_coordinates_triangulation<IT::Filtered_intrinsic_traits>;
+
+// A flat mesh (z = 0) written as OFF with each face listed from a corner that
+// is not the one CGAL's halfedge(f) starts at, read back with read_surface_mesh.
+struct Flat_file {
+  std::vector<std::array<double, 2>> points{{0, 0}, {3, 0}, {6, 0.5}, {0.5, 2}, {3.5, 2.5}, {6, 3}};
+  std::vector<std::array<std::size_t, 3>> faces{{1, 4, 0}, {4, 3, 0}, {2, 4, 1}, {5, 4, 2}};
+  Mesh mesh;
+  Flat_file() {
+    const std::filesystem::path dir = std::filesystem::path(INTRINSIC_BINARY_DIR) / "test_scratch" / "itri";
+    std::filesystem::create_directories(dir);
+    const std::string path = (dir / ("flat_" + std::to_string(::getpid()) + ".off")).string();
+    {
+      std::ofstream os(path);
+      os << "OFF\n" << points.size() << " " << faces.size() << " 0\n";
+      for (const auto& q : points) os << q[0] << " " << q[1] << " 0\n";
+      for (const auto& f : faces) os << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+    }
+    IO::read_surface_mesh(path, mesh);
+    std::filesystem::remove(path);
+  }
+  // The point of a record, from this file's own lists.
+  std::array<double, 2> position(const IO::Itri_vertex_record& r) const {
+    if (r.kind == Kind::input_vertex) return points.at(r.index);
+    if (r.kind == Kind::edge_point) {
+      const auto &a = points.at(r.index), &b = points.at(r.second_index);
+      return {(1 - r.t) * a[0] + r.t * b[0], (1 - r.t) * a[1] + r.t * b[1]};
+    }
+    EXPECT_EQ(r.kind, Kind::face_point);
+    std::array<double, 2> p{0, 0};
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < 2; ++c) p[c] += r.barycentric[k] * points.at(faces.at(r.index)[k])[c];
+    return p;
+  }
+};
+
+TEST(Itri, ReadSurfaceMeshStartsEachFaceHalfedgeAtTheFilesFirstCorner) {
+  const Flat_file file;
+  const std::vector<std::size_t> first = IO::file_order_first_vertices(file.mesh);
+  ASSERT_EQ(first.size(), file.faces.size());
+  for (std::size_t f = 0; f < first.size(); ++f) {
+    EXPECT_EQ(first[f], file.faces[f][0]);
+    // and the face's orientation follows the file's list
+    const auto h = file.mesh.halfedge(Mesh::Face_index(Mesh::size_type(f)));
+    EXPECT_EQ(std::size_t(file.mesh.target(file.mesh.next(h)).idx()), file.faces[f][1]);
+  }
+}
+
+TEST(Itri, InsertedVerticesAreLocatedInTheFilesOrderAndReadBackWithTheirCoordinates) {
+  const Flat_file file;
+  Coordinates_tri tri(file.mesh);
+  tri.insert_in_face(IT::Face_index(0), {0.2, 0.3, 0.5});
+  tri.insert_in_face(IT::Face_index(3), {0.6, 0.1, 0.3});
+  tri.split_edge(tri.halfedge(IT::Face_index(1)), 0.3);
+  tri.split_edge(tri.halfedge(IT::Face_index(2)), 0.7);
+  tri.flip_to_Delaunay();
+  ASSERT_EQ(IT::check_validity(tri), "");
+  const std::vector<std::size_t> first = IO::file_order_first_vertices(file.mesh);
+  IO::Itri_write_options o;
+  o.input_face_first_vertex = first;
+  const std::string text = to_itri(tri, o);
+  EXPECT_NE(text.find("\nv F "), std::string::npos);
+  EXPECT_NE(text.find("\nv E "), std::string::npos);
+  // Every length is the distance of its ends' positions computed from the file (flat input).
+  const auto back = from_itri(text);
+  std::vector<std::array<double, 2>> pos;
+  for (const auto& r : back.vertices) pos.push_back(file.position(r));
+  const Tri& t = back.triangulation;
+  for (const auto e : t.edges()) {
+    const auto h = t.halfedge(e);
+    const auto &a = pos[t.source(h).idx()], &b = pos[t.target(h).idx()];
+    EXPECT_NEAR(std::hypot(a[0] - b[0], a[1] - b[1]), t.length(e), 1e-12 * t.length(e)) << "edge " << e.idx();
+  }
+  // Without the face order the barycentric coordinates are in halfedge(f)'s
+  // rotation, which is not the file's here: some position is wrong.
+  const auto rotated = from_itri(to_itri(tri));
+  bool some_length_differs = false;
+  for (const auto e : t.edges()) {
+    const auto h = t.halfedge(e);
+    const auto a = file.position(rotated.vertices[t.source(h).idx()]), b = file.position(rotated.vertices[t.target(h).idx()]);
+    some_length_differs |= std::abs(std::hypot(a[0] - b[0], a[1] - b[1]) - t.length(e)) > 1e-6 * t.length(e);
+  }
+  EXPECT_TRUE(some_length_differs);
+  // Read back with the same face order, the coordinates are the written ones.
+  const Coordinates_tri input(file.mesh);
+  std::istringstream is(text);
+  const auto with = IO::read_itri_with_coordinates(is, input.correspondence(), "test", IT::Geometry_check::strict, first);
+  ASSERT_EQ(IT::check_validity(with.triangulation), "");
+  for (const auto v : tri.vertices()) {
+    const auto &l1 = tri.correspondence().vertex_location(v), &l2 = with.triangulation.correspondence().vertex_location(v);
+    ASSERT_EQ(int(l1.kind), int(l2.kind));
+    if (l1.is_face()) {
+      EXPECT_EQ(l1.face, l2.face);
+      EXPECT_EQ(l1.barycentric, l2.barycentric);
+    } else if (l1.is_edge()) {
+      EXPECT_EQ(l1.halfedge, l2.halfedge);
+      EXPECT_EQ(l1.t, l2.t);
+    }
+  }
+  // A face order that names no corner of a face a location uses is refused on both sides.
+  std::vector<std::size_t> wrong = first;
+  wrong[0] = 5;  // face 0 is (1, 4, 0) and holds the first inserted vertex
+  o.input_face_first_vertex = wrong;
+  EXPECT_THROW(to_itri(tri, o), IT::Invalid_argument);
+  std::istringstream is2(text);
+  EXPECT_THROW(IO::read_itri_with_coordinates(is2, input.correspondence(), "test", IT::Geometry_check::strict, wrong),
+               IT::Input_error);
 }
 
 } // namespace

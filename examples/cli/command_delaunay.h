@@ -4,7 +4,7 @@
 // The `delaunay` subcommand of the `intrinsic` tool:
 //
 //   intrinsic delaunay IN [--kernel filtered|double|exact] [--out OUT.itri] [--mollify]
-//                         [--common-subdivision OUT.{off,ply,obj}]
+//                         [--common-subdivision OUT.{off,ply,obj}] [--write-input OUT.off]
 //
 // reads a surface mesh, builds its intrinsic triangulation, flips it to the
 // intrinsic Delaunay triangulation and prints one JSON line of statistics.
@@ -14,6 +14,7 @@
 
 #include "cli_common.h"
 #include "common_subdivision_option.h"
+#include "location_options.h"
 
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 
@@ -23,7 +24,7 @@ namespace {
 
 constexpr const char* delaunay_usage_text =
     "usage: intrinsic delaunay IN [--kernel filtered|double|exact] [--out OUT.itri] [--mollify]\n"
-    "                             [--common-subdivision OUT.{off,ply,obj}]\n"
+    "                             [--common-subdivision OUT.{off,ply,obj}] [--write-input OUT.off]\n"
     "\n"
     "Reads the surface mesh IN (OFF, OBJ, PLY or STL; repaired if needed, polygons\n"
     "triangulated), builds its intrinsic triangulation from the edge lengths, flips\n"
@@ -48,6 +49,9 @@ constexpr const char* delaunay_usage_text =
     "                       subdivision of the input and the Delaunay triangulation\n"
     "                       to FILE (.off, .ply or .obj; polygons, 3D positions on\n"
     "                       the input); --out then also stores the coordinates\n"
+    "  --write-input FILE   write the mesh the .itri locations refer to (.off;\n"
+    "                       differs from IN when its polygons were triangulated or\n"
+    "                       repaired)\n"
     "  --help, -h           print this help\n"
     "\n"
     "JSON keys: input, format, kernel, file_vertices, file_faces, input_vertices,\n"
@@ -57,8 +61,9 @@ constexpr const char* delaunay_usage_text =
     "input_min_angle_deg, min_angle_deg, max_angle_deg, mollify_epsilon (with\n"
     "--mollify), valid (with --check), out (with --out), repairs {...},\n"
     "common_subdivision_vertices, common_subdivision_edges, common_subdivision_faces\n"
-    "(with --common-subdivision),\n"
-    "time_ms {load, build, mollify, flip, stats, common_subdivision, write, total}.\n"
+    "(with --common-subdivision), locations_refer_to (with --out or --write-input:\n"
+    "file, or input: the mesh --write-input writes), input_written (with --write-input),\n"
+    "time_ms {load, build, mollify, flip, stats, common_subdivision, write, write_input, total}.\n"
     "non_delaunay_edges is always counted with an exact predicate on the stored\n"
     "lengths: the filtered kernel's for double lengths (filtered, double), the exact\n"
     "kernel's on its exact lengths (exact); non_delaunay_edges_native with the\n"
@@ -66,9 +71,10 @@ constexpr const char* delaunay_usage_text =
     "predicate on the lengths rounded to double.\n";
 
 // Parses the arguments of `delaunay`; returns false if help was asked for.
-inline bool parse_delaunay(int argc, char** argv, Common_options& opt) {
+inline bool parse_delaunay(int argc, char** argv, Common_options& opt, Location_options& locations) {
   return parse_arguments(argc, argv, "delaunay", "intrinsic delaunay IN [options]", opt.input,
                          [&](std::string_view a, int& i) {
+                           if (parse_location_option(a, i, argc, argv, locations, false)) return true;
                            if (parse_common_option(a, i, argc, argv, opt, Kernel_options::accepted)) return true;
                            if (!matches_option(a, "--mollify-delta")) return false;
                            opt.mollify_delta = parse_mollify_delta(option_value(a, "--mollify-delta", i, argc, argv));
@@ -79,7 +85,8 @@ inline bool parse_delaunay(int argc, char** argv, Common_options& opt) {
 
 // The delaunay command, for one kernel and correspondence.
 template <class Traits, class Correspondence>
-std::string run_delaunay(const Common_options& opt, const Output_files& outputs, const Loaded_input& in) {
+std::string run_delaunay(const Common_options& opt, const Location_options& locations, const Output_files& outputs,
+                         const Loaded_input& in) {
   using Tri = IT::Intrinsic_triangulation<Traits, Correspondence>;
   Step_times time(in.load_ms);
 
@@ -97,7 +104,8 @@ std::string run_delaunay(const Common_options& opt, const Output_files& outputs,
   const Common_subdivision_summary subdivision =
       write_common_subdivision_if_tracked(tr, in.mesh, in.scale, opt.common_subdivision, outputs, time);
   if (!opt.out.empty())
-    outputs.write(opt.out, [&](const std::string& path) { write_itri_output(tr, path, in, time); });
+    outputs.write(opt.out, [&](const std::string& path) { write_itri_with_locations(tr, path, in, time); });
+  write_reference_mesh_if_asked(locations, outputs, in, time);
 
   Json_object j;
   add_input_keys(j, "delaunay", opt, Traits::name(), in, prepared);
@@ -105,19 +113,22 @@ std::string run_delaunay(const Common_options& opt, const Output_files& outputs,
   add_delaunay_keys(j, flips, after, prepared);
   add_option_keys(j, opt, prepared, after);
   add_common_subdivision_keys(j, opt.common_subdivision, subdivision);
+  add_location_keys(j, opt.out, locations, in.report);
   return finish_json(j, in, time);
 }
 
 inline int command_delaunay(int argc, char** argv) {
   Common_options opt;
-  if (!parse_delaunay(argc, argv, opt)) {
+  Location_options locations;
+  if (!parse_delaunay(argc, argv, opt, locations)) {
     std::cout << delaunay_usage_text;
     return 0;
   }
-  Output_files outputs(opt.input, {{"--out", opt.out}, {"--common-subdivision", opt.common_subdivision}});
+  Output_files outputs(opt.input, {{"--out", opt.out}, {"--common-subdivision", opt.common_subdivision},
+                                   {"--write-input", locations.write_input}});
   return run_on_input(opt, [&](const Loaded_input& in) {
     return outputs.commit(dispatch_kernel(opt, [&]<class Traits, class Correspondence>() {
-      return run_delaunay<Traits, Correspondence>(opt, outputs, in);
+      return run_delaunay<Traits, Correspondence>(opt, locations, outputs, in);
     }));
   });
 }

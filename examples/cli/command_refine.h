@@ -5,7 +5,8 @@
 //
 //   intrinsic refine IN [--min-angle DEG] [--max-circumradius R] [--max-insertions N]
 //                       [--odt ITERATIONS] [--kernel filtered|double|exact] [--out OUT.itri]
-//                       [--common-subdivision OUT.{off,ply,obj}]
+//                       [--common-subdivision OUT.{off,ply,obj}] [--write-input OUT.off]
+//                       [--no-correspondence]
 //
 // What it shares with the other commands is in cli_common.h.
 
@@ -14,6 +15,7 @@
 
 #include "cli_common.h"
 #include "common_subdivision_option.h"
+#include "location_options.h"
 
 #include <CGAL/Intrinsic_triangulations/Refinement/delaunay_refine.h>
 
@@ -26,7 +28,8 @@ namespace {
 constexpr const char* refine_usage_text =
     "usage: intrinsic refine IN [--min-angle DEG] [--max-circumradius R] [--max-insertions N]\n"
     "                           [--odt ITERATIONS] [--kernel filtered|double|exact] [--out OUT.itri]\n"
-    "                           [--common-subdivision OUT.{off,ply,obj}]\n"
+    "                           [--common-subdivision OUT.{off,ply,obj}] [--write-input OUT.off]\n"
+    "                           [--no-correspondence]\n"
     "\n"
     "Reads the surface mesh IN, builds its intrinsic triangulation, refines it by\n"
     "intrinsic Delaunay refinement (Chew's second algorithm; boundary edges are\n"
@@ -40,8 +43,13 @@ constexpr const char* refine_usage_text =
     "  --odt ITERATIONS        optimal Delaunay smoothing of the inserted vertices, at\n"
     "                          most ITERATIONS <= 1000 rounds (fewer once converged)\n"
     "  --kernel K              'filtered' (default), 'double' or 'exact' (slow)\n"
-    "  --out FILE, -o FILE     also write the result in the .itri format (with the\n"
-    "                          integer coordinates when --common-subdivision is given)\n"
+    "  --out FILE, -o FILE     also write the result in the .itri format: where every\n"
+    "                          vertex lies on the input (file vertex and face numbers)\n"
+    "                          and the integer coordinates\n"
+    "  --write-input FILE      write the mesh the locations refer to (.off; differs\n"
+    "                          from IN when its polygons were triangulated or repaired)\n"
+    "  --no-correspondence     do not track where the vertices lie (faster; refuses\n"
+    "                          --out and --common-subdivision, and --kernel exact)\n"
     "  --common-subdivision FILE\n"
     "                          refine while tracking integer coordinates and write the\n"
     "                          common subdivision of the refined and the input mesh to\n"
@@ -55,9 +63,11 @@ constexpr const char* refine_usage_text =
     "inserted_vertices, circumcenter_insertions, segment_splits, removed_vertices,\n"
     "rejected_circumcenters, skipped_faces, max_insertions_reached, bad_faces_left,\n"
     "min_angle_refinable_deg, exempt_faces, exempt_faces_by_reason {...}, odt {...}\n"
-    "(with --odt), time_ms.refine; with --common-subdivision also\n"
-    "common_subdivision_vertices, common_subdivision_edges, common_subdivision_faces,\n"
-    "time_ms.common_subdivision.\n";
+    "(with --odt), time_ms.refine, correspondence (integer_coordinates or none); with\n"
+    "--common-subdivision also common_subdivision_vertices, common_subdivision_edges,\n"
+    "common_subdivision_faces, time_ms.common_subdivision; with --out or --write-input\n"
+    "locations_refer_to (file, or input: the mesh --write-input writes); with\n"
+    "--write-input input_written, time_ms.write_input.\n";
 
 // The largest --odt: the smoothing stops by itself once no vertex moves
 // (internal/Refinement/odt_smoothing.h), so more would only bound a run
@@ -71,13 +81,15 @@ struct Refine_options {
   std::size_t max_insertions = 0;  // 0: the default budget
   bool have_max_insertions = false;
   std::size_t odt = 0;
+  Location_options locations;
 };
 
 // Parses the arguments of `refine`; returns false if help was asked for.
 inline bool parse_refine(int argc, char** argv, Refine_options& opt) {
   Common_options& b = opt.base;
-  return parse_arguments(argc, argv, "refine", "intrinsic refine IN [options]", b.input, [&](std::string_view a,
+  const bool parsed = parse_arguments(argc, argv, "refine", "intrinsic refine IN [options]", b.input, [&](std::string_view a,
                                                                                               int& i) {
+    if (parse_location_option(a, i, argc, argv, opt.locations, true)) return true;
     if (matches_option(a, "--min-angle")) {
       opt.min_angle = parse_real_option(option_value(a, "--min-angle", i, argc, argv), "--min-angle");
       if (!(opt.min_angle > 0) || !(opt.min_angle <= 35))
@@ -104,6 +116,14 @@ inline bool parse_refine(int argc, char** argv, Refine_options& opt) {
     }
     return true;
   });
+  if (parsed) {
+    refuse_without_correspondence(opt.locations, "--out", !b.out.empty(), "an .itri file records where every vertex lies");
+    refuse_without_correspondence(opt.locations, "--common-subdivision", !b.common_subdivision.empty(),
+                                  "it is built from the correspondence");
+    refuse_without_correspondence(opt.locations, "--kernel exact", b.kernel == "exact",
+                                  "the exact kernel always tracks integer coordinates");
+  }
+  return parsed;
 }
 
 inline Json_object quality_json(const IT::Face_quality_summary& q) {
@@ -172,7 +192,8 @@ std::string run_refine(const Refine_options& opt, const Output_files& outputs, c
   const Common_subdivision_summary subdivision =
       write_common_subdivision_if_tracked(tr, in.mesh, in.scale, b.common_subdivision, outputs, time);
   if (!b.out.empty())
-    outputs.write(b.out, [&](const std::string& path) { write_itri_output(tr, path, in, time); });
+    outputs.write(b.out, [&](const std::string& path) { write_itri_with_locations(tr, path, in, time); });
+  write_reference_mesh_if_asked(opt.locations, outputs, in, time);
 
   Json_object j;
   add_input_keys(j, "refine", b, Traits::name(), in, prepared);
@@ -181,6 +202,8 @@ std::string run_refine(const Refine_options& opt, const Output_files& outputs, c
   add_refinement_keys(j, opt, st);
   add_option_keys(j, b, prepared, after);
   add_common_subdivision_keys(j, b.common_subdivision, subdivision);
+  j.str("correspondence", std::is_same_v<Correspondence, IT::No_correspondence> ? "none" : "integer_coordinates");
+  add_location_keys(j, b.out, opt.locations, in.report);
   return finish_json(j, in, time);
 }
 
@@ -191,9 +214,11 @@ inline int command_refine(int argc, char** argv) {
     return 0;
   }
   Output_files outputs(opt.base.input,
-                       {{"--out", opt.base.out}, {"--common-subdivision", opt.base.common_subdivision}});
+                       {{"--out", opt.base.out}, {"--common-subdivision", opt.base.common_subdivision},
+                        {"--write-input", opt.locations.write_input}});
   return run_on_input(opt.base, [&](const Loaded_input& in) {
-    return outputs.commit(dispatch_kernel(opt.base, [&]<class Traits, class Correspondence>() {
+    return outputs.commit(dispatch_kernel_tracking(opt.base, !opt.locations.no_correspondence,
+                                                   [&]<class Traits, class Correspondence>() {
       return run_refine<Traits, Correspondence>(opt, outputs, in);
     }));
   });

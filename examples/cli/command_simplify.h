@@ -8,13 +8,16 @@
 //                         [--kernel filtered|double|exact] [--out OUT.itri]
 //                         [--prolongation P.mtx] [--mollify] [--no-repair]
 //                         [--allow-non-manifold] [--check] [--time-limit S]
+//                         [--write-input OUT.off] [--no-correspondence]
 //
-// Reads IN, builds its intrinsic triangulation with Tracked_points, removes
+// Reads IN, builds its intrinsic triangulation with Tracked_points (none with
+// --no-correspondence), removes
 // vertices (intrinsic simplification) down to N, and prints one JSON line.
 #ifndef INTRINSIC_CLI_COMMAND_SIMPLIFY_H
 #define INTRINSIC_CLI_COMMAND_SIMPLIFY_H
 
 #include "cli_common.h"
+#include "location_options.h"
 
 #include <CGAL/Intrinsic_triangulations/Simplification/Intrinsic_simplification.h>
 #include <CGAL/Intrinsic_triangulations/Simplification/Prolongation.h>
@@ -27,7 +30,8 @@ namespace {
 constexpr const char* simplify_usage_text =
     "usage: intrinsic simplify IN --target-vertices N [--cost curvature|area|mixed:W]\n"
     "                          [--kernel filtered|double|exact] [--out OUT.itri]\n"
-    "                          [--prolongation P.mtx] [options]\n"
+    "                          [--prolongation P.mtx] [--write-input OUT.off]\n"
+    "                          [--no-correspondence] [options]\n"
     "\n"
     "Intrinsic simplification (Liu et al. 2023): flips the intrinsic triangulation of\n"
     "IN to Delaunay, then removes vertices, cheapest first, until N are left: each is\n"
@@ -44,6 +48,12 @@ constexpr const char* simplify_usage_text =
     "  --out OUT.itri, -o OUT     write the coarse triangulation (.itri)\n"
     "  --prolongation P.mtx       write the prolongation matrix (Matrix Market,\n"
     "                             input vertices x coarse vertices in .itri order)\n"
+    "  --write-input FILE         write the mesh the .itri locations refer to (.off;\n"
+    "                             differs from IN when its polygons were triangulated\n"
+    "                             or repaired)\n"
+    "  --no-correspondence        do not track where the removed vertices lie in the\n"
+    "                             coarse triangulation (faster; refuses --prolongation;\n"
+    "                             --out still locates every coarse vertex, an input one)\n"
     "  --mollify                  mollify degenerate faces first (delta 1e-5)\n"
     "  --no-repair, --allow-non-manifold, --check, --time-limit S\n"
     "                             as for 'intrinsic delaunay'\n"
@@ -53,7 +63,9 @@ constexpr const char* simplify_usage_text =
     "apply (vertices, edges, faces and non_delaunay_edges describe the result;\n"
     "flips counts the Delaunay flips) and removed_vertices, skipped (by reason:\n"
     "loop, flattening_failed, not_removable, last_face), skipped_vertices,\n"
-    "target_vertices, cost, time_ms.simplify.\n"
+    "target_vertices, cost, time_ms.simplify, correspondence (tracked_points or none);\n"
+    "with --out or --write-input locations_refer_to (file, or input: the mesh\n"
+    "--write-input writes); with --write-input input_written, time_ms.write_input.\n"
     "\n"
     "With --kernel exact, every decision taken on lengths is exact on the stored\n"
     "lengths: the Delaunay tests and flips (so the result is Delaunay by the exact\n"
@@ -74,6 +86,7 @@ struct Simplify_options {
   double mixed_weight = 0;
   std::size_t target = 0;
   bool have_target = false;
+  Location_options locations;
 };
 
 // Parses the arguments of `simplify`; returns false if help was asked for.
@@ -81,6 +94,7 @@ inline bool parse_simplify(int argc, char** argv, Simplify_options& opt) {
   const bool parsed = parse_arguments(
       argc, argv, "simplify", "intrinsic simplify IN --target-vertices N", opt.base.input,
       [&](std::string_view a, int& i) {
+        if (parse_location_option(a, i, argc, argv, opt.locations, true)) return true;
         if (matches_option(a, "--target-vertices")) {
           const std::string v = option_value(a, "--target-vertices", i, argc, argv);
           std::size_t n = 0;
@@ -112,6 +126,9 @@ inline bool parse_simplify(int argc, char** argv, Simplify_options& opt) {
         return true;
       });
   if (parsed && !opt.have_target) throw Usage_error("missing '--target-vertices N' for 'simplify'");
+  if (parsed)
+    refuse_without_correspondence(opt.locations, "--prolongation", !opt.prolongation.empty(),
+                                  "the prolongation is built from the tracked points");
   return parsed;
 }
 
@@ -136,15 +153,15 @@ inline void write_matrix_market(const std::string& path, const Eigen::SparseMatr
   if (!os) throw IT::Intrinsic_error("cannot write '" + path + "'");
 }
 
-template <class Traits, class Cost>
-IT::Simplification_result run_simplification(IT::Intrinsic_triangulation<Traits, IT::Tracked_points>& tr,
+template <class Traits, class Correspondence, class Cost>
+IT::Simplification_result run_simplification(IT::Intrinsic_triangulation<Traits, Correspondence>& tr,
                                              std::size_t target, Cost cost) {
   return IT::simplify(tr, IT::Simplification::Stop_at_vertex_count(target), IT::parameters::get_cost(cost));
 }
 
-template <class Traits>
+template <class Traits, class Correspondence>
 std::string run_simplify(const Simplify_options& opt, const Output_files& outputs, const Loaded_input& in) {
-  using Tri = IT::Intrinsic_triangulation<Traits, IT::Tracked_points>;
+  using Tri = IT::Intrinsic_triangulation<Traits, Correspondence>;
   const Common_options& b = opt.base;
   Step_times time(in.load_ms);
 
@@ -163,12 +180,15 @@ std::string run_simplify(const Simplify_options& opt, const Output_files& output
   Time_limit::set_phase("computing the statistics");
   const Result_statistics after = result_statistics(tr, b.check, "simplification", time);
   if (!b.out.empty())
-    outputs.write(b.out, [&](const std::string& path) { write_itri_output(tr, path, in, time); });
-  if (!opt.prolongation.empty()) {
-    t0 = Clock::now();
-    const Eigen::SparseMatrix<double> P = IT::prolongation_matrix(tr);
-    outputs.write(opt.prolongation, [&](const std::string& path) { write_matrix_market(path, P); });
-    time.add("prolongation", t0);
+    outputs.write(b.out, [&](const std::string& path) { write_itri_with_locations(tr, path, in, time); });
+  write_reference_mesh_if_asked(opt.locations, outputs, in, time);
+  if constexpr (std::is_same_v<Correspondence, IT::Tracked_points>) {
+    if (!opt.prolongation.empty()) {
+      t0 = Clock::now();
+      const Eigen::SparseMatrix<double> P = IT::prolongation_matrix(tr);
+      outputs.write(opt.prolongation, [&](const std::string& path) { write_matrix_market(path, P); });
+      time.add("prolongation", t0);
+    }
   }
 
   Json_object skipped;
@@ -188,6 +208,8 @@ std::string run_simplify(const Simplify_options& opt, const Output_files& output
   add_angle_keys(j, after, prepared);
   add_option_keys(j, b, prepared, after);
   if (!opt.prolongation.empty()) j.str("prolongation", opt.prolongation);
+  j.str("correspondence", std::is_same_v<Correspondence, IT::Tracked_points> ? "tracked_points" : "none");
+  add_location_keys(j, b.out, opt.locations, in.report);
   return finish_json(j, in, time);
 }
 
@@ -197,10 +219,14 @@ inline int command_simplify(int argc, char** argv) {
     std::cout << simplify_usage_text;
     return 0;
   }
-  Output_files outputs(opt.base.input, {{"--out", opt.base.out}, {"--prolongation", opt.prolongation}});
+  Output_files outputs(opt.base.input, {{"--out", opt.base.out}, {"--prolongation", opt.prolongation},
+                                        {"--write-input", opt.locations.write_input}});
   return run_on_input(opt.base, [&](const Loaded_input& in) {
     return outputs.commit(
-        dispatch_traits(opt.base, [&]<class Traits>() { return run_simplify<Traits>(opt, outputs, in); }));
+        dispatch_traits(opt.base, [&]<class Traits>() {
+          return opt.locations.no_correspondence ? run_simplify<Traits, IT::No_correspondence>(opt, outputs, in)
+                                                 : run_simplify<Traits, IT::Tracked_points>(opt, outputs, in);
+        }));
   });
 }
 

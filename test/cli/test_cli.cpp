@@ -196,7 +196,7 @@ TEST(Cli, JsonTopLevelKeysComeInTheContractOrderForEveryCommand) {
   };
   const std::vector<std::pair<std::vector<std::string>, std::vector<std::string>>> cases{
       {{"delaunay", mesh, "--mollify", "--check", "--out", itri, "--common-subdivision", sub},
-       concat({input_keys, counts, delaunay_keys, angles, options, subdivision, last})},
+       concat({input_keys, counts, delaunay_keys, angles, options, subdivision, {"locations_refer_to"}, last})},
       {{"refine", mesh, "--mollify", "--check", "--out", itri, "--odt", "1", "--max-circumradius", "1",
         "--common-subdivision", sub},
        concat({input_keys, counts, delaunay_keys, angles,
@@ -204,11 +204,11 @@ TEST(Cli, JsonTopLevelKeysComeInTheContractOrderForEveryCommand) {
                 "removed_vertices", "rejected_circumcenters", "skipped_faces", "max_insertions_reached",
                 "bad_faces_left", "min_angle_refinable_deg", "exempt_faces", "exempt_faces_by_reason",
                 "max_circumradius", "odt"},
-               options, subdivision, last})},
+               options, subdivision, {"correspondence", "locations_refer_to"}, last})},
       {{"simplify", mesh, "--target-vertices", "30", "--mollify", "--check", "--out", itri, "--prolongation", mtx},
        concat({input_keys, {"target_vertices", "cost"}, counts,
                {"flips", "non_delaunay_edges", "removed_vertices", "skipped", "skipped_vertices"}, angles, options,
-               {"prolongation"}, last})},
+               {"prolongation", "correspondence", "locations_refer_to"}, last})},
       {{"delaunay", mesh}, concat({input_keys, counts, delaunay_keys, angles, last})}};
   for (const auto& [args, expected] : cases) {
     const Cli_run r = run_cli(args);

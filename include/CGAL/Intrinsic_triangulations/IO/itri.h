@@ -362,7 +362,9 @@ struct Itri_file_with_coordinates {
 /// `Integer_coordinates_triangulation`: every `e` record has its normal
 /// coordinate (`e LENGTH N`), every edge an `r` record, every vertex a `V`, `F`
 /// or `E` location (read with the meaning of the file's version: in version
-/// 2, `V` and `E` name vertices of `input`, `F` records have their
+/// 2, `V` and `E` name vertices of `input` (so a file written with a
+/// `input_vertex_to_file_vertex` that is not the identity does not read back
+/// here), `F` records have their
 /// barycentric coordinates in the order of `input_face_first_vertex`, as for
 /// `Itri_write_options`; in version 1, `E` names a halfedge of `input` and `F`
 /// records are in the order of its `halfedge(f)`). The coordinates refer to an input surface that the file

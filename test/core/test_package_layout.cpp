@@ -41,7 +41,8 @@ Layer layer_of(const std::string& rel) {
   if (foundations.count(rel) || under("internal/Traits/")) return {0, "foundations"};
   static const std::set<std::string> core{"Delta_complex.h", "Intrinsic_triangulation.h", "flip_to_Delaunay.h",
                                           "Laplacian.h", "graph_traits_Intrinsic_triangulation.h",
-                                          "trace_straight_line.h", "Correspondence/No_correspondence.h"};
+                                          "trace_straight_line.h", "Correspondence/No_correspondence.h",
+                                          "Tufted_cover.h"};
   // The plane geometry toolkit lays out faces of a Delta-complex: it is core.
   if (core.count(rel) || under("internal/Core/") || under("internal/Geometry/")) return {1, "core"};
   if (under("Correspondence/") || under("internal/Integer_coordinates/") || under("internal/Tracked_points/"))

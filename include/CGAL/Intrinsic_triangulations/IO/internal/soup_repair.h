@@ -226,8 +226,10 @@ struct Repair_counts {
 // at a time rather than the function itself, which reports nothing about
 // where points and polygons went: the file origins are updated after each
 // step, and split or removed polygons leave the others in file order. Then
-// `orient_polygon_soup()`, whose visitor reports the vertex copies it makes.
-inline Repair_counts repair_soup(const std::string& path, Soup& soup, bool allow_non_manifold_vertex_split) {
+// `orient_polygon_soup()`, whose visitor reports the vertex copies it makes
+// (unless `orient` is false: the tufted reading keeps non-manifold simplices).
+inline Repair_counts repair_soup(const std::string& path, Soup& soup, bool allow_non_manifold_vertex_split,
+                                 bool orient = true) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   const Soup_kernel traits;
   Repair_counts rep;
@@ -316,7 +318,7 @@ inline Repair_counts repair_soup(const std::string& path, Soup& soup, bool allow
     fail<Invalid_connectivity>(path, "no valid face is left after removing degenerate and duplicate faces");
 
   // 6. orientation and non-manifold simplices
-  if (!is_oriented_manifold_soup(soup.polygons)) {
+  if (orient && !is_oriented_manifold_soup(soup.polygons)) {
     // before the orientation, which cuts a non-orientable surface open
     Non_orientable_edge ne;
     const bool non_orientable = !allow_non_manifold_vertex_split && find_non_orientable_edge(soup, ne);

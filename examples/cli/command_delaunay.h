@@ -5,6 +5,7 @@
 //
 //   intrinsic delaunay IN [--kernel filtered|double|exact] [--out OUT.itri] [--mollify]
 //                         [--common-subdivision OUT.{off,ply,obj}]
+//   intrinsic delaunay IN --tufted [--kernel K] [--mollify]   (command_delaunay_tufted.h)
 //
 // reads a surface mesh, builds its intrinsic triangulation, flips it to the
 // intrinsic Delaunay triangulation and prints one JSON line of statistics.
@@ -13,6 +14,7 @@
 #define INTRINSIC_CLI_COMMAND_DELAUNAY_H
 
 #include "cli_common.h"
+#include "command_delaunay_tufted.h"
 #include "common_subdivision_option.h"
 
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
@@ -40,6 +42,20 @@ constexpr const char* delaunay_usage_text =
     "  --no-repair          reject a file that needs connectivity repair\n"
     "  --allow-non-manifold repair non-manifold edges and vertices by duplicating\n"
     "                       vertices (rejected by default)\n"
+    "  --tufted             keep non-manifold edges and vertices: read IN as a\n"
+    "                       triangle soup, build its tufted cover (each triangle\n"
+    "                       twice, glued in their order around each edge; Sharp &\n"
+    "                       Crane 2020), flip it to Delaunay and assemble its\n"
+    "                       Laplacian over the input vertices. JSON keys then: input,\n"
+    "                       format, kernel, tufted, file_vertices, file_faces,\n"
+    "                       input_vertices, input_faces, input_edges,\n"
+    "                       input_boundary_edges, non_manifold_edges,\n"
+    "                       non_manifold_vertices, degenerate_faces, cover_vertices,\n"
+    "                       cover_edges, cover_faces, flips, non_delaunay_edges,\n"
+    "                       laplacian_nonnegative_weights, laplacian_min_weight,\n"
+    "                       area, mollify_epsilon (with --mollify), repairs {...},\n"
+    "                       time_ms {load, build, mollify, flip, laplacian, total};\n"
+    "                       --out, --common-subdivision and --no-repair do not apply\n"
     "  --check              also run the (slow) full validity check\n"
     "  --time-limit S       end with an error line after S seconds (wall clock) of\n"
     "                       work; nothing is written then\n"
@@ -66,10 +82,11 @@ constexpr const char* delaunay_usage_text =
     "predicate on the lengths rounded to double.\n";
 
 // Parses the arguments of `delaunay`; returns false if help was asked for.
-inline bool parse_delaunay(int argc, char** argv, Common_options& opt) {
+inline bool parse_delaunay(int argc, char** argv, Common_options& opt, bool& tufted) {
   return parse_arguments(argc, argv, "delaunay", "intrinsic delaunay IN [options]", opt.input,
                          [&](std::string_view a, int& i) {
                            if (parse_common_option(a, i, argc, argv, opt, Kernel_options::accepted)) return true;
+                           if (a == "--tufted") return tufted = true;
                            if (!matches_option(a, "--mollify-delta")) return false;
                            opt.mollify_delta = parse_mollify_delta(option_value(a, "--mollify-delta", i, argc, argv));
                            opt.mollify = true;
@@ -110,10 +127,12 @@ std::string run_delaunay(const Common_options& opt, const Output_files& outputs,
 
 inline int command_delaunay(int argc, char** argv) {
   Common_options opt;
-  if (!parse_delaunay(argc, argv, opt)) {
+  bool tufted = false;
+  if (!parse_delaunay(argc, argv, opt, tufted)) {
     std::cout << delaunay_usage_text;
     return 0;
   }
+  if (tufted) return command_delaunay_tufted(opt);
   Output_files outputs(opt.input, {{"--out", opt.out}, {"--common-subdivision", opt.common_subdivision}});
   return run_on_input(opt, [&](const Loaded_input& in) {
     return outputs.commit(dispatch_kernel(opt, [&]<class Traits, class Correspondence>() {

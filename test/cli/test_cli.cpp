@@ -509,6 +509,53 @@ TEST(Cli, NonManifoldInputCanBeRepairedOnRequest) {
   fs::remove(p);
 }
 
+// --tufted keeps the edge of three triangles: the cover is a sphere with the
+// five input vertices, each triangle twice, and the mass is the soup's area.
+Json delaunay_tufted(const fs::path& input, const std::string& kernel) {
+  const Cli_run r = run_cli({"delaunay", input.string(), "--tufted", "--kernel", kernel});
+  SCOPED_TRACE(describe(r));
+  EXPECT_EQ(r.status, 0);
+  EXPECT_TRUE(r.err.empty());
+  Json j = r.json();
+  for (const char* k : {"command", "input", "format", "kernel", "tufted", "file_vertices", "file_faces",
+                        "input_vertices", "input_faces", "input_edges", "input_boundary_edges", "non_manifold_edges",
+                        "non_manifold_vertices", "degenerate_faces", "cover_vertices", "cover_edges", "cover_faces",
+                        "flips", "non_delaunay_edges", "laplacian_nonnegative_weights", "laplacian_min_weight", "area",
+                        "repairs", "time_ms"})
+    EXPECT_TRUE(j.has(k)) << "missing key " << k;
+  EXPECT_EQ(j["kernel"].str, kernel);
+  // The cover is closed: 3 F = 2 E.
+  EXPECT_EQ(3 * j["cover_faces"].count(), 2 * j["cover_edges"].count());
+  EXPECT_EQ(j["cover_faces"].count(), 2 * j["input_faces"].count());
+  return j;
+}
+
+TEST(Cli, TuftedKeepsNonManifoldInput) {
+  const fs::path p = scratch_file("tufted", ".off");
+  std::ofstream(p) << "OFF\n5 3 0\n0 0 0\n1 0 0\n0.5 1 0\n0.5 -1 0\n0.5 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n";
+  for (const char* kernel : {"filtered", "double", "exact"}) {
+    SCOPED_TRACE(kernel);
+    const Json j = delaunay_tufted(p, kernel);
+    EXPECT_TRUE(j["tufted"].b);
+    EXPECT_EQ(j["input_vertices"].count(), 5u);
+    EXPECT_EQ(j["input_edges"].count(), 7u);
+    EXPECT_EQ(j["non_manifold_edges"].count(), 1u);
+    EXPECT_EQ(j["non_manifold_vertices"].count(), 2u);
+    EXPECT_EQ(j["cover_vertices"].count(), 5u);
+    EXPECT_EQ(j["cover_edges"].count(), 9u);
+    EXPECT_EQ(j["non_delaunay_edges"].count(), 0u);
+    EXPECT_TRUE(j["laplacian_nonnegative_weights"].b);
+    EXPECT_NEAR(j["area"].number(), 1.5, 1e-12);
+  }
+  expect_usage_error(run_cli({"delaunay", p.string(), "--tufted", "--out", scratch_file("t", ".itri").string()}));
+  fs::remove(p);
+  if (!corpus_available("pig.stl")) return;
+  const Json pig = delaunay_tufted(fs::path(INTRINSIC_CGAL_MESHES_DIR) / "pig.stl", "filtered");
+  EXPECT_GT(pig["non_manifold_vertices"].count(), 0u);
+  EXPECT_GT(pig["flips"].count(), 0u);
+  EXPECT_TRUE(pig["laplacian_nonnegative_weights"].b);
+}
+
 TEST(Cli, NoRepairRejectsFilesNeedingRepair) {
   if (!fs::exists(bad_data / "inconsistent_orientation.off")) GTEST_SKIP() << "no test/data/bad";
   expect_error({"delaunay", (bad_data / "inconsistent_orientation.off").string(), "--no-repair"});

@@ -26,4 +26,9 @@ public:
   void on_skipped(const Tri& t, Vertex_index v, Simplification::Skip_reason reason);
   /// Called once, at the end.
   void on_finished(const Tri& t);
+  /// Optional (detected at compile time; not in `Default_visitor`, and
+  /// without it no progress is computed): told the removals so far and the
+  /// target, once after `on_started()`, every 64 vertices taken from the
+  /// queue, and once before `on_finished()` with the totals of the result.
+  void on_progress(const Tri& t, const Simplification::Simplification_progress& p);
 };

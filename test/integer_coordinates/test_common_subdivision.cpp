@@ -332,6 +332,36 @@ TEST(CommonSubdivision, FlatCountsEqualExactArrangementOverlayAfterInsertions) {
   EXPECT_EQ(r.counts.faces, o.bounded_faces);
 }
 
+// The progress callback sees the edges traced and the faces cut count up to
+// the triangulation's edges and faces, at least once per 256 of them, and the
+// subdivision is the same.
+TEST(CommonSubdivision, ProgressCallbackCountsEveryEdgeAndFace) {
+  const Mesh3 m = bumpy_sphere(2, 24, 36);
+  Tri tri(m);
+  tri.flip_to_Delaunay();
+  const Sub plain = IT::make_common_subdivision(tri);
+  std::vector<IT::Common_subdivision_progress> calls;
+  const Sub sub = IT::make_common_subdivision(
+      tri, IT::parameters::progress([&](const IT::Common_subdivision_progress& p) { calls.push_back(p); }));
+  ASSERT_GE(calls.size(), 2u);
+  EXPECT_EQ(calls.front().edges_traced, 0u);
+  EXPECT_EQ(calls.front().faces_done, 0u);
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_EQ(calls[i].edges, std::size_t(tri.number_of_edges()));
+    EXPECT_EQ(calls[i].faces, std::size_t(tri.number_of_faces()));
+    if (i == 0) continue;
+    EXPECT_GE(calls[i].edges_traced, calls[i - 1].edges_traced);
+    EXPECT_GE(calls[i].faces_done, calls[i - 1].faces_done);
+    EXPECT_TRUE(calls[i].faces_done == 0 || calls[i].edges_traced == calls[i].edges) << "edges first";
+  }
+  EXPECT_EQ(calls.back().edges_traced, std::size_t(tri.number_of_edges()));
+  EXPECT_EQ(calls.back().faces_done, std::size_t(tri.number_of_faces()));
+  EXPECT_GE(calls.size(), 2 + std::size_t(tri.number_of_edges()) / 256 + std::size_t(tri.number_of_faces()) / 256);
+  EXPECT_EQ(sub.number_of_vertices(), plain.number_of_vertices());
+  EXPECT_EQ(sub.number_of_edges(), plain.number_of_edges());
+  EXPECT_EQ(sub.number_of_faces(), plain.number_of_faces());
+}
+
 TEST(CommonSubdivision, InputTracesCrossTheIntrinsicEdgesTheirTracesName) {
   const Mesh3 m = flat_fan_mesh(11, 80);
   Tri tri(m);

@@ -457,6 +457,37 @@ TEST(RefinementFlat, MaxInsertionsStopsAndIsReported) {
   EXPECT_GT(st.bad_faces_left, 0u);
 }
 
+// The progress callback sees the refinement from its start to the returned
+// statistics, counting up, at least once per 64 circumcenters (one per step),
+// and does not change it.
+TEST(RefinementFlat, ProgressCallbackCountsUpToTheStatistics) {
+  Intrinsic_domain plain = intrinsic_of(domain_with_holes());
+  const auto expected = IT::delaunay_refine(plain.tri, IT::parameters::min_angle(30));
+  Intrinsic_domain in = intrinsic_of(domain_with_holes());
+  const std::size_t initial_vertices = in.tri.number_of_vertices();
+  std::vector<IT::Refinement_progress> calls;
+  const auto st = IT::delaunay_refine(
+      in.tri, IT::parameters::min_angle(30).progress([&](const IT::Refinement_progress& p) { calls.push_back(p); }));
+  ASSERT_GE(calls.size(), 2u);
+  EXPECT_EQ(calls.front().inserted_vertices, 0u);
+  EXPECT_GT(calls.front().bad_faces_queued, 0u);
+  for (std::size_t i = 1; i < calls.size(); ++i) {
+    EXPECT_GE(calls[i].inserted_vertices, calls[i - 1].inserted_vertices);
+    EXPECT_GE(calls[i].segment_splits, calls[i - 1].segment_splits);
+    EXPECT_GE(calls[i].removed_vertices, calls[i - 1].removed_vertices);
+  }
+  EXPECT_EQ(calls.back().inserted_vertices, st.inserted_vertices);
+  EXPECT_EQ(calls.back().segment_splits, st.segment_splits);
+  EXPECT_EQ(calls.back().removed_vertices, st.removed_vertices);
+  EXPECT_EQ(calls.back().bad_faces_queued, 0u);
+  EXPECT_EQ(calls.back().max_insertions, 20 * initial_vertices + 100000);  // the documented default budget
+  EXPECT_GT(st.circumcenter_insertions, 64u);
+  EXPECT_GE(calls.size(), 2 + st.circumcenter_insertions / 64);
+  EXPECT_EQ(st.inserted_vertices, expected.inserted_vertices);
+  EXPECT_EQ(st.flips, expected.flips);
+  EXPECT_EQ(in.tri.number_of_vertices(), plain.tri.number_of_vertices());
+}
+
 TEST(RefinementFlat, ExactKernelRefinesASmallDomain) {
   using Exact_tri = IT::Intrinsic_triangulation<IT::Exact_intrinsic_traits<>>;
   // A generic quadrilateral (no cocircular points: CORE's exact zero tests

@@ -635,6 +635,58 @@ TEST(SimplificationNamedParameters, DefaultCallAndAVisitorByValue) {
   EXPECT_EQ(removed.size(), by_default.res.removed_vertices);
 }
 
+// Records the calls of the optional hook on_progress, and counts the removals as on_removed is told of them.
+struct Progress_recording_visitor : S::Default_visitor {
+  std::vector<S::Simplification_progress> calls;
+  std::size_t removals = 0;
+  template <class T> void on_removed(const T&, IT::Vertex_index) { ++removals; }
+  template <class T> void on_progress(const T&, const S::Simplification_progress& p) {
+    EXPECT_EQ(p.removed_vertices, removals);
+    calls.push_back(p);
+  }
+};
+
+// A visitor with on_progress is told the removals from the start to the
+// result, counting up, at least once per 64 vertices taken, with the target of
+// a count or ratio stop (0 for a cost stop); the simplification is the same.
+TEST(SimplificationNamedParameters, VisitorWithOnProgressIsToldTheRemovalsUpToTheResult) {
+  const Mesh m = bumpy_sphere(3);  // 642 vertices
+  Tri plain(m);
+  const auto expected = IT::simplify(plain, S::Stop_at_vertex_count(60));
+  Progress_recording_visitor vis;
+  Tri t(m);
+  const auto res = IT::simplify(t, S::Stop_at_vertex_count(60), IT::parameters::visitor(std::ref(vis)));
+  const auto& calls = vis.calls;
+  ASSERT_GE(calls.size(), 2u);
+  EXPECT_EQ(calls.front().removed_vertices, 0u);
+  EXPECT_EQ(calls.front().vertices, 642u);
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_EQ(calls[i].initial_vertices, 642u);
+    EXPECT_EQ(calls[i].target_vertices, 60u);
+    EXPECT_EQ(calls[i].vertices, 642u - calls[i].removed_vertices);
+    if (i == 0) continue;
+    EXPECT_GE(calls[i].removed_vertices, calls[i - 1].removed_vertices);
+    EXPECT_GE(calls[i].skipped_vertices, calls[i - 1].skipped_vertices);
+  }
+  EXPECT_EQ(calls.back().removed_vertices, res.removed_vertices);
+  EXPECT_EQ(calls.back().removed_vertices, 642u - 60u);
+  EXPECT_EQ(calls.back().skipped_vertices, res.skipped_vertices());
+  EXPECT_GE(calls.size(), 2 + (res.removed_vertices + res.skipped_vertices()) / 64);
+  EXPECT_EQ(res.removed_vertices, expected.removed_vertices);
+  EXPECT_EQ(res.Delaunay_flips, expected.Delaunay_flips);
+  EXPECT_EQ(res.last_cost, expected.last_cost);
+
+  Progress_recording_visitor by_ratio, by_cost;
+  Tri u(m), w(m);
+  IT::simplify(u, S::Stop_at_vertex_ratio(0.25), IT::parameters::visitor(std::ref(by_ratio)));
+  ASSERT_FALSE(by_ratio.calls.empty());
+  EXPECT_EQ(by_ratio.calls.back().target_vertices, 160u);  // floor(0.25 * 642)
+  EXPECT_EQ(by_ratio.calls.back().vertices, 160u);
+  IT::simplify(w, S::Stop_at_cost(1e-3), IT::parameters::visitor(std::ref(by_cost)));
+  ASSERT_FALSE(by_cost.calls.empty());
+  EXPECT_EQ(by_cost.calls.back().target_vertices, 0u);
+}
+
 TEST(SimplificationNamedParameters, OneObjectForConstructionAndRefinement) {
   const Mesh m = bumpy_sphere(1);
   // A vertex point map doubling the points (exactly: a power of two): every length doubles bit for bit.

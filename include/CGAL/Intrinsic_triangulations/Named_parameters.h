@@ -34,6 +34,8 @@ enum constrained_vertices_t { constrained_vertices };
 enum restore_Delaunay_t { restore_Delaunay };
 enum max_newton_iterations_t { max_newton_iterations };
 enum flattening_tolerance_t { flattening_tolerance };
+// Progress of delaunay_refine() and make_common_subdivision().
+enum progress_t { progress };
 } // namespace internal_np
 /// \endcond
 
@@ -53,7 +55,8 @@ enum flattening_tolerance_t { flattening_tolerance };
 /// `sizing_function()`, `max_insertions()`, `face_is_bad()`,
 /// `odt_iterations()`, `edge_is_constrained_map()`. Options of `simplify()`:
 /// `get_cost()`, `visitor()`, `constrained_vertices()`, `restore_Delaunay()`,
-/// `max_newton_iterations()`, `flattening_tolerance()`. The constructors of
+/// `max_newton_iterations()`, `flattening_tolerance()`. `progress()` is read
+/// by `delaunay_refine()` and `make_common_subdivision()`. The constructors of
 /// `Intrinsic_triangulation` read `vertex_point_map()`, `flip_to_Delaunay()`
 /// reads `edge_is_constrained_map()`. A function ignores the options it does
 /// not read.
@@ -106,6 +109,20 @@ public:
   template <class K> auto max_newton_iterations(const K& n) const { return add<internal_np::max_newton_iterations_t>(n); }
   /// The flattening stops when the angle sum is within this many radians of its target (default `1e-12`).
   template <class K> auto flattening_tolerance(const K& x) const { return add<internal_np::flattening_tolerance_t>(x); }
+
+  /// @}
+
+  /// \name Progress of long work
+  /// @{
+
+  /// A callback told of the progress of `delaunay_refine()` (called as
+  /// `f(const Refinement_progress&)`) and of `make_common_subdivision()`
+  /// (`f(const Common_subdivision_progress&)`): once at the start, every few
+  /// dozen steps, and once at the end with the totals. Without it no progress
+  /// is computed at all. Given by value it is copied; pass `std::ref(f)` to
+  /// read a stateful callback afterwards. (`simplify()` reports its progress
+  /// to its visitor: `on_progress()`, see `Simplification::Default_visitor`.)
+  template <class K> auto progress(const K& f) const { return add<internal_np::progress_t>(f); }
 
   /// @}
 
@@ -163,6 +180,8 @@ template <class K> auto restore_Delaunay(const K& k) { return Named_parameters<>
 template <class K> auto max_newton_iterations(const K& k) { return Named_parameters<>().max_newton_iterations(k); }
 /// See `Named_parameters::flattening_tolerance()`.
 template <class K> auto flattening_tolerance(const K& k) { return Named_parameters<>().flattening_tolerance(k); }
+/// See `Named_parameters::progress()`.
+template <class K> auto progress(const K& k) { return Named_parameters<>().progress(k); }
 /// See `Named_parameters::edge_is_constrained_map()`.
 template <class K> auto edge_is_constrained_map(const K& k) { return Named_parameters<>().edge_is_constrained_map(k); }
 /// See `Named_parameters::vertex_point_map()`.
@@ -198,6 +217,14 @@ std::false_type is_named_function_parameters_test(...);
 template <class T>
 inline constexpr bool is_named_function_parameters_v =
     decltype(is_named_function_parameters_test(static_cast<const T*>(nullptr)))::value;
+
+// The progress callback when none is given: its type tells the algorithms at
+// compile time that nobody listens, so they count nothing.
+struct No_progress {
+  template <class Report> void operator()(const Report&) const {}
+};
+template <class P>
+inline constexpr bool reports_progress_v = !std::is_same_v<std::remove_cvref_t<P>, No_progress>;
 } // namespace internal
 /// \endcond
 

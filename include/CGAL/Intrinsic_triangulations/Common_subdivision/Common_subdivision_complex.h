@@ -169,7 +169,7 @@ public:
 
 private:
   using access_type = internal::Correspondence_access<Tri>;
-  template <class T> friend Common_subdivision<T> make_common_subdivision(const T&);
+  template <class T, class NP> friend Common_subdivision<T> make_common_subdivision(const T&, const NP&);
 
   std::size_t crossing(std::size_t i) const { return i - intrinsic_vertex_of_.size(); }
 

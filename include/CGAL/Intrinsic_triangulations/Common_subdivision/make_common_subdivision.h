@@ -10,6 +10,7 @@
 
 #include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision_complex.h>
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
+#include <CGAL/Intrinsic_triangulations/Named_parameters.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Common_subdivision/common_subdivision_access.h>
 #include <CGAL/Intrinsic_triangulations/internal/Common_subdivision/common_subdivision_face_arcs.h>
@@ -97,15 +98,30 @@ Common_subdivision_counts common_subdivision_counts(const Tri& tri) {
 }
 
 /// \ingroup PkgIntrinsicTriangulationsRef
+/// What `make_common_subdivision()` tells its `progress` callback: once at
+/// the start, every 256 edges traced and every 256 faces cut (edges first,
+/// then faces), and once at the end, where `edges_traced == edges` and
+/// `faces_done == faces`. The counts never decrease.
+struct Common_subdivision_progress {
+  std::size_t edges_traced = 0;  ///< intrinsic edges traced over the input so far
+  std::size_t edges = 0;         ///< intrinsic edges
+  std::size_t faces_done = 0;    ///< intrinsic faces cut into their subdivision faces so far
+  std::size_t faces = 0;         ///< intrinsic faces
+};
+
+/// \ingroup PkgIntrinsicTriangulationsRef
 ///
 /// Builds the common subdivision of `tri` (see `Common_subdivision`). Linear
 /// in the size of the subdivision plus the cost of tracing every intrinsic
 /// edge once.
+/// Named parameter: `progress`, a callback
+/// `void(const Common_subdivision_progress&)` told of the edges traced and
+/// the faces cut so far (default none; see `Named_parameters::progress()`).
 /// \throws Invalid_argument if the normal coordinates of a face are not
 ///         consistent, or the traces of the intrinsic edges disagree with them
 ///         (a corrupted correspondence).
-template <class Tri>
-Common_subdivision<Tri> make_common_subdivision(const Tri& tri) {
+template <class Tri, class NamedParameters>
+Common_subdivision<Tri> make_common_subdivision(const Tri& tri, const NamedParameters& np) {
   using FT = typename Tri::FT;
   using Sub = Common_subdivision<Tri>;
   using Access = internal::Correspondence_access<Tri>;
@@ -115,6 +131,18 @@ Common_subdivision<Tri> make_common_subdivision(const Tri& tri) {
   const auto& dc = tri.complex();
   Sub s;
   s.input_ = &input;
+  auto progress = parameters::get_parameter_or(np, internal_np::progress, internal::No_progress());
+  Common_subdivision_progress done;
+  done.edges = std::size_t(tri.number_of_edges());
+  done.faces = std::size_t(tri.number_of_faces());
+  const auto report = [&](std::size_t& count) {  // every 256 elements
+    if constexpr (internal::reports_progress_v<decltype(progress)>) {
+      if ((++count & 255) == 0) progress(std::as_const(done));
+    } else {
+      (void)count;
+    }
+  };
+  if constexpr (internal::reports_progress_v<decltype(progress)>) progress(std::as_const(done));
 
   // Intrinsic vertices.
   s.vertex_id_.assign(dc.vertex_capacity(), null_index);
@@ -133,6 +161,7 @@ Common_subdivision<Tri> make_common_subdivision(const Tri& tri) {
     s.crossing_offset_[ei + 1] = s.crossing_offset_[ei];
     const Edge_index e(ei);
     if (dc.is_removed(e)) continue;
+    report(done.edges_traced);
     const std::int64_t n = corr.normal_coordinate(e);
     if (n < 0) {
       s.shared_[ei] = Access::shared_halfedge_along(tri, tri.halfedge(e));
@@ -189,6 +218,7 @@ Common_subdivision<Tri> make_common_subdivision(const Tri& tri) {
     s.intrinsic_face_first_[fi] = s.face_intrinsic_.size();
     const Face_index f(fi);
     if (dc.is_removed(f)) continue;
+    report(done.faces_done);
     const Halfedge_index h[3] = {tri.halfedge(f), tri.next(tri.halfedge(f)), tri.prev(tri.halfedge(f))};
     const internal::Face_arcs arcs(internal::face_crossing_counts(tri, f));
     const Count N = arcs.boundary_size();
@@ -303,7 +333,15 @@ Common_subdivision<Tri> make_common_subdivision(const Tri& tri) {
   // Edges: interior sides are shared by two faces, border sides belong to one.
   const std::size_t total_sides = s.corner_vertex_.size();
   s.edges_ = (total_sides + border_sides) / 2;
+  if constexpr (internal::reports_progress_v<decltype(progress)>) progress(std::as_const(done));
   return s;
+}
+
+/// \ingroup PkgIntrinsicTriangulationsRef
+/// Builds the common subdivision of `tri` with every default (no progress).
+template <class Tri>
+Common_subdivision<Tri> make_common_subdivision(const Tri& tri) {
+  return make_common_subdivision(tri, parameters::default_values());
 }
 
 } // namespace Intrinsic_triangulations

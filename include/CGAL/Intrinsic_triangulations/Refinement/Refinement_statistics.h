@@ -74,6 +74,23 @@ struct Refinement_statistics {
   Face_quality_summary after_odt;     ///< quality after smoothing (only when smoothing ran)
 };
 
+/// \ingroup PkgIntrinsicTriangulationsAlgorithms
+/// What `delaunay_refine()` tells its `progress` callback (see
+/// `Named_parameters::progress()`): once before the first insertion, every
+/// 64 steps, and once when the refinement ends (before any smoothing), where
+/// `inserted_vertices` and `segment_splits` equal those of the returned
+/// `Refinement_statistics`. The counts never decrease.
+struct Refinement_progress {
+  std::size_t inserted_vertices = 0;  ///< vertices inserted so far (circumcenters and segment midpoints)
+  std::size_t segment_splits = 0;     ///< of which segment midpoints
+  std::size_t removed_vertices = 0;   ///< inserted vertices removed again (Chew's deletions)
+  /// Bad faces waiting in the queue: an upper bound on the bad faces left (a
+  /// queued face may have become good or been queued twice); 0 at the end
+  /// unless the insertion budget stopped the refinement.
+  std::size_t bad_faces_queued = 0;
+  std::size_t max_insertions = 0;     ///< the insertion budget
+};
+
 } // namespace Intrinsic_triangulations
 } // namespace CGAL
 

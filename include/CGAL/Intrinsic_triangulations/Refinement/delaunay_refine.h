@@ -162,7 +162,10 @@ Face_quality_summary face_quality(const Tri& t) {
 ///   - `odt_iterations`: the largest number of iterations of optimal Delaunay
 ///     smoothing of the inserted vertices after refinement (default 0; fewer
 ///     run once a round moves no vertex by more than 1e-6 of its star's size;
-///     see `optimal_Delaunay_smoothing()`).
+///     see `optimal_Delaunay_smoothing()`);
+///   - `progress`: a callback `void(const Refinement_progress&)`, told of the
+///     insertions so far and the bad faces queued, every 64 steps (default
+///     none, and then nothing is counted).
 /// \throws Invalid_argument for an angle outside (0, 35], a NaN or
 ///         non-positive circumradius bound.
 template <class Tri, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -194,7 +197,8 @@ Refinement_statistics delaunay_refine(Tri& t, const NamedParameters& np = NamedP
       if (get(ecm, e)) t.set_constrained(e, true);
   }
 
-  internal::Delaunay_refiner<Tri> refiner(t, s);
+  auto progress = get_parameter_or(np, internal_np::progress, internal::No_progress());
+  internal::Delaunay_refiner<Tri, decltype(progress)> refiner(t, s, progress);
   Refinement_statistics st = refiner.run();
   if (odt > 0) {
     st.before_odt = internal::face_quality(t);

@@ -109,7 +109,9 @@ struct Simplification_parameters {
 ///     removing a vertex (default `Simplification::Curvature_cost`);
 ///   - `visitor` (CGAL's name): told of each step (default
 ///     `Simplification::Default_visitor`); given by value it is copied, pass
-///     `std::ref(v)` to read a stateful visitor afterwards;
+///     `std::ref(v)` to read a stateful visitor afterwards; a visitor with a
+///     member `on_progress(const Tri&, const Simplification::Simplification_progress&)`
+///     is told the removals so far and the target every 64 vertices;
 ///   - `constrained_vertices`: a range of `Vertex_index`, never removed (default none);
 ///   - `restore_Delaunay`: restore the intrinsic Delaunay property around each
 ///     removal by local flips (default `true`);

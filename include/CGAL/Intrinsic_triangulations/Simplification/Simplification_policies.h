@@ -141,6 +141,8 @@ struct Stop_at_vertex_count {
   bool operator()(double /*cost*/, std::size_t vertices, std::size_t /*initial_vertices*/) const {
     return vertices <= count;
   }
+  /// The number of vertices it stops at (for `Simplification_progress::target_vertices`).
+  std::size_t target_vertices(std::size_t /*initial_vertices*/) const { return count; }
 };
 
 /// \ingroup PkgIntrinsicTriangulationsSimplification
@@ -155,6 +157,10 @@ struct Stop_at_vertex_ratio {
   /// Whether to stop before removing a vertex of cost `cost`.
   bool operator()(double /*cost*/, std::size_t vertices, std::size_t initial_vertices) const {
     return double(vertices) <= ratio * double(initial_vertices);
+  }
+  /// The number of vertices it stops at (for `Simplification_progress::target_vertices`).
+  std::size_t target_vertices(std::size_t initial_vertices) const {
+    return std::size_t(std::floor(ratio * double(initial_vertices)));
   }
 };
 
@@ -174,7 +180,27 @@ struct Stop_at_cost {
 };
 
 /// \ingroup PkgIntrinsicTriangulationsSimplification
-/// The visitor that does nothing; derive from it and hide the members you need.
+/// What `simplify()` tells a visitor that has the optional member
+/// `on_progress(const Tri&, const Simplification_progress&)`: once after
+/// `on_started()`, every 64 vertices taken from the queue, and once before
+/// `on_finished()`, where the counts equal those of the returned
+/// `Simplification_result`. The counts never decrease.
+struct Simplification_progress {
+  std::size_t removed_vertices = 0;  ///< vertices removed so far
+  std::size_t skipped_vertices = 0;  ///< vertices left in place so far (see `Skip_reason`)
+  std::size_t vertices = 0;          ///< vertices now
+  std::size_t initial_vertices = 0;  ///< vertices before
+  /// The number of vertices the stop predicate stops at, if it has a member
+  /// `target_vertices(initial_vertices)` (`Stop_at_vertex_count`,
+  /// `Stop_at_vertex_ratio`); else 0 (unknown).
+  std::size_t target_vertices = 0;
+};
+
+/// \ingroup PkgIntrinsicTriangulationsSimplification
+/// The visitor that does nothing; derive from it and hide the members you
+/// need. A visitor may also have `on_progress(const Tri&, const
+/// Simplification_progress&)` (optional, not in this class: without it no
+/// progress is computed).
 struct Default_visitor {
   /// Called once before the first removal.
   template <class Tri> void on_started(const Tri&) {}

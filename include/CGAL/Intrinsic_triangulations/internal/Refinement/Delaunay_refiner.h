@@ -9,6 +9,7 @@
 // remove_vertex, flips), so any correspondence policy follows it.
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
+#include <CGAL/Intrinsic_triangulations/Named_parameters.h>
 #include <CGAL/Intrinsic_triangulations/Refinement/Refinement_statistics.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/Vector_2.h>
@@ -42,7 +43,7 @@ struct Refinement_settings {
   std::size_t max_insertions = 0;
 };
 
-template <class Tri>
+template <class Tri, class Progress = No_progress>
 class Delaunay_refiner {
   using Traits = typename Tri::Traits_type;
   using FT = typename Tri::FT;
@@ -53,12 +54,15 @@ public:
   // segments, or its whole cone angle) makes nearby faces exempt.
   static constexpr double small_input_angle = std::numbers::pi / 3;
 
-  Delaunay_refiner(Tri& t, Refinement_settings<Tri> s) : t_(t), s_(std::move(s)), flipper_(t) {}
+  Delaunay_refiner(Tri& t, Refinement_settings<Tri> s, Progress progress = Progress())
+      : t_(t), s_(std::move(s)), flipper_(t), progress_(std::move(progress)) {}
 
   Refinement_statistics run() {
     compute_small_input_vertices();
     stats_.flips += t_.flip_to_Delaunay();
     for (const Face_index f : t_.faces()) consider(f);
+    report_progress();
+    std::size_t steps = 0;
     while (!queue_.empty()) {
       const Queue_entry top = queue_.top();
       queue_.pop();
@@ -78,8 +82,12 @@ public:
       }
       refine_face(f);
       enqueue_touched();
+      if constexpr (reports_progress_v<Progress>)
+        if ((++steps & 63) == 0) report_progress();
     }
+    (void)steps;
     stats_.flips += t_.flip_to_Delaunay();  // a no-op unless rounding left an edge behind
+    report_progress();
     return stats_;
   }
 
@@ -158,6 +166,17 @@ private:
   double len(Halfedge_index h) const { return Traits::to_double(t_.length(h)); }
   bool is_segment(Edge_index e) const { return internal::is_segment(t_, e); }
   bool is_segment_vertex(Vertex_index v) const { return internal::is_segment_vertex(t_, v); }
+  void report_progress() {
+    if constexpr (reports_progress_v<Progress>) {
+      Refinement_progress p;
+      p.inserted_vertices = stats_.circumcenter_insertions + stats_.segment_splits;
+      p.segment_splits = stats_.segment_splits;
+      p.removed_vertices = stats_.removed_vertices;
+      p.bad_faces_queued = queue_.size();
+      p.max_insertions = s_.max_insertions;
+      progress_(std::as_const(p));
+    }
+  }
   std::size_t insertions() const {
     return stats_.circumcenter_insertions + stats_.segment_splits + stats_.rejected_circumcenters;
   }
@@ -433,6 +452,7 @@ private:
   Refinement_settings<Tri> s_;
   Local_Delaunay_flipper<Tri> flipper_;
   Refinement_statistics stats_;
+  [[no_unique_address]] Progress progress_;
   // The top is the face of the smallest angle bucket, then of the largest area.
   struct Queue_entry {
     double bucket;

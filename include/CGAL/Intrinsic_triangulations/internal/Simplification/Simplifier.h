@@ -94,6 +94,25 @@ public:
       if (!state_[v.idx()].constrained) heap_.push_unordered(v.idx(), params.cost(*this, v));
     heap_.make_heap();
     params.visitor.on_started(t_);
+    // The optional hook on_progress(t, progress) of the visitor, every 64 vertices taken.
+    using Visitor = std::remove_reference_t<decltype(params.visitor)>;
+    constexpr bool reports = requires(Visitor& vis, const Tri& tr, const Simplification_progress& p) {
+      vis.on_progress(tr, p);
+    };
+    const auto report_progress = [&] {
+      if constexpr (reports) {
+        Simplification_progress p;
+        p.removed_vertices = res.removed_vertices;
+        p.skipped_vertices = res.skipped_vertices();
+        p.vertices = t_.number_of_vertices();
+        p.initial_vertices = res.initial_vertices;
+        if constexpr (requires { stop.target_vertices(res.initial_vertices); })
+          p.target_vertices = std::size_t(stop.target_vertices(res.initial_vertices));
+        params.visitor.on_progress(std::as_const(t_), std::as_const(p));
+      }
+    };
+    report_progress();
+    std::size_t steps = 0;
 
     while (!heap_.empty()) {
       const Vertex_index v(heap_.top());
@@ -119,8 +138,12 @@ public:
         if (dc.is_removed(Vertex_index(u)) || state_[u].constrained || state_[u].failed) continue;
         heap_.update(u, params.cost(*this, Vertex_index(u)));
       }
+      if constexpr (reports)
+        if ((++steps & 63) == 0) report_progress();
     }
+    (void)steps;
     res.vertices = t_.number_of_vertices();
+    report_progress();
     params.visitor.on_finished(t_);
     return res;
   }

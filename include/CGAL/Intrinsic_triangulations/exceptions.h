@@ -14,11 +14,27 @@ namespace CGAL {
 namespace Intrinsic_triangulations {
 
 /// \ingroup PkgIntrinsicTriangulationsExceptions
+/// The option of the package that would accept an input it refused, when one
+/// would (`Intrinsic_error::remedy()`), so that a caller can name its own
+/// option for it without reading the message.
+enum class Remedy : unsigned char {
+  none,                ///< no option accepts the input as it is
+  repair,              ///< the reader's repair (`Read_options::repair`, on by default)
+  split_non_manifold,  ///< `Read_options::allow_non_manifold_vertex_split` (non-manifold vertices, edges), with repair
+  mollify              ///< `Intrinsic_triangulation::mollify()` (faces failing the strict triangle inequality)
+};
+
+/// \ingroup PkgIntrinsicTriangulationsExceptions
 /// Base class of every exception thrown by this package.
 class Intrinsic_error : public std::runtime_error {
 public:
-  /// Builds the exception from a human-readable message.
-  explicit Intrinsic_error(const std::string& what) : std::runtime_error(what) {}
+  /// Builds the exception from a human-readable message and what would accept the input.
+  explicit Intrinsic_error(const std::string& what, Remedy r = Remedy::none) : std::runtime_error(what), remedy_(r) {}
+  /// The option that would accept the input, if one would.
+  Remedy remedy() const noexcept { return remedy_; }
+
+private:
+  Remedy remedy_;
 };
 
 /// \ingroup PkgIntrinsicTriangulationsExceptions
@@ -28,7 +44,7 @@ public:
 class Invalid_connectivity : public Intrinsic_error {
 public:
   /// Builds the exception from a message naming the problem.
-  explicit Invalid_connectivity(const std::string& what) : Intrinsic_error(what) {}
+  explicit Invalid_connectivity(const std::string& what, Remedy r = Remedy::none) : Intrinsic_error(what, r) {}
 };
 
 /// \ingroup PkgIntrinsicTriangulationsExceptions
@@ -37,7 +53,7 @@ public:
 class Invalid_geometry : public Intrinsic_error {
 public:
   /// Builds the exception from a message naming the problem.
-  explicit Invalid_geometry(const std::string& what) : Intrinsic_error(what) {}
+  explicit Invalid_geometry(const std::string& what, Remedy r = Remedy::none) : Intrinsic_error(what, r) {}
 };
 
 /// \ingroup PkgIntrinsicTriangulationsExceptions

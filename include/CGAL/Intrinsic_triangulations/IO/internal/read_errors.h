@@ -25,6 +25,11 @@ template <class E>
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw E("read_surface_mesh: " + quoted(path) + ": " + what);
 }
+// The same, naming the option that would accept the input.
+template <class E>
+[[noreturn]] void fail(const std::string& path, const std::string& what, Remedy remedy) {
+  throw E("read_surface_mesh: " + quoted(path) + ": " + what, remedy);
+}
 
 inline std::string excerpt(const char* b, const char* e, std::size_t max_chars = 40) {
   std::string s;

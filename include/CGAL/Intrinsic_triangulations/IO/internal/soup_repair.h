@@ -136,7 +136,7 @@ struct Recording_orientation_visitor : public CGAL::Polygon_mesh_processing::Def
     if (it != s.end())
       fail<Invalid_connectivity>(path, "degenerate face " + std::to_string(soup.polygon_origin[f]) +
                                            ": vertex " + std::to_string(soup.point_origin[*it]) +
-                                           " appears twice in it" + hint);
+                                           " appears twice in it" + hint, Remedy::repair);
   }
   // 2. duplicate faces
   {
@@ -148,7 +148,7 @@ struct Recording_orientation_visitor : public CGAL::Polygon_mesh_processing::Def
       if (!ins.second)
         fail<Invalid_connectivity>(path, "duplicate faces " + std::to_string(soup.polygon_origin[ins.first->second]) +
                                              " and " + std::to_string(soup.polygon_origin[f]) +
-                                             " have the same vertices" + hint);
+                                             " have the same vertices" + hint, Remedy::repair);
     }
   }
   // 3. non-manifold edges and inconsistent orientation
@@ -171,10 +171,11 @@ struct Recording_orientation_visitor : public CGAL::Polygon_mesh_processing::Def
       fail<Invalid_connectivity>(path, "non-manifold edge between vertices " +
                                            std::to_string(soup.point_origin[worst_edge.first]) + " and " +
                                            std::to_string(soup.point_origin[worst_edge.second]) +
-                                           ": it is shared by " + std::to_string(worst) + " faces" + hint);
+                                           ": it is shared by " + std::to_string(worst) + " faces" + hint,
+                                 Remedy::split_non_manifold);
     Non_orientable_edge ne;
     if (bad_orientation && find_non_orientable_edge(soup, ne))
-      fail<Invalid_connectivity>(path, non_orientable_message(soup, ne) + hint);
+      fail<Invalid_connectivity>(path, non_orientable_message(soup, ne) + hint, Remedy::split_non_manifold);
     if (bad_orientation) {
       const auto& u = bad_orientation->second;
       std::size_t a = bad_orientation->first.first, c = bad_orientation->first.second;
@@ -184,7 +185,7 @@ struct Recording_orientation_visitor : public CGAL::Polygon_mesh_processing::Def
                                            std::to_string(soup.polygon_origin[u.face[1]]) +
                                            " both traverse the edge from vertex " +
                                            std::to_string(soup.point_origin[a]) + " to vertex " +
-                                           std::to_string(soup.point_origin[c]) + hint);
+                                           std::to_string(soup.point_origin[c]) + hint, Remedy::repair);
     }
   }
   // 4. non-manifold vertices (found by CGAL's orienter on a copy)
@@ -198,10 +199,11 @@ struct Recording_orientation_visitor : public CGAL::Polygon_mesh_processing::Def
       const auto& nm = st.non_manifold_vertices.front();
       fail<Invalid_connectivity>(path, "non-manifold vertex " + std::to_string(soup.point_origin[nm.first]) +
                                            ": its incident faces form " + std::to_string(nm.second) +
-                                           " separate fans" + hint);
+                                           " separate fans" + hint, Remedy::split_non_manifold);
     }
   }
-  fail<Invalid_connectivity>(path, "the faces do not form a valid oriented manifold polygon mesh" + hint);
+  fail<Invalid_connectivity>(path, "the faces do not form a valid oriented manifold polygon mesh" + hint,
+                             Remedy::repair);
 }
 
 // ---------------------------------------------------------------------------
@@ -338,7 +340,7 @@ inline Repair_counts repair_soup(const std::string& path, Soup& soup, bool allow
       if (st.non_manifold_edges.empty() && non_orientable)
         fail<Invalid_connectivity>(path, non_orientable_message(soup, ne) +
                                              ": it can only be read cut open along a seam, by duplicating vertices, "
-                                             "which is not allowed" + option);
+                                             "which is not allowed" + option, Remedy::split_non_manifold);
       const auto& nm = st.non_manifold_vertices.front();
       std::string why;
       if (!st.non_manifold_edges.empty()) {
@@ -349,7 +351,7 @@ inline Repair_counts repair_soup(const std::string& path, Soup& soup, bool allow
       }
       fail<Invalid_connectivity>(path, "non-manifold vertex " + std::to_string(soup.point_origin[nm.first]) +
                                            " would have to be split" + why +
-                                           ", which is not allowed" + option);
+                                           ", which is not allowed" + option, Remedy::split_non_manifold);
     }
     if (!is_oriented_manifold_soup(soup.polygons))
       fail<Invalid_connectivity>(path, "the faces could not be repaired into an oriented manifold polygon mesh");

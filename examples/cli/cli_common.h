@@ -17,6 +17,7 @@
 #include "core_diagnostics.h"
 #include "input_scale.h"
 #include "output_files.h"
+#include "progress.h"
 #include "time_limit.h"
 
 #include <CGAL/Intrinsic_triangulations/IO/itri.h>
@@ -256,7 +257,14 @@ struct Common_options {
   bool check = false;
   std::string common_subdivision;
   double time_limit_s = 0;  // --time-limit; 0: none
+  bool progress = false;    // --progress (progress.h)
 };
+
+// The options of the command that runs, kept for the hint of its error line (error_hints.h).
+inline Common_options& options_of_running_command() {
+  static Common_options o;
+  return o;
+}
 
 // The lower-case extension of a --common-subdivision path; a usage error unless off, ply or obj.
 inline std::string common_subdivision_format(const std::string& path) {
@@ -287,6 +295,8 @@ inline bool parse_common_option(std::string_view a, int& i, int argc, char** arg
     o.allow_non_manifold = true;
   } else if (a == "--check") {
     o.check = true;
+  } else if (a == "--progress") {
+    o.progress = true;
   } else if (matches_option(a, "--time-limit")) {
     const std::string v = option_value(a, "--time-limit", i, argc, argv);
     o.time_limit_s = parse_real_option(v, "--time-limit");
@@ -349,8 +359,10 @@ int run_on_input(const Common_options& o, Make_line&& make_line) {
   {
     Silence_streams silence;
     const Time_limit limit(o.time_limit_s, o.kernel == "exact");
+    options_of_running_command() = o;
     Temporary_files::install_handlers();
     Time_limit::set_phase("reading the input");
+    const Progress_display progress(o.progress);
     Loaded_input in;
     in.t_start = Clock::now();
     IT::Read_options ro;
@@ -500,7 +512,7 @@ Prepared_input prepare_input(Tri& tr, const Common_options& o, const Input_scale
     time.add("mollify", t0);
     if (after_mollify == After_mollify::require_nondegenerate && count_degenerate_faces(tr) > 0)
       throw IT::Invalid_geometry("'" + o.input + "': " + describe_first_degenerate_face(tr) +
-                                 " is still degenerate after mollification");
+                                 " is still degenerate after mollification; rerun with a larger --mollify-delta");
   }
   p.before = input_statistics(tr);
   return p;

@@ -49,6 +49,8 @@ constexpr const char* refine_usage_text =
     "  --mollify, --mollify-delta D, --no-repair, --allow-non-manifold, --check,\n"
     "  --time-limit S\n"
     "                          as for 'intrinsic delaunay'\n"
+    "  --progress              one updating line of progress on stderr (see\n"
+    "                          'intrinsic delaunay --help')\n"
     "  --help, -h              print this help\n"
     "\n"
     "JSON keys: those of 'delaunay' (describing the result) plus min_angle_bound_deg,\n"
@@ -161,7 +163,8 @@ std::string run_refine(const Refine_options& opt, const Output_files& outputs, c
   t0 = Clock::now();
   auto np = IT::parameters::min_angle(opt.min_angle)
                 .max_circumradius(in.scale.to_computation(opt.max_circumradius))
-                .odt_iterations(opt.odt);
+                .odt_iterations(opt.odt)
+                .progress(Progress_display::listener());
   const IT::Refinement_statistics st =
       opt.have_max_insertions ? IT::delaunay_refine(tr, np.max_insertions(opt.max_insertions))
                               : IT::delaunay_refine(tr, np);

@@ -47,6 +47,8 @@ constexpr const char* simplify_usage_text =
     "  --mollify                  mollify degenerate faces first (delta 1e-5)\n"
     "  --no-repair, --allow-non-manifold, --check, --time-limit S\n"
     "                             as for 'intrinsic delaunay'\n"
+    "  --progress                 one updating line of progress on stderr (see\n"
+    "                             'intrinsic delaunay --help')\n"
     "  --help, -h                 print this help\n"
     "\n"
     "Output: one JSON object on stdout with the keys of 'intrinsic delaunay' that\n"
@@ -139,7 +141,8 @@ inline void write_matrix_market(const std::string& path, const Eigen::SparseMatr
 template <class Traits, class Cost>
 IT::Simplification_result run_simplification(IT::Intrinsic_triangulation<Traits, IT::Tracked_points>& tr,
                                              std::size_t target, Cost cost) {
-  return IT::simplify(tr, IT::Simplification::Stop_at_vertex_count(target), IT::parameters::get_cost(cost));
+  return IT::simplify(tr, IT::Simplification::Stop_at_vertex_count(target),
+                      IT::parameters::get_cost(cost).visitor(Progress_display::Simplification_visitor()));
 }
 
 template <class Traits>

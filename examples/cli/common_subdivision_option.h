@@ -37,7 +37,8 @@ Common_subdivision_summary write_common_subdivision(const Tri& tr, const Input_m
                                                     Step_times& time) {
   Time_limit::set_phase("building the common subdivision");
   const auto t0 = Clock::now();
-  const IT::Common_subdivision<Tri> sub = IT::make_common_subdivision(tr);
+  const IT::Common_subdivision<Tri> sub =
+      IT::make_common_subdivision(tr, IT::parameters::progress(Progress_display::listener()));
   const auto points = IT::common_subdivision_points(sub, mesh);
   Input_mesh out;
   IT::copy_common_subdivision(sub, points, out);

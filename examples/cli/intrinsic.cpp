@@ -17,6 +17,7 @@
 #include "command_delaunay.h"
 #include "command_refine.h"
 #include "command_simplify.h"
+#include "error_hints.h"
 
 #include <cerrno>
 #include <cstring>
@@ -50,7 +51,8 @@ constexpr const char* usage_text =
     "\n"
     "Every command takes --kernel filtered|double|exact (the number traits;\n"
     "default filtered). Run 'intrinsic COMMAND --help' for the options of COMMAND.\n"
-    "Errors print one line on stderr and exit with status 2 (usage) or 1 (input).\n";
+    "Errors print one line on stderr and exit with status 2 (usage) or 1 (input).\n"
+    "Every command also takes --progress: one updating line of progress on stderr.\n";
 
 // One line: newlines and other control characters of a message become spaces.
 std::string one_line(std::string s) {
@@ -117,7 +119,7 @@ int main(int argc, char** argv) {
   } catch (const IT::Exact_computation_limit& e) {
     return error(std::string(e.what()) + " (rerun with --kernel filtered: exact predicates on double lengths)", 1);
   } catch (const IT::Intrinsic_error& e) {
-    return error(e.what(), 1);
+    return error(std::string(e.what()) + hint_for(e), 1);
   } catch (const std::bad_alloc&) {
     return error("out of memory", 1);
   } catch (const std::exception& e) {

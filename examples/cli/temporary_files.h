@@ -50,6 +50,27 @@ public:
     static std::atomic<const char*> p{"starting"};
     return p;
   }
+  // stderr is shared by the --progress line (progress.h) and the error lines of a signal or of the time
+  // limit: a writer takes it (a spin lock on an atomic flag, async-signal-safe); an error line closes it
+  // for the progress line, so that no update follows the error, and starts on a line of its own.
+  static bool take_stderr() {
+    while (stderr_busy().exchange(true)) {}
+    if (!stderr_closed().load()) return true;
+    release_stderr();
+    return false;
+  }
+  static void release_stderr() { stderr_busy().store(false); }
+  static std::atomic<bool>& progress_line_open() {
+    static std::atomic<bool> open{false};
+    return open;
+  }
+  static void end_progress_line_for_error() {
+    // Bounded: the signal may have interrupted this thread's own progress update.
+    for (long spins = 0; stderr_busy().exchange(true) && spins < 100000000; ++spins) {}
+    stderr_closed().store(true);
+    if (progress_line_open().exchange(false) && ::write(2, "\n", 1) < 0) {}
+    release_stderr();
+  }
   // Forgets the slot without removing its path (the file was renamed or removed by its owner).
   static void release(int slot) {
     if (slot >= 0) delete[] slots()[slot].exchange(nullptr);
@@ -71,6 +92,14 @@ public:
 
 private:
   static constexpr int capacity = 16;
+  static std::atomic<bool>& stderr_busy() {
+    static std::atomic<bool> busy{false};
+    return busy;
+  }
+  static std::atomic<bool>& stderr_closed() {
+    static std::atomic<bool> closed{false};
+    return closed;
+  }
   static std::atomic<char*>* slots() {
     static std::atomic<char*> s[capacity] = {};
     return s;
@@ -79,6 +108,7 @@ private:
     remove_all(false);
     // One line, as every error of the tool: what it was doing when stopped (write(2) is async-signal-safe).
     const char* what = phase().load();
+    end_progress_line_for_error();
     const char* name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP";
     for (const char* part : {"intrinsic: error: interrupted by ", name, " while ", what, "; no output file was left behind or half written\n"})
       if (::write(2, part, std::strlen(part)) < 0) break;

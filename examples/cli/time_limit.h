@@ -74,6 +74,7 @@ private:
     if (cv_.wait_until(lock, deadline, [this] { return done_; })) return;
     // The lock is kept until _Exit: a disarm() that returned means the limit never fires.
     remove_temporary_files();
+    Temporary_files::end_progress_line_for_error();
     // stderr directly: the command silences the C++ streams while it runs.
     std::fprintf(stderr, "intrinsic: error: time limit of %g s reached while %s; nothing was written (raise --time-limit%s)\n",
                  seconds_, Temporary_files::phase().load(),

@@ -209,7 +209,7 @@ TEST(CliProgress, AFailureEndsTheProgressLineBeforeItsErrorLine) {
 }
 
 TEST(CliProgress, EveryHelpNamesIt) {
-  for (const std::vector<std::string> args : std::vector<std::vector<std::string>>{
+  for (const auto& args : std::vector<std::vector<std::string>>{
            {"--help"}, {"delaunay", "--help"}, {"refine", "--help"}, {"simplify", "--help"}}) {
     const Cli_run r = run_cli(args);
     SCOPED_TRACE(describe(r));

@@ -462,12 +462,13 @@ TEST(RefinementFlat, MaxInsertionsStopsAndIsReported) {
 // and does not change it.
 TEST(RefinementFlat, ProgressCallbackCountsUpToTheStatistics) {
   Intrinsic_domain plain = intrinsic_of(domain_with_holes());
-  const auto expected = IT::delaunay_refine(plain.tri, IT::parameters::min_angle(30));
+  const auto np = IT::parameters::min_angle(30).max_circumradius(0.05);  // hundreds of insertions
+  const auto expected = IT::delaunay_refine(plain.tri, np);
   Intrinsic_domain in = intrinsic_of(domain_with_holes());
   const std::size_t initial_vertices = in.tri.number_of_vertices();
   std::vector<IT::Refinement_progress> calls;
   const auto st = IT::delaunay_refine(
-      in.tri, IT::parameters::min_angle(30).progress([&](const IT::Refinement_progress& p) { calls.push_back(p); }));
+      in.tri, np.progress([&](const IT::Refinement_progress& p) { calls.push_back(p); }));
   ASSERT_GE(calls.size(), 2u);
   EXPECT_EQ(calls.front().inserted_vertices, 0u);
   EXPECT_GT(calls.front().bad_faces_queued, 0u);

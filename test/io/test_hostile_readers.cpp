@@ -335,7 +335,8 @@ TEST_F(Hostile, MoebiusStripIsReportedAsNonOrientable) {
   const std::string msg = error_of<IT::Invalid_connectivity>(path, no_split);
   EXPECT_MESSAGE_HAS(msg, "not orientable");
   EXPECT_MESSAGE_HAS(msg, "Read_options::allow_non_manifold_vertex_split");
-  EXPECT_MESSAGE_HAS(msg, "--allow-non-manifold");
+  // A library message names the library's option; the CLI adds its flag (test_cli_progress.cpp).
+  EXPECT_EQ(msg.find("--allow-non-manifold"), std::string::npos) << msg;
   EXPECT_EQ(msg.find("non-manifold vertex"), std::string::npos) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   ITIO::Read_options no_repair;

@@ -548,17 +548,6 @@ Result_statistics result_statistics(const Tri& tr, bool check, const std::string
   return s;
 }
 
-// Writes `tr` to `out` in the .itri format (timed as `write`), with the file's vertex numbers and lengths.
-template <class Tri>
-void write_itri_output(const Tri& tr, const std::string& out, const Loaded_input& in, Step_times& time) {
-  const auto t0 = Clock::now();
-  IT::IO::Itri_write_options wo;
-  wo.input_vertex_to_file_vertex = in.report.vertex_to_file_vertex;
-  wo.length_exponent = in.scale.exponent;
-  IT::IO::write_itri(out, tr, wo);
-  time.add("write", t0);
-}
-
 // ---------------------------------------------------------------------------
 // The JSON keys every command writes
 

@@ -13,6 +13,7 @@
 #define INTRINSIC_CLI_COMMAND_VIEW_H
 
 #include "cli_common.h"
+#include "view_coarse_edges.h"
 #include "view_page.h"
 
 #include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision.h>
@@ -46,7 +47,8 @@ constexpr const char* view_usage_text =
     "                          in (0, 35] (as 'intrinsic refine --min-angle DEG')\n"
     "  --simplify N            intrinsic simplification down to N >= 1 vertices (as\n"
     "                          'intrinsic simplify --target-vertices N'); its edges are\n"
-    "                          drawn as straight chords between their end vertices\n"
+    "                          drawn through the tracked points' map (not traced:\n"
+    "                          simplification changes the metric)\n"
     "  --out FILE, -o FILE     the page to write (default: the base name of IN with\n"
     "                          the extension .html, in the current directory)\n"
     "  --kernel K              'filtered' (default), 'double' or 'exact' (slow)\n"
@@ -143,6 +145,7 @@ struct View_scene_summary {
   bool edges_traced = false;
   bool have_subdivision = false;
   IT::Common_subdivision_counts subdivision;
+  std::size_t coarse_edges_drawn_whole = 0;  // --simplify: coarse edges drawn end to end on the input
 };
 
 template <class Tri>
@@ -183,8 +186,8 @@ View_scene_summary common_subdivision_scene(const Tri& tr, const Loaded_input& i
 }
 
 // With tracked points (simplification): the input surface coloured at each
-// input vertex by the coarse face it lies in, the coarse edges as straight
-// chords between their end vertices (which are input vertices), the kept vertices.
+// input vertex by the coarse face it lies in, the coarse edges through the
+// tracked points' map (view_coarse_edges.h), the kept vertices.
 template <class Tri>
 View_scene_summary tracked_points_scene(const Tri& tr, const Loaded_input& in, View_scene& s, Step_times& time) {
   const auto t0 = Clock::now();
@@ -202,20 +205,18 @@ View_scene_summary tracked_points_scene(const Tri& tr, const Loaded_input& in, V
     const IT::Surface_location l = corr.location(p);
     s.point_angles.push_back(l.vertex.is_valid() ? at_vertex[l.vertex.idx()] : angle[l.face.idx()]);
   }
-  for (const IT::Edge_index e : tr.edges()) {
-    const IT::Halfedge_index h = Tri::halfedge(e);
-    s.edge_points.push_back(static_cast<std::uint32_t>(tr.source(h).idx()));
-    s.edge_points.push_back(static_cast<std::uint32_t>(tr.target(h).idx()));
-    s.edge_offsets.push_back(static_cast<std::uint32_t>(s.edge_points.size()));
-  }
+  const Coarse_edge_drawing drawn = add_coarse_edges_on_input(tr, in.mesh, in.scale, s);
   for (const IT::Vertex_index v : tr.vertices()) s.marked_points.push_back(static_cast<std::uint32_t>(v.idx()));
   add_input_edges(s, in.mesh, in.scale);
-  s.edges_label = "coarse edges (straight chords, not traced)";
+  s.edges_label = "coarse edges (through the tracked points' map, not traced: simplification changes the metric)";
   s.input_edges_shown = false;  // the dense input edges would hide the chords
   s.points_label = "kept vertices";
   s.colour_label = "smallest angle of the coarse face: 0 .. 30 .. 60 deg";
+  s.legend.num("coarse_edges_drawn_whole", drawn.edges_drawn_whole);
   time.add("scene", t0);
-  return {};
+  View_scene_summary summary;
+  summary.coarse_edges_drawn_whole = drawn.edges_drawn_whole;
+  return summary;
 }
 
 template <class Traits, class Correspondence>
@@ -282,7 +283,8 @@ std::string run_view(const View_options& opt, const Output_files& outputs, const
   j.num("flips", flips).num("inserted_vertices", inserted).num("removed_vertices", removed);
   add_angle_keys(j, after, prepared);
   if (opt.mode == View_options::Mode::refine) j.real("min_angle_bound_deg", opt.min_angle);
-  if (opt.mode == View_options::Mode::simplify) j.num("target_vertices", opt.target);
+  if (opt.mode == View_options::Mode::simplify)
+    j.num("target_vertices", opt.target).num("coarse_edges_drawn_whole", summary.coarse_edges_drawn_whole);
   j.boolean("edges_traced", summary.edges_traced);
   if (summary.have_subdivision)
     j.num("common_subdivision_vertices", summary.subdivision.vertices)

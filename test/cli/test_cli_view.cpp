@@ -5,7 +5,7 @@
 // inside, no network), a scene that agrees with the JSON line (counts, marked
 // vertices, the smallest angles of the colouring), intrinsic edges traced on
 // the input (on a flat input each is a straight segment), the simplified
-// triangulation's chords labelled as such, the default page name, usage
+// triangulation's coarse edges drawn through the tracked points (straight on a flat input), the default page name, usage
 // errors; and, in headless Chromium, the page's marker and a picture that is
 // not blank (its PNG screenshot decoded with zlib).
 
@@ -176,7 +176,7 @@ TEST(CliView, RefinementMarksTheInsertedVertices) {
   EXPECT_NEAR(*std::min_element(angles.begin(), angles.end()), j["min_angle_deg"].number(), 1e-3);
 }
 
-TEST(CliView, SimplificationLabelsItsStraightChords) {
+TEST(CliView, SimplificationDrawsItsCoarseEdgesThroughTheTrackedPoints) {
   const fs::path page = scratch_file("blob_simplified", ".html");
   const View_run v = run_view({blob.string(), "--simplify", "20"}, page);
   const Json& j = v.json;
@@ -184,12 +184,46 @@ TEST(CliView, SimplificationLabelsItsStraightChords) {
   EXPECT_EQ(j["vertices"].count(), 20u);
   EXPECT_FALSE(j["edges_traced"].b);
   EXPECT_FALSE(j.has("common_subdivision_faces"));
-  EXPECT_NE(v.scene["edgesLabel"].str.find("straight chords"), std::string::npos);
+  EXPECT_NE(v.scene["edgesLabel"].str.find("not traced"), std::string::npos);
   EXPECT_EQ(v.scene["markedPoints"].arr.size(), 20u);
-  EXPECT_EQ(v.scene["edgePoints"].arr.size(), 2 * j["edges"].count());
+  // Most coarse edges end to end (a gap where an input edge's ends lie in coarse faces sharing no edge).
+  EXPECT_LE(j["coarse_edges_drawn_whole"].count(), j["edges"].count());
+  EXPECT_GE(2 * j["coarse_edges_drawn_whole"].count(), j["edges"].count());
+  EXPECT_EQ(v.scene["legend"]["coarse_edges_drawn_whole"].count(), j["coarse_edges_drawn_whole"].count());
   // The input surface, coloured at each input vertex.
   EXPECT_EQ(v.scene["pointAngles"].arr.size(), j["input_vertices"].count());
   EXPECT_EQ(v.scene["triangles"].arr.size(), 3 * j["input_faces"].count());
+}
+
+// Simplifying a flat grid removes flat vertices only (the corners are curved), so
+// the metric stays the plane's and the coarse edges are straight segments: each
+// polyline drawn through the tracked points' map runs straight and forward.
+TEST(CliView, CoarseEdgesOfAFlatSimplificationAreStraight) {
+  const fs::path page = scratch_file("grid_simplified", ".html");
+  const fs::path grid = sheared_grid();
+  const View_run v = run_view({grid.string(), "--simplify", "12"}, page);
+  fs::remove(grid);
+  const std::vector<double> P = numbers(v.scene["positions"]);
+  const std::vector<double> pts = numbers(v.scene["edgePoints"]), off = numbers(v.scene["edgeOffsets"]);
+  ASSERT_GT(off.size(), 1u);
+  std::size_t crossings = 0;
+  for (std::size_t e = 0; e + 1 < off.size(); ++e) {
+    const auto a = std::size_t(off[e]), b = std::size_t(off[e + 1]);
+    ASSERT_GE(b - a, 2u);
+    crossings += b - a - 2;
+    const auto at = [&](std::size_t k, int c) { return P[3 * std::size_t(pts[k]) + c]; };
+    const double dx = at(b - 1, 0) - at(a, 0), dy = at(b - 1, 1) - at(a, 1), len = std::hypot(dx, dy);
+    double along = 0;
+    for (std::size_t k = a; k < b; ++k) {
+      const double px = at(k, 0) - at(a, 0), py = at(k, 1) - at(a, 1);
+      EXPECT_NEAR((px * dy - py * dx) / len, 0, 1e-5) << "polyline " << e << " leaves its line";
+      const double t = (px * dx + py * dy) / len;
+      EXPECT_GE(t, along - 1e-5) << "polyline " << e << " goes back";
+      along = t;
+    }
+  }
+  EXPECT_GT(crossings, 0u) << "no coarse edge crosses an input edge";
+  EXPECT_GE(2 * v.json["coarse_edges_drawn_whole"].count(), v.json["edges"].count());
 }
 
 TEST(CliView, DefaultPageIsTheInputsBaseNameInTheCurrentDirectory) {

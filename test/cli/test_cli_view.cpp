@@ -133,6 +133,34 @@ TEST(CliView, WritesOneSelfContainedPageThatAgreesWithTheJsonLine) {
   EXPECT_NEAR(*std::min_element(angles.begin(), angles.end()), j["min_angle_deg"].number(), 1e-3);
 }
 
+// Checks that every polyline of the scene's edges runs straight and forward from
+// its first point to its last, in the plane z = 0; returns the number of
+// points between the ends (crossings).
+std::size_t expect_straight_polylines(const View_run& v) {
+  const std::vector<double> P = numbers(v.scene["positions"]);
+  const std::vector<double> pts = numbers(v.scene["edgePoints"]), off = numbers(v.scene["edgeOffsets"]);
+  EXPECT_GT(off.size(), 1u);
+  std::size_t crossings = 0;
+  for (std::size_t e = 0; e + 1 < off.size(); ++e) {
+    const auto a = std::size_t(off[e]), b = std::size_t(off[e + 1]);
+    EXPECT_GE(b - a, 2u);
+    if (b - a < 2) continue;
+    crossings += b - a - 2;
+    const auto at = [&](std::size_t k, int c) { return P[3 * std::size_t(pts[k]) + c]; };
+    const double dx = at(b - 1, 0) - at(a, 0), dy = at(b - 1, 1) - at(a, 1), len = std::hypot(dx, dy);
+    double along = 0;
+    for (std::size_t k = a; k < b; ++k) {
+      EXPECT_NEAR(at(k, 2), 0, 1e-6);
+      const double px = at(k, 0) - at(a, 0), py = at(k, 1) - at(a, 1);
+      EXPECT_NEAR((px * dy - py * dx) / len, 0, 1e-5) << "polyline " << e << " leaves its line";
+      const double t = (px * dx + py * dy) / len;
+      EXPECT_GE(t, along - 1e-5) << "polyline " << e << " goes back";
+      along = t;
+    }
+  }
+  return crossings;
+}
+
 // On a flat input the intrinsic edges are straight segments of the plane: each
 // traced polyline runs straight from its first point to its last.
 TEST(CliView, TracedEdgesOfAFlatInputAreStraight) {
@@ -141,25 +169,7 @@ TEST(CliView, TracedEdgesOfAFlatInputAreStraight) {
   const View_run v = run_view({grid.string()}, page);
   fs::remove(grid);
   EXPECT_GT(v.json["flips"].count(), 0u);
-  const std::vector<double> P = numbers(v.scene["positions"]);
-  const std::vector<double> pts = numbers(v.scene["edgePoints"]), off = numbers(v.scene["edgeOffsets"]);
-  std::size_t crossings = 0;
-  for (std::size_t e = 0; e + 1 < off.size(); ++e) {
-    const auto a = std::size_t(off[e]), b = std::size_t(off[e + 1]);
-    ASSERT_GE(b - a, 2u);
-    crossings += b - a - 2;
-    const auto at = [&](std::size_t k, int c) { return P[3 * std::size_t(pts[k]) + c]; };
-    const double dx = at(b - 1, 0) - at(a, 0), dy = at(b - 1, 1) - at(a, 1), len = std::hypot(dx, dy);
-    double along = 0;
-    for (std::size_t k = a; k < b; ++k) {
-      EXPECT_NEAR(at(k, 2), 0, 1e-6);
-      const double px = at(k, 0) - at(a, 0), py = at(k, 1) - at(a, 1);
-      EXPECT_NEAR((px * dy - py * dx) / len, 0, 1e-5) << "edge " << e << " leaves its line";
-      const double t = (px * dx + py * dy) / len;
-      EXPECT_GE(t, along - 1e-5) << "edge " << e << " goes back";
-      along = t;
-    }
-  }
+  const std::size_t crossings = expect_straight_polylines(v);
   EXPECT_GT(crossings, 0u) << "no flipped edge crosses an input edge";
   EXPECT_EQ(v.json["common_subdivision_vertices"].count(), v.json["vertices"].count() + crossings);
 }
@@ -203,25 +213,7 @@ TEST(CliView, CoarseEdgesOfAFlatSimplificationAreStraight) {
   const fs::path grid = sheared_grid();
   const View_run v = run_view({grid.string(), "--simplify", "12"}, page);
   fs::remove(grid);
-  const std::vector<double> P = numbers(v.scene["positions"]);
-  const std::vector<double> pts = numbers(v.scene["edgePoints"]), off = numbers(v.scene["edgeOffsets"]);
-  ASSERT_GT(off.size(), 1u);
-  std::size_t crossings = 0;
-  for (std::size_t e = 0; e + 1 < off.size(); ++e) {
-    const auto a = std::size_t(off[e]), b = std::size_t(off[e + 1]);
-    ASSERT_GE(b - a, 2u);
-    crossings += b - a - 2;
-    const auto at = [&](std::size_t k, int c) { return P[3 * std::size_t(pts[k]) + c]; };
-    const double dx = at(b - 1, 0) - at(a, 0), dy = at(b - 1, 1) - at(a, 1), len = std::hypot(dx, dy);
-    double along = 0;
-    for (std::size_t k = a; k < b; ++k) {
-      const double px = at(k, 0) - at(a, 0), py = at(k, 1) - at(a, 1);
-      EXPECT_NEAR((px * dy - py * dx) / len, 0, 1e-5) << "polyline " << e << " leaves its line";
-      const double t = (px * dx + py * dy) / len;
-      EXPECT_GE(t, along - 1e-5) << "polyline " << e << " goes back";
-      along = t;
-    }
-  }
+  const std::size_t crossings = expect_straight_polylines(v);
   EXPECT_GT(crossings, 0u) << "no coarse edge crosses an input edge";
   EXPECT_GE(2 * v.json["coarse_edges_drawn_whole"].count(), v.json["edges"].count());
 }

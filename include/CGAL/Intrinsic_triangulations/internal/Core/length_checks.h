@@ -117,8 +117,9 @@ bool every_face_certainly_strict(const Delta_complex& dc, const std::vector<FT>&
       const double a = length[h0.idx() / 2], b = length[h1.idx() / 2], c = length[h2.idx() / 2];
       // The window bounds the smallest side below (so every side is positive) and the
       // largest above (so the sums are finite); NaN fails every comparison.
-      ok &= (a < b + c) & (b < c + a) & (c < a + b) & (std::min({a, b, c}) >= smallest_supported_length) &
-            (std::max({a, b, c}) <= largest_supported_length);
+      const double shortest = (std::min)({a, b, c}), longest = (std::max)({a, b, c});
+      ok &= (a < b + c) & (b < c + a) & (c < a + b) & (shortest >= smallest_supported_length) &
+            (longest <= largest_supported_length);
     }
     return ok;
   } else {

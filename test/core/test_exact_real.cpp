@@ -115,23 +115,55 @@ TEST(ExactReal, CommensurableRootsAddAsOneRootAndProductsTakeCommonFactorsOut) {
   EXPECT_EQ(p.expression(), CORE::sqrt(E(90)));
 }
 
-// A sign CORE could only give from root bounds past their range is refused, not guessed: a sum over
-// 60 distinct square roots minus the same sum (another expression of the same value, an exact tie)
-// throws Exact_computation_limit; the same tie over three roots is decided, exactly zero; and a
-// large expression whose sign CORE's filter decides is unaffected.
-TEST(ExactReal, SignsBeyondCoresRootBoundsThrowInsteadOfGuessing) {
+// Exact ties over many square roots, where CORE's root bounds overflow (past about 62 roots), are
+// decided by elimination: a sum over 60 distinct square roots minus the same sum in the other order
+// is exactly zero, a difference of 2^-3000 from it is seen (no interval of 512 bits sees it), and
+// identities among dependent and nested roots hold (sqrt(2) + sqrt(3) = sqrt(5 + 2 sqrt(6)), the
+// binomial formula over nested expressions, a square over radicands with common factors).
+TEST(ExactReal, TiesOverManySquareRootsAreDecidedExactly) {
   R a(0), b(0);
   for (int k = 0; k < 60; ++k) a += sqrt(rational(2 * k + 3));
   for (int k = 59; k >= 0; --k) b += sqrt(rational(2 * k + 3));
   ASSERT_EQ(a.form(), Form::expression);
+  EXPECT_EQ(compare(a, b), CGAL::EQUAL);
+  EXPECT_EQ((a - b).sign(), CGAL::ZERO);
+  EXPECT_EQ((a - b).to_double(), 0.0);
+  R tiny(1);
+  for (int k = 0; k < 3000; ++k) tiny = tiny / R(2);
+  EXPECT_EQ(compare(a + tiny, b), CGAL::LARGER);
+  EXPECT_EQ(compare(a, b + tiny), CGAL::SMALLER);
+  EXPECT_GT(a, b - R(1));
+  const R r2 = sqrt(rational(2)), r3 = sqrt(rational(3));
+  EXPECT_EQ(r2 + r3, sqrt(rational(5) + R(2) * sqrt(rational(6))));
+  EXPECT_EQ((r2 + r3 - sqrt(rational(5) + R(2) * sqrt(rational(6)))).sign(), CGAL::ZERO);
+  // Radicands with common factors (6, 10, 15 over the basis 2, 3, 5): (sqrt 6 + sqrt 10 + sqrt 15)^2.
+  const R x0 = sqrt(rational(6)) + sqrt(rational(10)) + sqrt(rational(15));
+  const R square0 = rational(31) + R(4) * sqrt(rational(15)) + R(6) * sqrt(rational(10)) + R(10) * sqrt(rational(6));
+  EXPECT_EQ(x0 * x0, square0);
+  EXPECT_EQ(compare(x0 * x0, square0 + tiny), CGAL::SMALLER);
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> n(1, 40);
+  for (int round = 0; round < 40; ++round) {
+    const R x = sqrt(sqrt(rational(n(rng))) + rational(n(rng), n(rng)));
+    const R y = sqrt(rational(n(rng), n(rng))) - sqrt(x + sqrt(rational(n(rng))));
+    EXPECT_EQ((x + y) * (x + y), x * x + R(2) * x * y + y * y) << "round " << round;
+    EXPECT_EQ(((x - y) * (x + y)) / (x + R(1)), (x * x - y * y) / (R(1) + x)) << "round " << round;
+    // And the signs of near ties agree with CORE's (few roots: within its root bounds).
+    const R z = x * y - y * x + R(n(rng) - 20) * sqrt(rational(n(rng))) / R(1L << 30);
+    EXPECT_EQ(z.sign(), CGAL::Sign(CORE::sign(as_expr(z)))) << "round " << round;
+  }
+}
+
+// A sign is refused, not guessed, where intervals of 32768 bits do not decide it and its elimination
+// passes the budget: the product of 20 binomials 1 + sqrt(p) over distinct primes (2^20 terms when
+// expanded) against the same product in the other order, an exact tie.
+TEST(ExactReal, TiesPastTheEliminationBudgetThrowInsteadOfGuessing) {
+  const int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71};
+  R a(1), b(1);
+  for (int k = 0; k < 20; ++k) a *= R(1) + sqrt(rational(primes[k]));
+  for (int k = 19; k >= 0; --k) b *= R(1) + sqrt(rational(primes[k]));
   EXPECT_THROW((void)compare(a, b), IT::Exact_computation_limit);
-  EXPECT_THROW((void)(a - b).sign(), IT::Exact_computation_limit);
-  EXPECT_GT(a, b - R(1));  // far from a tie: CORE's filter decides
-  R c(0), d(0);
-  for (int k = 0; k < 3; ++k) c += sqrt(rational(2 * k + 3));
-  for (int k = 2; k >= 0; --k) d += sqrt(rational(2 * k + 3));
-  EXPECT_EQ(compare(c, d), CGAL::EQUAL);
-  EXPECT_EQ((c - d).sign(), CGAL::ZERO);
+  EXPECT_GT(a, b - R(1));  // far from a tie: intervals decide
 }
 
 TEST(ExactReal, RootDepthCountsNestedSquareRoots) {

@@ -441,11 +441,6 @@ TYPED_TEST(KernelIntegerCoordinates, TracesAndTheCommonSubdivisionAreTheExactOve
   using Traits = TypeParam;
   using FT = typename Traits::FT;
   using Tri = IT::Integer_coordinates_triangulation<Traits>;
-  // Disabled for Exact_real lengths (even on a 3-point jitter of the domain): the subdivision's
-  // crossing parameters are sums of roots of many distinct radicands, whose to_double CORE reaches
-  // only through its exact signs, seconds to minutes each (doc/exactness.md, "Limits").
-  if constexpr (std::is_same_v<typename Traits::FT, IT::Exact_real>)
-    GTEST_SKIP() << "disabled: traces and the common subdivision do not finish with Exact_real";
   const Flat_domain d = L_domain_with_hole_and_constraints(4, 25);
   const Mesh3 mesh = mesh_of(d);
   Tri t(mesh);

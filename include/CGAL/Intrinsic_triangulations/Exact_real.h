@@ -9,6 +9,8 @@
 
 #include <CGAL/CORE_Expr.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/Traits/exact_real_dag.h>
+#include <CGAL/Intrinsic_triangulations/internal/Traits/exact_real_elimination.h>
 #include <CGAL/Fraction_traits.h>
 #include <CGAL/Interval_nt.h>
 #include <CGAL/number_type_basic.h>
@@ -34,11 +36,20 @@ namespace Intrinsic_triangulations {
 /// \ingroup PkgIntrinsicTriangulationsTraits
 ///
 /// An exact real number in one of three forms: a rational `q`, a rational
-/// multiple `c sqrt(r)` of the square root of a positive rational `r`, or a
-/// `CORE::Expr`. Every operation is exact; the simple forms are kept wherever
-/// the result has one (rational operands; the square root of a rational; sums
-/// of multiples of the same root; products and quotients of roots), and only
-/// the rest becomes an expression over them.
+/// multiple `c sqrt(r)` of the square root of a positive rational `r`, or an
+/// expression: a DAG of field operations and square roots over those. Every
+/// operation is exact; the simple forms are kept wherever the result has one
+/// (rational operands; the square root of a rational; sums of multiples of the
+/// same root; products and quotients of roots), and only the rest becomes an
+/// expression over them.
+///
+/// The sign of an expression is decided by intervals: of doubles, computed
+/// when the expression is made, then of MPFR numbers at 128 bits; where
+/// they do not decide (an exact tie, or nearly), by elimination of the
+/// square roots (`internal/Traits/exact_real_elimination.h`), which needs no
+/// root bound; where that passes its budget, by intervals up to 32768 bits;
+/// and if those do not decide either, `sign()` throws
+/// `Exact_computation_limit` rather than guess.
 ///
 /// Why: edge lengths are square roots of squared lengths, and the predicates
 /// of the exact traits are polynomials in the squared lengths. With squared
@@ -50,16 +61,15 @@ namespace Intrinsic_triangulations {
 /// on a base of length `sqrt(r)` has its coordinates in multiples of that
 /// root. On a curved input the new length of a flip is the square root of
 /// `x + y sqrt(z)` with rational `x`, `y`, `z`: an expression of depth two over
-/// rationals, not a nest of the diamond's own expressions. An expression made
-/// by a square root keeps its radicand, so that its square is exact without a
-/// multiplication.
+/// rationals, not a nest of the diamond's own expressions. The square of an
+/// expression made by a square root is its radicand, without a multiplication.
 ///
 /// \cgalModels `FieldWithSqrt`, `RealEmbeddable`
 class Exact_real {
 public:
   /// The rational type.
   using Rational = CORE::BigRat;
-  /// The expression type.
+  /// The type of `expression()`, the value as a CORE expression.
   using Expression = CORE::Expr;
   /// The form of the number.
   enum class Form : unsigned char { rational, root_of_rational, expression };
@@ -78,8 +88,8 @@ public:
   template <class Q>
     requires(std::is_same_v<typename Fraction_traits<Q>::Is_fraction, Tag_true> && !std::is_arithmetic_v<Q>)
   explicit Exact_real(const Q& q) : q_(rational_of(q)) {}
-  /// The expression `e`.
-  explicit Exact_real(const Expression& e) : form_(Form::expression), e_(e) {}
+  /// The CORE expression `e` (its signs, where intervals of doubles do not decide them, are CORE's).
+  explicit Exact_real(const Expression& e) : form_(Form::expression), node_(internal::exact_dag::core_leaf(e, 1)) {}
 
   /// The form of the number.
   Form form() const { return form_; }
@@ -90,7 +100,7 @@ public:
   /// The nesting of square roots: 0 for rationals, 1 for roots of rationals,
   /// one more than its radicand's for a square root, the largest of its
   /// operands' for an operation.
-  int root_depth() const { return form_ == Form::expression ? depth_ : int(form_ == Form::root_of_rational); }
+  int root_depth() const { return form_ == Form::expression ? node_->depth : int(form_ == Form::root_of_rational); }
   /// Whether the square is known as a rational: the rational and root forms.
   bool has_rational_square() const { return form_ != Form::expression; }
   /// The square as a rational (precondition: `has_rational_square()`).
@@ -117,21 +127,18 @@ public:
   /// The square root of a rational `q >= 0`: rational when `q` is the square of one.
   static Exact_real sqrt_of_rational(const Rational& q) { return root_multiple(Rational(1), q); }
 
-  /// The number as an expression.
-  const Expression& expression() const {
-    if (!e_) {
-      if (form_ == Form::rational) e_ = Expression(q_);
-      else if (is_one(q_)) e_ = radical(r_);
-      else e_ = Expression(q_) * radical(r_);
-    }
-    return *e_;
+  /// The number as a CORE expression (built on each call for expressions).
+  Expression expression() const {
+    if (form_ == Form::rational) return Expression(q_);
+    if (form_ == Form::root_of_rational) return Expression(q_) * CORE::sqrt(Expression(r_));
+    return internal::exact_dag::to_core(*node_);
   }
 
   /// The square, exactly: without a multiplication for a square root.
   Exact_real square() const {
     if (form_ != Form::expression) return Exact_real(rational_square());
-    if (radicand_) return expression_of(*radicand_, depth_ - 1);
-    return expression_of(expression() * expression(), depth_);
+    if (node_->op == Node::Op::sqrt) return of_node(node_->a);
+    return of_node(internal::exact_dag::operation(Node::Op::multiply, node_, node_));
   }
 
   /// The square root (precondition: non-negative).
@@ -140,14 +147,11 @@ public:
       CGAL_precondition(mpq_sgn(x.q_.get_mp()) >= 0);
       return sqrt_of_rational(x.q_);
     }
-    Exact_real r(CORE::sqrt(x.expression()));
-    r.radicand_ = x.expression();
-    r.depth_ = static_cast<unsigned char>((std::min)(x.root_depth() + 1, 255));
-    return r;
+    return of_node(internal::exact_dag::operation(Node::Op::sqrt, x.node()));
   }
 
   friend Exact_real operator-(const Exact_real& x) {
-    if (x.form_ == Form::expression) return expression_of(-x.expression(), x.root_depth());
+    if (x.form_ == Form::expression) return of_node(internal::exact_dag::operation(Node::Op::negate, x.node_));
     Exact_real r;
     r.form_ = x.form_;
     r.q_ = -x.q_;
@@ -162,14 +166,14 @@ public:
     if (b.is_zero_rational()) return a;
     if (a.same_root(b)) return root_multiple(a.q_ + b.q_, a.r_, true);
     if (const std::optional<Rational> s = a.root_ratio(b)) return root_multiple(a.q_ * *s + b.q_, b.r_, true);
-    return expression_of(a.expression() + b.expression(), (std::max)(a.root_depth(), b.root_depth()));
+    return operation(Node::Op::add, a, b);
   }
   friend Exact_real operator-(const Exact_real& a, const Exact_real& b) {
     if (a.form_ == Form::rational && b.form_ == Form::rational) return Exact_real(a.q_ - b.q_);
     if (b.is_zero_rational()) return a;
     if (a.same_root(b)) return root_multiple(a.q_ - b.q_, a.r_, true);
     if (const std::optional<Rational> s = a.root_ratio(b)) return root_multiple(a.q_ * *s - b.q_, b.r_, true);
-    return expression_of(a.expression() - b.expression(), (std::max)(a.root_depth(), b.root_depth()));
+    return operation(Node::Op::subtract, a, b);
   }
   friend Exact_real operator*(const Exact_real& a, const Exact_real& b) {
     if (&a == &b) return a.square();
@@ -181,7 +185,7 @@ public:
       if (a.same_root(b)) return Exact_real(a.q_ * b.q_ * a.r_);
       return product_of_roots(a.q_ * b.q_, a.r_, b.r_);
     }
-    return expression_of(a.expression() * b.expression(), (std::max)(a.root_depth(), b.root_depth()));
+    return operation(Node::Op::multiply, a, b);
   }
   friend Exact_real operator/(const Exact_real& a, const Exact_real& b) {
     CGAL_precondition(b.sign() != ZERO);
@@ -194,7 +198,7 @@ public:
       if (a.same_root(b)) return Exact_real(a.q_ / b.q_);
       return product_of_roots(a.q_ / (b.q_ * b.r_), a.r_, b.r_);
     }
-    return expression_of(a.expression() / b.expression(), (std::max)(a.root_depth(), b.root_depth()));
+    return operation(Node::Op::divide, a, b);
   }
   /// Adds `b`.
   Exact_real& operator+=(const Exact_real& b) { return *this = *this + b; }
@@ -206,14 +210,15 @@ public:
   Exact_real& operator/=(const Exact_real& b) { return *this = *this / b; }
 
   /// The largest degree bound (2 to the number of distinct square roots) of
-  /// an expression whose sign is decided by CORE's root bounds; beyond it a
-  /// sign that CORE's floating-point filter does not decide throws
-  /// `Exact_computation_limit`.
+  /// a CORE expression given by a user (the `Expression` constructor) whose
+  /// sign is decided by CORE's root bounds; beyond it a sign that intervals do
+  /// not decide throws `Exact_computation_limit`.
   static constexpr long max_certified_degree_bound = 1L << 48;
 
-  /// The sign. \throws Exact_computation_limit as said at `max_certified_degree_bound`.
+  /// The sign. \throws Exact_computation_limit when neither intervals up to
+  /// 32768 bits nor the elimination within its budget decide it (see the class).
   Sign sign() const {
-    if (form_ == Form::expression) return certified_sign(expression());
+    if (form_ == Form::expression) return decided_sign(*node_);
     return Sign(mpq_sgn(q_.get_mp()));
   }
 
@@ -231,7 +236,8 @@ private:
       const Comparison_result c = Comparison_result(CGAL::sign(cmp(a.rational_square(), b.rational_square())));
       return sa == POSITIVE ? c : Comparison_result(-int(c));
     }
-    return Comparison_result(certified_sign(a.expression() - b.expression()));
+    if (a.node() == b.node()) return EQUAL;
+    return Comparison_result(decided_sign(*internal::exact_dag::operation(Node::Op::subtract, a.node(), b.node())));
   }
 
 public:
@@ -245,12 +251,13 @@ public:
   friend bool operator!=(const Exact_real& a, const Exact_real& b) { return compare_exactly(a, b) != EQUAL; }
 
   /// An approximation by a `double`: the nearest for rationals, within two
-  /// units in the last place for roots, CORE's for expressions.
+  /// units in the last place for roots, within one for expressions (0 for an
+  /// expression equal to zero).
   double to_double() const {
     switch (form_) {
       case Form::rational: return rounded(q_, MPFR_RNDN);
       case Form::root_of_rational: return rounded(q_, MPFR_RNDN) * std::sqrt(rounded(r_, MPFR_RNDN));
-      default: return CGAL::to_double(expression());
+      default: return approximation(*node_);
     }
   }
 
@@ -264,7 +271,12 @@ public:
             Interval_nt<true>(c.first, c.second) * CGAL::sqrt(Interval_nt<true>(r.first, r.second));
         return {v.inf(), v.sup()};
       }
-      default: return CGAL::to_interval(expression());
+      default: {
+        const internal::exact_dag::Double_interval& i = node_->approx;
+        if (i.sup() - i.inf() <= 1e-12 * (std::max)(std::abs(i.inf()), std::abs(i.sup()))) return {i.inf(), i.sup()};
+        const internal::exact_dag::Bigfloat_interval& f = internal::exact_dag::refine(*node_, 128);
+        return {(std::max)(i.inf(), mpfr_get_d(f.lo(), MPFR_RNDD)), (std::min)(i.sup(), mpfr_get_d(f.hi(), MPFR_RNDU))};
+      }
     }
   }
 
@@ -272,7 +284,7 @@ public:
     switch (x.form_) {
       case Form::rational: return os << x.q_;
       case Form::root_of_rational: return os << x.q_ << "*sqrt(" << x.r_ << ")";
-      default: return os << x.expression();
+      default: return os << x.to_double();
     }
   }
 
@@ -301,10 +313,10 @@ private:
     }
   }
 
-  // CORE's sign of e, unless it would rest on a root bound computed from a degree bound past
-  // max_certified_degree_bound. Why: the bounds are products over the expression's square roots in
-  // CORE's extLong; on curved inputs an edge measured through many faces reaches 2^62, where they
-  // overflow to not-a-number and CORE's answer is no longer certain.
+  // CORE's sign of e (an expression with a user's CORE leaf), unless it would rest on a root bound
+  // computed from a degree bound past max_certified_degree_bound. Why: the bounds are products over
+  // the expression's square roots in CORE's extLong; past 2^62 they overflow to not-a-number and
+  // CORE's answer is no longer certain.
   static Sign certified_sign(const Expression& e) {
     CORE::ExprRep* rep = e.Rep();
     if (rep->ffVal.isOK()) return Sign(rep->ffVal.sign());
@@ -323,42 +335,72 @@ private:
     return k;
   }
 
-  static Exact_real expression_of(const Expression& e, int depth) {
-    Exact_real r(e);
-    r.depth_ = static_cast<unsigned char>(depth < 0 ? 0 : depth);
-    return r;
+  using Node = internal::exact_dag::Node;
+
+  // The node of the value: the expression's, or a leaf made once for the simple forms.
+  const internal::exact_dag::Node_ptr& node() const {
+    if (!node_)
+      node_ = form_ == Form::rational ? internal::exact_dag::rational_leaf(q_) : internal::exact_dag::root_leaf(q_, r_);
+    return node_;
+  }
+
+  // The value of a node, in its simple form where it is a leaf.
+  static Exact_real of_node(const internal::exact_dag::Node_ptr& n) {
+    Exact_real x;
+    if (n->op == Node::Op::rational) {
+      x.q_ = n->q;
+    } else if (n->op == Node::Op::root) {
+      x.form_ = Form::root_of_rational;
+      x.q_ = n->q;
+      x.r_ = n->r;
+    } else {
+      x.form_ = Form::expression;
+    }
+    x.node_ = n;
+    return x;
+  }
+
+  static Exact_real operation(Node::Op op, const Exact_real& a, const Exact_real& b) {
+    return of_node(internal::exact_dag::operation(op, a.node(), b.node()));
+  }
+
+  // The sign, staged from cheap to costly (see the class), and kept in the node.
+  static Sign decided_sign(const Node& n) {
+    if (n.known_sign == 2) n.known_sign = static_cast<signed char>(uncached_sign(n));
+    return Sign(n.known_sign);
+  }
+  static Sign uncached_sign(const Node& n) {
+    using namespace internal::exact_dag;
+    if (const std::optional<Sign> s = sign_of(n.approx)) return *s;
+    if (const std::optional<Sign> s = refine(n, 128).sign()) return *s;
+    if (n.has_core_leaf) return certified_sign(to_core(n));
+    // Past 128 bits, nearly always an exact tie (a point on an edge, cocircular vertices).
+    if (const std::optional<Sign> s = eliminated_sign(n)) return *s;
+    for (const mpfr_prec_t precision : {512, 2048, 8192, 32768})
+      if (const std::optional<Sign> s = refine(n, precision).sign()) return *s;
+    throw Exact_computation_limit(
+        "Exact_real: an exact sign that intervals of 32768 bits do not decide and whose elimination of square roots "
+        "passes its budget; a tie or near-tie of lengths measured across many faces of a curved input");
+  }
+
+  // A double within one unit in the last place: the interval of doubles where it is that tight, else
+  // MPFR intervals at growing precision (an exact zero, which no interval isolates, through its sign).
+  static double approximation(const Node& n) {
+    using namespace internal::exact_dag;
+    if (n.approx.inf() == n.approx.sup()) return n.approx.inf();
+    if (std::nextafter(n.approx.inf(), n.approx.sup()) == n.approx.sup() && n.approx.inf() > 0) return n.approx.sup();
+    for (const mpfr_prec_t precision : {128, 512, 2048})
+      if (refine(n, precision).is_tight() && mpfr_regular_p(n.fine->lo())) return mpfr_get_d(n.fine->lo(), MPFR_RNDN);
+    if (decided_sign(n) == ZERO) return 0;
+    for (const mpfr_prec_t precision : {8192, 32768})
+      if (refine(n, precision).is_tight()) break;
+    return mpfr_get_d(n.fine->lo(), MPFR_RNDN);
   }
 
   template <std::integral I>
   static Rational integer_rational(I i) {
     if constexpr (std::is_signed_v<I>) return Rational(static_cast<long>(i));
     else return Rational(static_cast<unsigned long>(i));
-  }
-
-  // The expression sqrt(r), one node per radicand (per thread): CORE's
-  // separation bounds grow with the number of distinct square roots in an
-  // expression, so that the same root reached twice (the area of a face
-  // computed again) must be the same node.
-  static const Expression& radical(const Rational& r) {
-    struct Hash {
-      std::size_t operator()(const Rational& q) const {
-        std::size_t h = std::size_t(mpz_sgn(mpq_numref(q.get_mp()))) + 0x9e3779b9u;
-        for (mpz_srcptr z : {mpq_numref(q.get_mp()), mpq_denref(q.get_mp())})
-          for (std::size_t i = 0, n = mpz_size(z); i < n; ++i)
-            h ^= std::size_t(mpz_getlimbn(z, mp_size_t(i))) + 0x9e3779b9u + (h << 6) + (h >> 2);
-        return h;
-      }
-    };
-    struct Equal {
-      bool operator()(const Rational& a, const Rational& b) const { return mpq_equal(a.get_mp(), b.get_mp()) != 0; }
-    };
-    // Never destroyed: CORE's memory pools are thread_local statics made on
-    // first use, which may come after this table and die before it.
-    thread_local auto* nodes = new std::unordered_map<Rational, Expression, Hash, Equal>();
-    if (nodes->size() > (std::size_t(1) << 20)) nodes->clear();  // bounded memory; sharing is an optimization
-    auto it = nodes->find(r);
-    if (it == nodes->end()) it = nodes->emplace(r, CORE::sqrt(Expression(r))).first;
-    return it->second;
   }
 
   static bool is_one(const Rational& q) {
@@ -440,12 +482,10 @@ private:
   }
 
   Form form_ = Form::rational;
-  unsigned char depth_ = 1;  // expression: root_depth() (1 when unknown: an expression given by the user)
   Rational q_;  // rational: the value; root_of_rational: the coefficient c (non-zero)
   Rational r_;  // root_of_rational: the radicand r (positive, not a rational square)
-  mutable std::optional<Expression> e_;  // the value, for expressions; a cache for the other forms
+  mutable internal::exact_dag::Node_ptr node_;  // the value, for expressions; a cache for the other forms
   mutable std::optional<std::pair<double, double>> square_interval_;
-  std::optional<Expression> radicand_;  // for an expression made by sqrt(): its square
 };
 
 } // namespace Intrinsic_triangulations

@@ -31,10 +31,12 @@ namespace internal {
 
 inline constexpr double ill_conditioned_flip = 1e4;
 // The nesting of square roots in a diamond's sides (Exact_real::root_depth())
-// from which a flip's new length is measured on the input: below it the
-// formula's expression is cheaper than the input's (whose size grows with the
-// faces the edge crosses), beyond it the nest's root bounds make ties costly.
-inline constexpr int exact_flip_nesting_limit = 8;
+// from which a flip's new length is measured on the input. Why 2: every
+// length then has depth at most 2 and its square lies in the field of the
+// input's square roots, where an exact tie is decided by writing polynomials
+// over a coprime basis of radicands (internal/Traits/exact_real_elimination.h);
+// a nest of roots of polynomials costs an elimination step per level.
+inline constexpr int exact_flip_nesting_limit = 2;
 
 // Whether the flip of e (not yet made) is ill-conditioned enough for `corr` to
 // measure it (floating point), or would nest an expression (Exact_real).

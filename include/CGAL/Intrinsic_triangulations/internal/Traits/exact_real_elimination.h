@@ -473,9 +473,6 @@ inline std::optional<Sign> eliminated_sign(const Node& n) {
     } catch (const Basis_refined&) {
       continue;  // a radicand made on the way (the root of a rational expression) refined the basis
     } catch (const Elimination_budget_exceeded&) {
-#ifdef INTRINSIC_DEBUG_ELIMINATION
-      debug_elimination(n);
-#endif
       return std::nullopt;
     }
   }

@@ -51,6 +51,7 @@ Layer layer_of(const std::string& rel) {
   if (under("Refinement/") || under("internal/Refinement/")) return {4, "refinement"};
   if (under("Simplification/") || under("internal/Simplification/")) return {4, "simplification"};
   if (under("IO/")) return {5, "IO"};
+  if (under("Geodesics/") || under("internal/Geodesics/")) return {5, "geodesics"};
   return {-1, "unknown"};
 }
 

@@ -36,6 +36,9 @@ enum max_newton_iterations_t { max_newton_iterations };
 enum flattening_tolerance_t { flattening_tolerance };
 // Progress of delaunay_refine() and make_common_subdivision().
 enum progress_t { progress };
+// Heat-method distances.
+enum time_step_factor_t { time_step_factor };
+enum time_step_edges_t { time_step_edges };
 } // namespace internal_np
 /// \endcond
 
@@ -112,6 +115,16 @@ public:
 
   /// @}
 
+  /// \name Options of Heat_method
+  /// @{
+
+  /// The factor `m` of the time step `t = m h^2` (default 1).
+  template <class K> auto time_step_factor(const K& m) const { return add<internal_np::time_step_factor_t>(m); }
+  /// Which edges' mean length is `h`: a `Time_step_edges` (default `Time_step_edges::input`).
+  template <class K> auto time_step_edges(const K& w) const { return add<internal_np::time_step_edges_t>(w); }
+
+  /// @}
+
   /// \name Progress of long work
   /// @{
 
@@ -180,6 +193,10 @@ template <class K> auto restore_Delaunay(const K& k) { return Named_parameters<>
 template <class K> auto max_newton_iterations(const K& k) { return Named_parameters<>().max_newton_iterations(k); }
 /// See `Named_parameters::flattening_tolerance()`.
 template <class K> auto flattening_tolerance(const K& k) { return Named_parameters<>().flattening_tolerance(k); }
+/// See `Named_parameters::time_step_factor()`.
+template <class K> auto time_step_factor(const K& k) { return Named_parameters<>().time_step_factor(k); }
+/// See `Named_parameters::time_step_edges()`.
+template <class K> auto time_step_edges(const K& k) { return Named_parameters<>().time_step_edges(k); }
 /// See `Named_parameters::progress()`.
 template <class K> auto progress(const K& k) { return Named_parameters<>().progress(k); }
 /// See `Named_parameters::edge_is_constrained_map()`.

@@ -109,7 +109,7 @@ struct Heat_method_statistics {
 /// fitted at that face's corners, whose distances from the point are straight
 /// segments in the face: the smallest over the sources of the barycentric mean
 /// of `phi(corner) - |point corner|` is subtracted (for a vertex source,
-/// `phi(vertex)`).
+/// `phi(vertex)`), and the distance at a vertex source is 0.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles;
 ///         it must outlive this object (its index maps are kept).
@@ -313,6 +313,8 @@ public:
       shift = (std::min)(shift, v);
     }
     for (Eigen::Index i = 0; i < n_; ++i) phi[i] = (std::max)(phi[i] - shift, 0.0);
+    for (const Source& s : sources_)
+      if (s.input.is_vertex()) phi[s.vertex[0]] = 0;  // with several sources the shift fits only the lowest
     for (const Eigen::Index i : removed_) phi[i] = 0;
     return phi;
   }

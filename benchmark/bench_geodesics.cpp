@@ -1,0 +1,105 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// bench_geodesics: the error of heat-method distances against CGAL's exact
+// polyhedral geodesics (Surface_mesh_shortest_path) on corpus meshes, for
+// CGAL's Heat_method_3 (intrinsic Delaunay mode) and for Heat_method on the
+// intrinsic Delaunay triangulation, unrefined and refined at 25 and 30
+// degrees, with the time step from the input's or the triangulation's mean
+// edge length; and the time of precompute + one solve. The error is the mean
+// relative error over the vertices farther than 1% of the largest exact
+// distance, from vertex 0. Prints a Markdown table (doc/geodesics.md).
+//
+//   bench_geodesics [MESH...]    (corpus names without .off, or paths)
+
+#include "bench_common.h"
+
+#include <CGAL/Intrinsic_triangulations/Geodesics/Heat_method.h>
+
+#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
+#include <CGAL/Surface_mesh_shortest_path.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace intrinsic_bench;
+using vertex_descriptor = Mesh::Vertex_index;
+
+double mean_relative_error(const std::vector<double>& d, const std::vector<double>& exact) {
+  const double far = 0.01 * *std::max_element(exact.begin(), exact.end());
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < d.size(); ++i)
+    if (exact[i] > far) {
+      sum += std::abs(d[i] - exact[i]) / exact[i];
+      ++n;
+    }
+  return n > 0 ? sum / double(n) : 0;
+}
+
+struct Run {
+  double error = 0;
+  double ms = 0;  // precompute + one solve
+};
+
+template <class Make>
+Run measure(const Mesh& m, const std::vector<double>& exact, Make&& make) {
+  const auto t0 = Clock::now();
+  auto hm = make();
+  hm->add_source(vertex_descriptor(0));
+  std::vector<double> d(m.number_of_vertices(), 0.0);
+  hm->estimate_geodesic_distances(CGAL::make_property_map(d));
+  Run r;
+  r.ms = ms_since(t0);
+  r.error = mean_relative_error(d, exact);
+  return r;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> names{"elephant", "bunny00", "fandisk", "man", "knot1", "cow", "sphere"};
+  if (argc > 1) names.assign(argv + 1, argv + argc);
+  using Heat = ITri::Heat_method<Mesh>;
+  using Edges = ITri::Time_step_edges;
+  std::printf("| mesh | vertices | CGAL Heat_method_3 (iDT) | ours, no refinement | ours 25 deg, h input | "
+              "ours 25 deg, h refined | ours 30 deg, h input | ours 30 deg, h refined | time CGAL / ours 25 (ms) |\n");
+  std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  double sum_cgal = 0, sum_25 = 0;
+  for (const std::string& name : names) {
+    const Mesh& m = mesh(name);
+    using SP = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, Mesh>>;
+    SP sp(m);
+    sp.add_source_point(vertex_descriptor(0));
+    sp.build_sequence_tree();
+    std::vector<double> exact;
+    for (const vertex_descriptor v : m.vertices()) exact.push_back(sp.shortest_distance_to_source_points(v).first);
+
+    using CGAL_heat =
+        CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh, CGAL::Heat_method_3::Intrinsic_Delaunay>;
+    const Run cgal = measure(m, exact, [&] { return std::make_unique<CGAL_heat>(m); });
+    const Run plain = measure(m, exact, [&] { return std::make_unique<Heat>(m); });
+    Run r[2][2];
+    const double angles[2] = {25, 30};
+    for (int a = 0; a < 2; ++a)
+      for (int e = 0; e < 2; ++e)
+        r[a][e] = measure(m, exact, [&] {
+          return std::make_unique<Heat>(m, ITri::parameters::min_angle(angles[a])
+                                               .time_step_edges(e == 0 ? Edges::input : Edges::triangulation));
+        });
+    std::printf("| %s | %zu | %.2f%% | %.2f%% | %.2f%% | %.2f%% | %.2f%% | %.2f%% | %.0f / %.0f |\n", name.c_str(),
+                std::size_t(m.number_of_vertices()), 100 * cgal.error, 100 * plain.error, 100 * r[0][0].error,
+                100 * r[0][1].error, 100 * r[1][0].error, 100 * r[1][1].error, cgal.ms, r[0][0].ms);
+    std::fflush(stdout);
+    sum_cgal += cgal.error;
+    sum_25 += r[0][0].error;
+  }
+  std::printf("\nmean over the meshes: CGAL %.2f%%, ours (25 degrees, h input) %.2f%%\n",
+              100 * sum_cgal / double(names.size()), 100 * sum_25 / double(names.size()));
+  return 0;
+}

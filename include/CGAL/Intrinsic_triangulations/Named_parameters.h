@@ -59,7 +59,8 @@ enum time_step_edges_t { time_step_edges };
 /// `odt_iterations()`, `edge_is_constrained_map()`. Options of `simplify()`:
 /// `get_cost()`, `visitor()`, `constrained_vertices()`, `restore_Delaunay()`,
 /// `max_newton_iterations()`, `flattening_tolerance()`. `progress()` is read
-/// by `delaunay_refine()` and `make_common_subdivision()`. The constructors of
+/// by `delaunay_refine()` and `make_common_subdivision()`. `Heat_method` reads
+/// `time_step_factor()`, `time_step_edges()` and the options of `delaunay_refine()`. The constructors of
 /// `Intrinsic_triangulation` read `vertex_point_map()`, `flip_to_Delaunay()`
 /// reads `edge_is_constrained_map()`. A function ignores the options it does
 /// not read.

@@ -277,6 +277,7 @@ public:
   /// Writes the estimated geodesic distance of every input vertex from the
   /// nearest source into `vdm`, a writable property map
   /// `vertex_descriptor -> double` (or any type a `double` converts to).
+  /// The values on a connected component without a source have no meaning.
   /// \throws Invalid_argument if there is no source.
   template <class VertexDistanceMap>
   void estimate_geodesic_distances(VertexDistanceMap vdm) const {

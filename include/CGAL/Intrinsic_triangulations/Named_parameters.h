@@ -36,6 +36,9 @@ enum max_newton_iterations_t { max_newton_iterations };
 enum flattening_tolerance_t { flattening_tolerance };
 // Progress of delaunay_refine() and make_common_subdivision().
 enum progress_t { progress };
+// Heat-method distances.
+enum time_step_factor_t { time_step_factor };
+enum time_step_edges_t { time_step_edges };
 } // namespace internal_np
 /// \endcond
 
@@ -56,7 +59,8 @@ enum progress_t { progress };
 /// `odt_iterations()`, `edge_is_constrained_map()`. Options of `simplify()`:
 /// `get_cost()`, `visitor()`, `constrained_vertices()`, `restore_Delaunay()`,
 /// `max_newton_iterations()`, `flattening_tolerance()`. `progress()` is read
-/// by `delaunay_refine()` and `make_common_subdivision()`. The constructors of
+/// by `delaunay_refine()` and `make_common_subdivision()`. `Heat_method` reads
+/// `time_step_factor()`, `time_step_edges()` and the options of `delaunay_refine()`. The constructors of
 /// `Intrinsic_triangulation` read `vertex_point_map()`, `flip_to_Delaunay()`
 /// reads `edge_is_constrained_map()`. A function ignores the options it does
 /// not read.
@@ -109,6 +113,16 @@ public:
   template <class K> auto max_newton_iterations(const K& n) const { return add<internal_np::max_newton_iterations_t>(n); }
   /// The flattening stops when the angle sum is within this many radians of its target (default `1e-12`).
   template <class K> auto flattening_tolerance(const K& x) const { return add<internal_np::flattening_tolerance_t>(x); }
+
+  /// @}
+
+  /// \name Options of Heat_method
+  /// @{
+
+  /// The factor `m` of the time step `t = m h^2` (default 1).
+  template <class K> auto time_step_factor(const K& m) const { return add<internal_np::time_step_factor_t>(m); }
+  /// Which edges' mean length is `h`: a `Time_step_edges` (default `Time_step_edges::input`).
+  template <class K> auto time_step_edges(const K& w) const { return add<internal_np::time_step_edges_t>(w); }
 
   /// @}
 
@@ -180,6 +194,10 @@ template <class K> auto restore_Delaunay(const K& k) { return Named_parameters<>
 template <class K> auto max_newton_iterations(const K& k) { return Named_parameters<>().max_newton_iterations(k); }
 /// See `Named_parameters::flattening_tolerance()`.
 template <class K> auto flattening_tolerance(const K& k) { return Named_parameters<>().flattening_tolerance(k); }
+/// See `Named_parameters::time_step_factor()`.
+template <class K> auto time_step_factor(const K& k) { return Named_parameters<>().time_step_factor(k); }
+/// See `Named_parameters::time_step_edges()`.
+template <class K> auto time_step_edges(const K& k) { return Named_parameters<>().time_step_edges(k); }
 /// See `Named_parameters::progress()`.
 template <class K> auto progress(const K& k) { return Named_parameters<>().progress(k); }
 /// See `Named_parameters::edge_is_constrained_map()`.

@@ -45,7 +45,8 @@ Layer layer_of(const std::string& rel) {
                                           "Tufted_cover.h"};
   // The plane geometry toolkit lays out faces of a Delta-complex: it is core.
   if (core.count(rel) || under("internal/Core/") || under("internal/Geometry/")) return {1, "core"};
-  if (under("Correspondence/") || under("internal/Integer_coordinates/") || under("internal/Tracked_points/"))
+  if (under("Correspondence/") || under("internal/Integer_coordinates/") || under("internal/Tracked_points/") ||
+      under("internal/Signposts/"))
     return {2, "correspondence"};
   if (under("Common_subdivision/") || under("internal/Common_subdivision/")) return {3, "common subdivision"};
   if (under("Refinement/") || under("internal/Refinement/")) return {4, "refinement"};

@@ -1,0 +1,558 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The signposts (Correspondence/Signposts.h) against the integer coordinates,
+// the two backends as independent oracles of each other: after the same
+// operations (flips to Delaunay, Delaunay refinement with boundaries, random
+// insertions in faces and on edges, random removals of inserted vertices) on
+// corpus meshes and generated flat and curved inputs, both triangulations are
+// the same bit for bit (the policies never change a decision) and every
+// vertex lies at the same 3D point within 1e-9 of the bounding box diagonal.
+// Also: on flat inputs every vertex lies at the plane point computed by the
+// test from the insertions' own arguments; the stored directions turn around
+// every vertex by its rescaled corner angles and sum to 2 pi (pi on the
+// boundary); the trace of every intrinsic halfedge ends at its target; a
+// line traced on a flat input from a face, an edge or a vertex (also through
+// vertices and along edges) ends at the straight-line point.
+
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Signposts.h>
+#include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
+#include <CGAL/Intrinsic_triangulations/Refinement/delaunay_refine.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace IT = CGAL::Intrinsic_triangulations;
+namespace fs = std::filesystem;
+using K = CGAL::Epick;
+using Point_3 = K::Point_3;
+using Vector_3 = K::Vector_3;
+using Mesh = CGAL::Surface_mesh<Point_3>;
+using IT::Edge_index;
+using IT::Face_index;
+using IT::Halfedge_index;
+using IT::Vertex_index;
+constexpr double pi = std::numbers::pi;
+
+// The points of the mesh's vertices by vertex index (the triangulation's input vertex order).
+std::vector<Point_3> points_of(const Mesh& m) {
+  std::vector<Point_3> p;
+  for (const auto v : m.vertices()) p.push_back(m.point(v));
+  return p;
+}
+
+double diagonal_of(const std::vector<Point_3>& p) {
+  const auto b = CGAL::bbox_3(p.begin(), p.end());
+  return std::sqrt(CGAL::square(b.xmax() - b.xmin()) + CGAL::square(b.ymax() - b.ymin()) +
+                   CGAL::square(b.zmax() - b.zmin()));
+}
+
+// The 3D point of an input location.
+template <class FT>
+Point_3 position_3(const IT::Delta_complex& in, const std::vector<Point_3>& pts, const IT::Input_location<FT>& l) {
+  const auto d = [](const FT& x) { return CGAL::to_double(x); };
+  if (l.is_vertex()) return pts[l.vertex.idx()];
+  if (l.is_edge()) {
+    const Point_3 &a = pts[in.source(l.halfedge).idx()], &b = pts[in.target(l.halfedge).idx()];
+    return a + d(l.t) * (b - a);
+  }
+  const Halfedge_index h = in.halfedge(l.face);
+  const Point_3 &a = pts[in.source(h).idx()], &b = pts[in.target(h).idx()], &c = pts[in.target(in.next(h)).idx()];
+  return a + d(l.barycentric[1]) * (b - a) + d(l.barycentric[2]) * (c - a);
+}
+
+double distance(const Point_3& a, const Point_3& b) { return std::sqrt(CGAL::squared_distance(a, b)); }
+
+// A grid of n x n rectangles on [0,width] x [0,1], each split by a diagonal
+// (alternating), lifted by z = height(x, y); interior vertices moved by up to
+// `jitter` rectangles.
+template <class Height>
+Mesh grid(int n, double jitter, unsigned seed, Height height, double width = 1) {
+  Mesh m;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  std::vector<Mesh::Vertex_index> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      double x = double(i) / n, y = double(j) / n;
+      if (i > 0 && i < n && j > 0 && j < n && jitter > 0) {
+        x += u(rng) / n;
+        y += u(rng) / n;
+      }
+      x *= width;
+      v.push_back(m.add_vertex(Point_3(x, y, height(x, y))));
+    }
+  const auto at = [&](int i, int j) { return v[std::size_t(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if ((i + j) % 2 == 0) {
+        m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      } else {
+        m.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
+        m.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    }
+  return m;
+}
+Mesh flat_grid(int n, double jitter, unsigned seed, double width = 1) {
+  return grid(n, jitter, seed, [](double, double) { return 0.0; }, width);
+}
+Mesh curved_grid(int n, unsigned seed, double width = 1) {
+  return grid(n, 0.2, seed, [](double x, double y) { return 0.3 * std::sin(3 * x) * std::cos(2 * y); }, width);
+}
+
+bool read_corpus(const std::string& name, Mesh& m) {
+  const fs::path path = fs::path(INTRINSIC_CGAL_MESHES_DIR) / name;
+  if (!fs::exists(path)) return false;
+  IT::read_surface_mesh(path.string(), m, IT::Read_options{});
+  return true;
+}
+
+// --- the same operations on any triangulation ----------------------------------------
+
+// Random insertions: in a random face, on a random interior edge, on a random
+// boundary edge, in turn; choices the triangulation refuses are skipped.
+template <class Tri>
+void random_insertions(Tri& tri, unsigned seed, std::size_t count) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.2, 0.8);
+  for (std::size_t i = 0, done = 0; i < 4 * count && done < count; ++i) {
+    try {
+      if (i % 3 == 0) {
+        std::uniform_int_distribution<std::size_t> pick(0, tri.complex().face_capacity() - 1);
+        const Face_index f(IT::size_type(pick(rng)));
+        const double b0 = u(rng), b1 = u(rng), b2 = u(rng);
+        if (tri.complex().is_removed(f)) continue;
+        tri.insert_in_face(f, {b0, b1, b2});
+      } else {
+        std::uniform_int_distribution<std::size_t> pick(0, tri.complex().edge_capacity() - 1);
+        Edge_index e(IT::size_type(pick(rng)));
+        const double s = u(rng);
+        if (tri.complex().is_removed(e)) continue;
+        if (i % 3 == 2) {
+          for (std::size_t k = 0; k < tri.complex().edge_capacity(); ++k) {
+            const Edge_index g(IT::size_type((e.idx() + k) % tri.complex().edge_capacity()));
+            if (!tri.complex().is_removed(g) && tri.is_boundary(g)) { e = g; break; }
+          }
+        }
+        tri.split_edge(tri.halfedge(e), s);
+      }
+      ++done;
+    } catch (const IT::Invalid_argument&) {
+    }
+  }
+}
+
+// Removes up to `count` random inserted vertices (those the triangulation can remove).
+template <class Tri>
+void random_removals(Tri& tri, unsigned seed, std::size_t count) {
+  std::mt19937 rng(seed);
+  for (std::size_t i = 0, done = 0; i < 4 * count && done < count; ++i) {
+    const IT::size_type nv = tri.complex().vertex_capacity(), n_in = tri.number_of_input_vertices();
+    if (nv == n_in) return;
+    std::uniform_int_distribution<IT::size_type> pick(n_in, nv - 1);
+    const Vertex_index v(pick(rng));
+    if (tri.complex().is_removed(v)) continue;
+    if (tri.remove_vertex(v)) ++done;
+  }
+}
+
+// One phase of the common scenario, by number.
+template <class Tri>
+void run_phase(Tri& tri, int phase, double min_angle, unsigned seed) {
+  switch (phase) {
+  case 0: tri.flip_to_Delaunay(); break;
+  case 1: IT::delaunay_refine(tri, IT::parameters::min_angle(min_angle).max_insertions(400)); break;
+  case 2: random_insertions(tri, seed, 30); tri.flip_to_Delaunay(); break;
+  case 3: random_removals(tri, seed + 1, 15); tri.flip_to_Delaunay(); break;
+  default: break;
+  }
+}
+constexpr int number_of_phases = 4;
+const char* const phase_names[] = {"flip_to_Delaunay", "delaunay_refine", "random insertions", "random removals"};
+
+// The integer coordinates measure the new edge of a flip of a nearly
+// degenerate diamond on the input (the optional hook length_on_input), which
+// changes its rounded length; the signposts have no such measure, so the
+// oracle is the integer coordinates with the flip formula alone (the hook
+// hidden: a deleted overload fails the core's `requires`).
+template <class Traits>
+struct Integer_coordinates_by_flip_formula : IT::Integer_coordinates<Traits> {
+  template <class... A> void length_on_input(A&&...) const = delete;
+};
+template <class Traits>
+using Integer_triangulation = IT::Intrinsic_triangulation<Traits, Integer_coordinates_by_flip_formula<Traits>>;
+
+// --- the checks ------------------------------------------------------------------------
+
+// The same connectivity and lengths, bit for bit.
+template <class A, class B>
+std::string same_triangulation(const A& a, const B& b) {
+  const IT::Delta_complex &x = a.complex(), &y = b.complex();
+  if (x.halfedge_capacity() != y.halfedge_capacity() || x.vertex_capacity() != y.vertex_capacity() ||
+      x.face_capacity() != y.face_capacity() || a.number_of_vertices() != b.number_of_vertices() ||
+      a.number_of_faces() != b.number_of_faces())
+    return "different sizes";
+  for (const Halfedge_index h : a.halfedges()) {
+    if (y.is_removed(h) || x.next(h) != y.next(h) || x.target(h) != y.target(h))
+      return "halfedge " + std::to_string(h.idx()) + " differs";
+    if (!(a.length(h) == b.length(h))) return "length of halfedge " + std::to_string(h.idx()) + " differs";
+  }
+  return {};
+}
+
+// The directions around every vertex turn by the rescaled corner angles and,
+// once around, by 2 pi (pi on the boundary, from the interior side of the
+// incoming border edge to the outgoing border halfedge).
+template <class Tri>
+std::string check_directions(const Tri& tri, double tolerance) {
+  const auto& sp = tri.correspondence();
+  for (const Vertex_index v : tri.vertices()) {
+    const double s = sp.angle_scale(v);
+    double turned = 0;
+    for (const Halfedge_index in : tri.halfedges_around_target(v)) {
+      if (tri.complex().is_border(in)) continue;
+      // In face(in), the corner at v runs from next(in) (out) counterclockwise to opposite(in).
+      const Halfedge_index from = tri.next(in), to = tri.opposite(in);
+      const double corner = s * tri.corner_angle(in);
+      double step = sp.angle(to) - sp.angle(from);
+      if (!tri.is_boundary(v)) step = std::remainder(step - corner, 2 * pi) + corner;
+      if (std::abs(step - corner) > tolerance)
+        return "vertex " + std::to_string(v.idx()) + ": halfedge " + std::to_string(to.idx()) + " turned by " +
+               std::to_string(step) + " from the previous one, its rescaled corner angle is " + std::to_string(corner);
+      turned += corner;
+    }
+    const double full = tri.is_boundary(v) ? pi : 2 * pi;
+    if (std::abs(turned - full) > 1e3 * tolerance * tri.degree(v))
+      return "vertex " + std::to_string(v.idx()) + ": the rescaled angles sum to " + std::to_string(turned);
+    if (tri.is_boundary(v)) {
+      const Halfedge_index b_out = tri.next(tri.halfedge(v));
+      if (std::abs(sp.angle(b_out) - pi) > tolerance || std::abs(sp.angle(tri.opposite(tri.halfedge(v)))) > tolerance)
+        return "boundary vertex " + std::to_string(v.idx()) + ": its border directions are not 0 and pi";
+    }
+  }
+  return {};
+}
+
+// Every vertex at the same 3D point in both; every intrinsic halfedge traced
+// over the input ends at its target.
+template <class S, class I>
+std::string compare_locations(const S& s, const I& ic, const std::vector<Point_3>& pts, double tolerance,
+                              double& worst, double& worst_trace) {
+  const IT::Delta_complex& in = s.correspondence().input();
+  for (const Vertex_index v : s.vertices()) {
+    const Point_3 p = position_3(in, pts, s.correspondence().vertex_location(v));
+    const Point_3 q = position_3(ic.correspondence().input(), pts, ic.correspondence().vertex_location(v));
+    worst = (std::max)(worst, distance(p, q));
+    if (!(distance(p, q) <= tolerance)) {
+      std::ostringstream o;
+      o << "vertex " << v.idx() << " at " << p << " with signposts, " << q << " with integer coordinates";
+      return o.str();
+    }
+  }
+  for (const Halfedge_index h : s.halfedges()) {
+    const auto tr = s.correspondence().trace(s, h);
+    // The input edges it crosses: as many as the normal coordinate counts, none along an input edge.
+    const std::int64_t n = ic.correspondence().normal_coordinate(IT::Delta_complex::edge(h));
+    if (std::int64_t(tr.crossings.size()) != (n < 0 ? 0 : n))
+      return "the trace of halfedge " + std::to_string(h.idx()) + " crosses " + std::to_string(tr.crossings.size()) +
+             " input edges, its normal coordinate is " + std::to_string(n);
+    if ((n < 0) != s.correspondence().shared_input_halfedge(s, h).is_valid())
+      return "halfedge " + std::to_string(h.idx()) + ": shared with the integer coordinates, not with the signposts "
+             "or the other way round";
+    const Point_3 end = position_3(in, pts, tr.end);
+    const Point_3 target = position_3(in, pts, s.correspondence().vertex_location(s.target(h)));
+    worst_trace = (std::max)(worst_trace, distance(end, target));
+    if (!(distance(end, target) <= tolerance) || tr.status != IT::Trace_status::reached) {
+      std::ostringstream o;
+      o << "the trace of halfedge " << h.idx() << " ends at " << end << " (status " << int(tr.status)
+        << "), its target is at " << target;
+      return o.str();
+    }
+  }
+  return {};
+}
+
+template <class Traits>
+void cross_check(const Mesh& mesh, double min_angle, unsigned seed) {
+  IT::Signpost_triangulation<Traits> s(mesh);
+  Integer_triangulation<Traits> ic(mesh);
+  const std::vector<Point_3> pts = points_of(mesh);
+  const double diag = diagonal_of(pts);
+  double worst = 0, worst_trace = 0;
+  ASSERT_EQ(check_directions(s, 1e-9), "");
+  for (int phase = 0; phase < number_of_phases; ++phase) {
+    SCOPED_TRACE(phase_names[phase]);
+    run_phase(s, phase, min_angle, seed);
+    run_phase(ic, phase, min_angle, seed);
+    ASSERT_EQ(same_triangulation(s, ic), "");
+    ASSERT_EQ(s.check_validity(), "");
+    ASSERT_EQ(check_directions(s, 1e-9), "");
+    ASSERT_EQ(compare_locations(s, ic, pts, 1e-9 * diag, worst, worst_trace), "");
+  }
+  EXPECT_GT(s.number_of_vertices(), s.number_of_input_vertices());  // the scenario inserted vertices
+}
+
+TEST(Signposts, SameTriangulationAndLocationsAsIntegerCoordinatesOnGeneratedInputs) {
+  {
+    SCOPED_TRACE("flat grid");
+    cross_check<IT::Filtered_intrinsic_traits>(flat_grid(6, 0.25, 3, 4.0), 25, 11);
+  }
+  {
+    SCOPED_TRACE("curved grid");
+    cross_check<IT::Filtered_intrinsic_traits>(curved_grid(6, 5, 3.0), 28, 12);
+  }
+  {
+    SCOPED_TRACE("curved grid, double kernel");
+    cross_check<IT::Double_intrinsic_traits>(curved_grid(5, 7, 5.0), 30, 13);
+  }
+}
+
+TEST(Signposts, SameTriangulationAndLocationsAsIntegerCoordinatesOnCorpusMeshes) {
+  std::size_t found = 0;
+  for (const char* name : {"sphere.off", "hole.off", "fold.off", "joint.off", "cube.off"}) {
+    SCOPED_TRACE(name);
+    Mesh mesh;
+    if (!read_corpus(name, mesh)) continue;
+    ++found;
+    for (const double angle : {25.0, 30.0}) {
+      SCOPED_TRACE(angle);
+      cross_check<IT::Filtered_intrinsic_traits>(mesh, angle, 21);
+    }
+  }
+  if (found == 0) GTEST_SKIP() << "CGAL data meshes not found";
+}
+
+TEST(Signposts, ExactKernelFollowsTheSameOperations) {
+  using Exact = IT::Exact_intrinsic_traits<>;
+  const Mesh mesh = flat_grid(3, 0.0, 1);
+  IT::Signpost_triangulation<Exact> s(mesh);
+  Integer_triangulation<Exact> ic(mesh);
+  const std::vector<Point_3> pts = points_of(mesh);
+  double worst = 0, worst_trace = 0;
+  random_insertions(s, 4, 6);
+  random_insertions(ic, 4, 6);
+  s.flip_to_Delaunay();
+  ic.flip_to_Delaunay();
+  ASSERT_EQ(same_triangulation(s, ic), "");
+  ASSERT_EQ(check_directions(s, 1e-9), "");
+  ASSERT_EQ(compare_locations(s, ic, pts, 1e-9 * diagonal_of(pts), worst, worst_trace), "");
+}
+
+// --- flat inputs: the plane points, computed from the operations' own arguments ------------
+
+TEST(Signposts, OnFlatInputsEveryVertexLiesAtItsPlanePoint) {
+  for (const double jitter : {0.0, 0.3}) {
+    SCOPED_TRACE(jitter);
+    const Mesh mesh = flat_grid(5, jitter, 9);
+    IT::Signpost_triangulation<> s(mesh);
+    std::vector<Point_3> plane = points_of(mesh);  // per intrinsic vertex
+    const std::vector<Point_3> input_points = plane;
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(0.1, 0.9);
+    std::size_t inserted = 0;
+    for (int i = 0; i < 300; ++i) {
+      try {
+        if (i % 2 == 0) {
+          std::uniform_int_distribution<std::size_t> pick(0, s.complex().face_capacity() - 1);
+          const Face_index f(IT::size_type(pick(rng)));
+          const std::array<double, 3> b{u(rng), u(rng), u(rng)};
+          if (s.complex().is_removed(f)) continue;
+          const Halfedge_index h = s.halfedge(f);
+          const Point_3 &a = plane[s.source(h).idx()], &c1 = plane[s.target(h).idx()],
+                        &c2 = plane[s.target(s.next(h)).idx()];
+          const double sum = b[0] + b[1] + b[2];
+          const Point_3 p = a + (b[1] / sum) * (c1 - a) + (b[2] / sum) * (c2 - a);
+          const Vertex_index v = s.insert_in_face(f, b);
+          plane.resize(v.idx() + 1);
+          plane[v.idx()] = p;
+        } else {
+          std::uniform_int_distribution<std::size_t> pick(0, s.complex().edge_capacity() - 1);
+          const Edge_index e(IT::size_type(pick(rng)));
+          const double t = u(rng);
+          if (s.complex().is_removed(e)) continue;
+          const Halfedge_index h = s.halfedge(e);
+          const Point_3 p = plane[s.source(h).idx()] + t * (plane[s.target(h).idx()] - plane[s.source(h).idx()]);
+          const Vertex_index v = s.split_edge(h, t);
+          plane.resize(v.idx() + 1);
+          plane[v.idx()] = p;
+        }
+        ++inserted;
+        if (i % 10 == 9) s.flip_to_Delaunay();
+      } catch (const IT::Invalid_argument&) {
+      }
+    }
+    ASSERT_GT(inserted, 100u);
+    for (const Vertex_index v : s.vertices()) {
+      const Point_3 p = position_3(s.correspondence().input(), input_points, s.correspondence().vertex_location(v));
+      ASSERT_LE(distance(p, plane[v.idx()]), 1e-9) << "vertex " << v.idx();
+      ASSERT_NEAR(p.z(), 0.0, 1e-15);
+    }
+    ASSERT_EQ(check_directions(s, 1e-9), "");
+  }
+}
+
+// The split of an edge that runs along an input edge puts the vertex on that
+// edge (no trace), with directions 0 and pi along it: the case where a trace
+// of the edge would run along input edges and through their vertices.
+TEST(Signposts, SplitsAlongInputEdgesStayOnThem) {
+  const Mesh mesh = curved_grid(4, 2);
+  IT::Signpost_triangulation<> s(mesh);
+  const auto& sp = s.correspondence();
+  std::vector<Edge_index> original;
+  for (const Edge_index e : s.edges()) original.push_back(e);
+  std::size_t on_edge = 0;
+  for (const Edge_index e : original) {
+    const Halfedge_index h = s.halfedge(e);
+    ASSERT_EQ(sp.shared_input_halfedge(s, h), h);  // nothing flipped yet: every edge is its input edge
+    const Vertex_index v = s.split_edge(h, 0.375);
+    const auto& l = sp.vertex_location(v);
+    ASSERT_TRUE(l.is_edge());
+    ASSERT_EQ(IT::Delta_complex::edge(l.halfedge), e);
+    const double t = l.halfedge == h ? l.t : 1 - l.t;
+    ASSERT_DOUBLE_EQ(t, 0.375);
+    ++on_edge;
+  }
+  EXPECT_EQ(on_edge, original.size());
+  // The halves of each split edge run along its input edge too: split them again.
+  std::vector<Halfedge_index> halves;
+  for (const Halfedge_index h : s.halfedges())
+    if (sp.shared_input_halfedge(s, h).is_valid() && !s.is_input_vertex(s.source(h)) && (h.idx() % 2 == 0))
+      halves.push_back(h);
+  ASSERT_FALSE(halves.empty());
+  for (const Halfedge_index h : halves) {
+    const Halfedge_index g = sp.shared_input_halfedge(s, h);
+    const Vertex_index v = s.split_edge(h, 0.5);
+    const auto& l = sp.vertex_location(v);
+    ASSERT_TRUE(l.is_edge());
+    ASSERT_EQ(IT::Delta_complex::edge(l.halfedge), IT::Delta_complex::edge(g));
+  }
+  const std::vector<Point_3> pts = points_of(mesh);
+  Integer_triangulation<IT::Filtered_intrinsic_traits> ic(mesh);
+  for (const Edge_index e : original) ic.split_edge(ic.halfedge(e), 0.375);
+  for (const Halfedge_index h : halves) ic.split_edge(h, 0.5);
+  ASSERT_EQ(same_triangulation(s, ic), "");
+  double worst = 0, worst_trace = 0;
+  ASSERT_EQ(compare_locations(s, ic, pts, 1e-12, worst, worst_trace), "");
+  ASSERT_EQ(check_directions(s, 1e-9), "");
+}
+
+// --- tracing on a flat input ------------------------------------------------------------
+
+// The 3D direction of angle `phi` at a start location of a flat input in the
+// plane z = 0 (counterclockwise seen from +z), from the definition of the
+// angle coordinates.
+template <class S>
+Vector_3 direction_3(const S& sp, const std::vector<Point_3>& pts, const IT::Input_location<double>& l, double phi) {
+  const IT::Delta_complex& in = sp.input();
+  Halfedge_index ref;
+  double a = phi;
+  if (l.is_vertex()) {
+    ref = IT::Delta_complex::opposite(in.halfedge(l.vertex));
+    a = phi * sp.input_angle_sum(l.vertex) / (in.is_border(l.vertex) ? pi : 2 * pi);
+  } else if (l.is_edge()) {
+    ref = l.halfedge;
+  } else {
+    ref = in.halfedge(l.face);
+  }
+  const Vector_3 r = pts[in.target(ref).idx()] - pts[in.source(ref).idx()];
+  const double n = std::sqrt(r.squared_length());
+  const double x = r.x() / n, y = r.y() / n;
+  return Vector_3(x * std::cos(a) - y * std::sin(a), x * std::sin(a) + y * std::cos(a), 0);
+}
+
+TEST(Signposts, TracesOnAFlatInputEndAtTheStraightLinePoint) {
+  for (const double jitter : {0.0, 0.3}) {
+    SCOPED_TRACE(jitter);
+    const Mesh mesh = flat_grid(6, jitter, 5);
+    const std::vector<Point_3> pts = points_of(mesh);
+    IT::Signpost_triangulation<> s(mesh);
+    const auto& sp = s.correspondence();
+    const IT::Delta_complex& in = sp.input();
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(0.05, 0.95), angle(0, 2 * pi), len(0.01, 1.2);
+    std::size_t reached = 0, blocked = 0, through = 0;
+    for (int i = 0; i < 600; ++i) {
+      IT::Input_location<double> start;
+      double phi = angle(rng);
+      const int kind = i % 4;
+      if (kind == 0) {
+        std::uniform_int_distribution<IT::size_type> pick(0, in.face_capacity() - 1);
+        double b0 = u(rng), b1 = u(rng), b2 = u(rng);
+        const double sum = b0 + b1 + b2;
+        start = IT::Input_location<double>::in_face(Face_index(pick(rng)), {b0 / sum, b1 / sum, b2 / sum});
+      } else if (kind == 1) {
+        std::uniform_int_distribution<IT::size_type> pick(0, in.halfedge_capacity() - 1);
+        Halfedge_index g(pick(rng));
+        if (in.is_border(g)) g = IT::Delta_complex::opposite(g);
+        start = IT::Input_location<double>::on_edge(g, u(rng));
+        if (in.is_border(IT::Delta_complex::opposite(g))) phi = phi / 2;  // into the surface
+      } else {
+        std::uniform_int_distribution<IT::size_type> pick(0, in.vertex_capacity() - 1);
+        const Vertex_index w(pick(rng));
+        start = IT::Input_location<double>::at_vertex(w);
+        if (in.is_border(w)) phi = phi / 2;
+        if (kind == 3) {  // along an input edge, or (on the regular grid) through vertices on a diagonal
+          std::uniform_int_distribution<std::size_t> k(0, in.degree(w) - 1);
+          IT::size_type n = 0;
+          for (const Halfedge_index h : in.halfedges_around_target(w))
+            if (n++ == k(rng)) phi = sp.input_angle(IT::Delta_complex::opposite(h));
+        }
+      }
+      const double D = len(rng);
+      const auto tr = sp.trace_on_input(start, phi, D);
+      const Point_3 p0 = position_3(in, pts, start);
+      const Vector_3 d = direction_3(sp, pts, start, phi);
+      const Point_3 expected = p0 + D * d;
+      const Point_3 end = position_3(in, pts, tr.end);
+      through += tr.vertices_passed;
+      const double margin = 1e-9;
+      const bool inside = expected.x() > margin && expected.x() < 1 - margin && expected.y() > margin &&
+                          expected.y() < 1 - margin;
+      if (inside) {
+        ASSERT_EQ(tr.status, IT::Trace_status::reached) << "trace " << i;
+        ASSERT_LE(distance(end, expected), 1e-12) << "trace " << i << " kind " << kind;
+        ASSERT_NEAR(tr.distance, D, 1e-12);
+        // The direction back is the opposite of the direction of travel.
+        if (!tr.end.is_vertex()) {
+          const Vector_3 back = direction_3(sp, pts, tr.end, tr.direction_back);
+          ASSERT_LE(std::sqrt((back + d).squared_length()), 1e-9) << "trace " << i;
+        }
+        ++reached;
+      } else if (tr.status == IT::Trace_status::blocked) {
+        // Stopped on the boundary, on the straight line, before the distance.
+        const bool on_boundary = end.x() < 1e-12 || end.x() > 1 - 1e-12 || end.y() < 1e-12 || end.y() > 1 - 1e-12;
+        ASSERT_TRUE(on_boundary) << "trace " << i << " ended at " << end;
+        ASSERT_LE(distance(end, p0 + tr.distance * d), 1e-12) << "trace " << i;
+        ++blocked;
+      }
+    }
+    EXPECT_GT(reached, 200u);
+    EXPECT_GT(blocked, 50u);
+    if (jitter == 0.0) {
+      EXPECT_GT(through, 0u);  // diagonals of the regular grid run through vertices
+    }
+  }
+}
+
+TEST(Signposts, InputVerticesCannotBeRemoved) {
+  IT::Signpost_triangulation<> s(flat_grid(3, 0.0, 1));
+  EXPECT_THROW(s.remove_vertex(Vertex_index(5)), IT::Invalid_argument);
+}
+
+} // namespace

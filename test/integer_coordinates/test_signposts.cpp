@@ -323,9 +323,9 @@ TEST(Signposts, SameTriangulationAndLocationsAsIntegerCoordinatesOnGeneratedInpu
   }
 }
 
-TEST(Signposts, SameTriangulationAndLocationsAsIntegerCoordinatesOnCorpusMeshes) {
+void cross_check_corpus(const std::vector<std::string>& names) {
   std::size_t found = 0;
-  for (const char* name : {"sphere.off", "hole.off", "fold.off", "joint.off", "cube.off"}) {
+  for (const std::string& name : names) {
     SCOPED_TRACE(name);
     Mesh mesh;
     if (!read_corpus(name, mesh)) continue;
@@ -336,6 +336,19 @@ TEST(Signposts, SameTriangulationAndLocationsAsIntegerCoordinatesOnCorpusMeshes)
     }
   }
   if (found == 0) GTEST_SKIP() << "CGAL data meshes not found";
+}
+
+// anchor.off has a line that rounding passes beside its target vertex, across
+// an edge of that vertex.
+TEST(Signposts, SameTriangulationAndLocationsAsIntegerCoordinatesOnCorpusMeshes) {
+  cross_check_corpus({"sphere.off", "hole.off", "fold.off", "joint.off", "cube.off", "anchor.off"});
+}
+
+TEST(SignpostsSlow, SameTriangulationAndLocationsAsIntegerCoordinatesOnMoreCorpusMeshes) {
+  cross_check_corpus({"mushroom.off", "elephant-with-holes.off", "cylinder.off", "fandisk.off", "knot1.off",
+                      "eight.off", "handle.off", "P.off", "cheese.off", "cow.off", "hand.off", "cube-meshed.off",
+                      "corner_with_hole.off", "holes.off", "bear.off", "beam.off", "blade.off", "cactus.off",
+                      "couplingdown.off", "cross.off", "dragknob.off", "femur.off", "horizons.off"});
 }
 
 TEST(Signposts, ExactKernelFollowsTheSameOperations) {

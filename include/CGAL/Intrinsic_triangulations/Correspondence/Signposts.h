@@ -304,24 +304,23 @@ public:
 
   /// The trace of intrinsic halfedge `h` over the input: from the location of
   /// its source along `angle(h)` for its length. Its end is the location of
-  /// `target(h)` up to rounding. A line that rounding makes pass beside its
-  /// target crosses edges at the target: those crossings (at the target within
-  /// `1e-9` of the length and of the input edge) are not in the result.
+  /// `target(h)` up to rounding. A straight line into a vertex crosses no
+  /// input edge of that vertex on its last stretch, nor one into a point of an
+  /// input edge that edge (in the planar unfolding of the faces around the
+  /// end, both would be segments of the line); crossings of those edges right
+  /// after the start or right before the end are rounding (a line passing
+  /// beside its end), and are not in the result.
   template <class Tri> Trace trace(const Tri& t, Halfedge_index h) const {
     Trace tr = trace_on_input(loc_[t.source(h).idx()], angle_[h.idx()], len(t, h));
-    const Location& target = loc_[t.target(h).idx()];
-    constexpr double tol = 1e-9;
-    while (!tr.crossings.empty()) {
-      const auto& x = tr.crossings.back();
-      const Halfedge_index g = x.input_halfedge;
-      const double s = Traits::to_double(x.t_input);
-      const bool at_target =
-          target.is_vertex() ? (input_.mesh.source(g) == target.vertex && s < tol) ||
-                                   (input_.mesh.target(g) == target.vertex && s > 1 - tol)
-                             : target.is_edge() && Delta_complex::edge(g) == Delta_complex::edge(target.halfedge);
-      if (!(Traits::to_double(x.t_intrinsic) > 1 - tol && at_target)) break;
-      tr.crossings.pop_back();
-    }
+    const Location &source = loc_[t.source(h).idx()], &target = loc_[t.target(h).idx()];
+    const auto at = [&](const Location& l, Halfedge_index g) {
+      if (l.is_vertex()) return input_.mesh.source(g) == l.vertex || input_.mesh.target(g) == l.vertex;
+      return l.is_edge() && Delta_complex::edge(g) == Delta_complex::edge(l.halfedge);
+    };
+    while (!tr.crossings.empty() && at(target, tr.crossings.back().input_halfedge)) tr.crossings.pop_back();
+    std::size_t k = 0;
+    while (k < tr.crossings.size() && at(source, tr.crossings[k].input_halfedge)) ++k;
+    tr.crossings.erase(tr.crossings.begin(), tr.crossings.begin() + std::ptrdiff_t(k));
     return tr;
   }
 

@@ -21,6 +21,7 @@ refuse a removal before anything changed.
 \cgalHasModels{CGAL::Intrinsic_triangulations::No_correspondence}
 \cgalHasModels{CGAL::Intrinsic_triangulations::Tracked_points}
 \cgalHasModels{CGAL::Intrinsic_triangulations::Integer_coordinates}
+\cgalHasModels{CGAL::Intrinsic_triangulations::Signposts}
 \cgalHasModelsEnd
 */
 class CorrespondencePolicy {

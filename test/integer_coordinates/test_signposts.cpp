@@ -563,9 +563,40 @@ TEST(Signposts, TracesOnAFlatInputEndAtTheStraightLinePoint) {
   }
 }
 
-TEST(Signposts, InputVerticesCannotBeRemoved) {
+TEST(Signposts, InputVerticesCannotBeRemovedAndBadStartsAreRefused) {
   IT::Signpost_triangulation<> s(flat_grid(3, 0.0, 1));
   EXPECT_THROW(s.remove_vertex(Vertex_index(5)), IT::Invalid_argument);
+  const auto& sp = s.correspondence();
+  EXPECT_THROW(sp.trace_on_input(IT::Input_location<double>::at_vertex(Vertex_index(99)), 0.0, 1.0),
+               IT::Invalid_argument);
+  EXPECT_THROW(sp.trace_on_input(IT::Input_location<double>::in_face(Face_index(0), {0.2, 0.3, 0.5}), NAN, 1.0),
+               IT::Invalid_argument);
+  EXPECT_THROW(sp.trace_on_input(IT::Input_location<double>::on_edge(Halfedge_index(1000), 0.5), 0.0, 1.0),
+               IT::Invalid_argument);
+}
+
+// Removing a vertex that split a boundary edge joins the two halves again:
+// every halfedge then has its input direction again.
+TEST(Signposts, RemovingABoundarySplitVertexRestoresTheInputDirections) {
+  const Mesh mesh = curved_grid(3, 4);
+  IT::Signpost_triangulation<> s(mesh);
+  const auto& sp = s.correspondence();
+  Edge_index boundary;
+  for (const Edge_index e : s.edges())
+    if (s.is_boundary(e)) { boundary = e; break; }
+  const Vertex_index v = s.split_edge(s.halfedge(boundary), 0.3);
+  ASSERT_TRUE(sp.vertex_location(v).is_edge());
+  ASSERT_EQ(s.degree(v), 3u);
+  ASSERT_TRUE(s.remove_vertex(v));
+  // The joined edge has a new index: each halfedge runs along the input halfedge between its ends.
+  for (const Halfedge_index h : s.halfedges()) {
+    const Halfedge_index g = sp.shared_input_halfedge(s, h);
+    ASSERT_TRUE(g.is_valid()) << "halfedge " << h.idx();
+    ASSERT_EQ(sp.input().source(g), s.source(h));
+    ASSERT_EQ(sp.input().target(g), s.target(h));
+    ASSERT_EQ(sp.angle(h), sp.input_angle(g));
+  }
+  ASSERT_EQ(check_directions(s, 1e-12), "");
 }
 
 } // namespace

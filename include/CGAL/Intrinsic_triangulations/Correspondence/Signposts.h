@@ -296,7 +296,13 @@ public:
   /// rescaled coordinates (`direction_back + pi`), and it stops at the
   /// boundary, at a boundary vertex, or after `max_steps` faces (default four
   /// times the input's faces plus 64).
+  /// \throws Invalid_argument for a location that is not one of the input
+  ///         (index out of range, parameter or coordinates not finite), or a
+  ///         direction or distance that is not finite.
   Trace trace_on_input(const Location& start, double direction, double distance, std::size_t max_steps = 0) const {
+    require_input_location(start);
+    if (!std::isfinite(direction) || !std::isfinite(distance))
+      throw Invalid_argument("trace_on_input needs a finite direction and distance");
     if (max_steps == 0) max_steps = 4 * std::size_t(input_.mesh.number_of_faces()) + 64;
     internal::Input_line_walk<FT> walk(input_, max_steps);
     return walk.run(start, direction, distance);
@@ -346,6 +352,18 @@ private:
     return std::atan2(internal::cross(u, w), internal::dot(u, w));
   }
   static double heading(const Point& u) { return std::atan2(u.y, u.x); }
+
+  void require_input_location(const Location& l) const {
+    const Delta_complex& in = input_.mesh;
+    const auto finite = [](const FT& x) { return std::isfinite(Traits::to_double(x)); };
+    bool ok = false;
+    if (l.is_vertex()) ok = l.vertex.idx() < in.vertex_capacity();
+    else if (l.is_edge()) ok = l.halfedge.idx() < in.halfedge_capacity() && finite(l.t);
+    else if (l.is_face())
+      ok = l.face.idx() < in.face_capacity() && finite(l.barycentric[0]) && finite(l.barycentric[1]) &&
+           finite(l.barycentric[2]);
+    if (!ok) throw Invalid_argument("trace_on_input: the start is not a location of the input");
+  }
 
   double rescale(Vertex_index v) const {
     const Location& l = loc_[v.idx()];

@@ -28,7 +28,7 @@
 // untimed checks ran over; the later steps of the same kernel and input are
 // skipped when the flips timed out (they start with the same flips).
 //
-// Usage: bench_exactness [--families cocircular,scrambled,fan,diamonds,cad] [--small]
+// Usage: bench_exactness [--families cocircular,scrambled,fan,diamonds,cad,random] [--small]
 //                        [--cases SUBSTRING,...] [--kernels double,filtered,exact]
 //                        [--steps flips,subdivision,refine] [--time-limit S] [--memory-limit MB]
 //                        [--corpus DIR] [--corpus-max-faces N] [--format markdown|csv] [--failures-only]
@@ -85,7 +85,7 @@ struct Options {
 
 [[noreturn]] void usage(int code) {
   (code ? std::cerr : std::cout)
-      << "usage: bench_exactness [--families cocircular,scrambled,fan,diamonds,cad] [--small] [--cases S,...]\n"
+      << "usage: bench_exactness [--families cocircular,scrambled,fan,diamonds,cad,random] [--small] [--cases S,...]\n"
          "                       [--kernels double,filtered,exact] [--steps flips,subdivision,refine]\n"
          "                       [--time-limit S] [--memory-limit MB] [--corpus DIR] [--corpus-max-faces N]\n"
          "                       [--format markdown|csv] [--failures-only] [--list]\n";

@@ -13,8 +13,10 @@
 #ifndef INTRINSIC_BENCHMARK_EXACTNESS_FAMILIES_H
 #define INTRINSIC_BENCHMARK_EXACTNESS_FAMILIES_H
 
+#include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include <algorithm>
@@ -246,6 +248,40 @@ inline Case cad_rectangles(int m) {
   return c;
 }
 
+// A double in [0, 1) with 53 random bits, from two raw outputs of the generator.
+inline double random_53_bits(std::mt19937& rng) {
+  const std::uint32_t hi = rng() >> 5, lo = rng() >> 6;
+  return (double(hi) * 67108864.0 + double(lo)) / 9007199254740992.0;
+}
+
+/// random-N: the Delaunay triangulation (CGAL's, exact predicates) of N points
+/// drawn uniformly in the unit square with 53-bit coordinates
+/// (`mt19937(5000 + N)`): about 2N faces, many of them skinny, and a convex
+/// boundary with nearly straight corners; the flat domain whose exact
+/// refinement issue 18 times (about 1000 faces at N = 500).
+inline Case random_points(int n) {
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb>;
+  using DT = CGAL::Delaunay_triangulation_2<K, Tds>;
+  std::mt19937 rng(5000u + std::uint32_t(n));
+  std::vector<Point_2> p;
+  while (int(p.size()) < n) {
+    const double x = random_53_bits(rng), y = random_53_bits(rng);
+    p.emplace_back(x, y);
+  }
+  DT dt;
+  for (std::size_t i = 0; i < p.size(); ++i) dt.insert(p[i])->info() = i;
+  if (dt.number_of_vertices() != p.size()) throw std::logic_error("exactness_families: a repeated random point");
+  Faces f;
+  for (auto fit = dt.finite_faces_begin(); fit != dt.finite_faces_end(); ++fit)
+    f.push_back({fit->vertex(0)->info(), fit->vertex(1)->info(), fit->vertex(2)->info()});  // counterclockwise
+  Case c;
+  c.family = "random";
+  c.name = "random-" + std::to_string(n);
+  c.mesh = mesh_from(p, f);
+  return c;
+}
+
 /// Every generated case, in table order. Sizes of the issue's targets:
 /// scrambled-60 (7200 faces), cocircular-16 (512), fan-cocircular-301 (299).
 inline std::vector<Case> generated_cases() {
@@ -268,6 +304,8 @@ inline std::vector<Case> generated_cases() {
   for (const int h : {10, 20, 30}) add(flat_diamonds(16, h), true);
   add(cad_rectangles(6), true);
   add(cad_rectangles(20), false);
+  add(random_points(60), true);
+  add(random_points(500), false);
   return v;
 }
 

@@ -15,6 +15,7 @@
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/Vector_2.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
 #include <CGAL/Intrinsic_triangulations/internal/Core/local_Delaunay_flips.h>
+#include <CGAL/Intrinsic_triangulations/internal/Refinement/dyadic_steiner_points.h>
 #include <CGAL/Intrinsic_triangulations/internal/Refinement/segments.h>
 #include <CGAL/Intrinsic_triangulations/trace_straight_line.h>
 
@@ -80,7 +81,7 @@ public:
         stats_.max_insertions_reached = true;
         break;
       }
-      refine_face(f);
+      refine_face(f, ev);
       enqueue_touched();
       if constexpr (reports_progress_v<Progress>)
         if ((++steps & 63) == 0) report_progress();
@@ -261,12 +262,17 @@ private:
   }
 
   // ---- one step of Chew's algorithm on a bad face ----
-  void refine_face(Face_index f) {
+  void refine_face(Face_index f, const Evaluation& ev) {
     const Halfedge_index h0 = t_.halfedge(f), h1 = t_.next(h0), h2 = t_.next(h1);
     const double l0 = len(h0), l1 = len(h1), l2 = len(h2);
     const auto [c0, c1, c2] = face_layout(l0, l1, l2);
     const std::optional<P> cc = circumcenter_with_origin(c1, c2);
     if (!cc) { ++stats_.skipped_faces; return; }
+    // How far the inserted point may lie from the circumcenter (c0 is the origin).
+    double tolerance = 0;
+    if constexpr (rounds_steiner_points_v<Traits>)
+      tolerance = circumcenter_tolerance(std::hypot(cc->x, cc->y), (std::min)({l0, l1, l2}), ev.angle_bad,
+                                         s_.min_angle_rad);
     const P dir = *cc - (c0 + c1 + c2) / 3.0;  // from the centroid
     const double dist = std::hypot(dir.x, dir.y);
     const Trace_result r = trace_straight_line(t_, f, {1.0 / 3, 1.0 / 3, 1.0 / 3}, {dir.x, dir.y}, dist,
@@ -277,11 +283,13 @@ private:
       split_segment(Tri::edge(r.blocking_halfedge));
       return;
     case Trace_status::step_limit: ++stats_.skipped_faces; return;
-    case Trace_status::reached: insert_circumcenter(r.face, r.barycentric); return;
+    case Trace_status::reached: insert_circumcenter(r.face, r.barycentric, tolerance); return;
     }
   }
 
-  void insert_circumcenter(Face_index f, std::array<double, 3> b) {
+  // With exact lengths the point is rounded to short dyadic coordinates that
+  // keep it within `tolerance` of b (dyadic_steiner_points.h).
+  void insert_circumcenter(Face_index f, std::array<double, 3> b, double tolerance) {
     // A point this close (in barycentric coordinates) to a side is put on the
     // side: inserted in the face, the sliver next to the side would have an
     // area known only to about sqrt(eps) times the face's (its height is below
@@ -298,6 +306,10 @@ private:
     if (small_count >= 2) { ++stats_.skipped_faces; return; }  // at a vertex: nothing to insert
     Vertex_index v;
     if (small_count == 0) {
+      if constexpr (rounds_steiner_points_v<Traits>) {
+        const Halfedge_index g = t_.halfedge(f);
+        b = dyadic_barycentric(b, (std::max)({len(g), len(t_.next(g)), len(t_.prev(g))}), tolerance, on_side);
+      }
       try {
         v = t_.insert_in_face(f, {Traits::from_double(b[0]), Traits::from_double(b[1]), Traits::from_double(b[2])});
       } catch (const Invalid_argument&) {
@@ -318,6 +330,7 @@ private:
       const double bs = b[(k_min + 1) % 3], bt = b[(k_min + 2) % 3];
       double par = bt / (bs + bt);
       par = (std::min)((std::max)(par, 1e-6), 1 - 1e-6);
+      if constexpr (rounds_steiner_points_v<Traits>) par = dyadic_parameter(par, len(s), tolerance, 1e-6, 1 - 1e-6);
       try {
         v = t_.split_edge(s, Traits::from_double(par));
       } catch (const Invalid_argument&) {

@@ -19,6 +19,7 @@
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/barycentric.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
 #include <CGAL/Intrinsic_triangulations/internal/Core/local_Delaunay_flips.h>
+#include <CGAL/Intrinsic_triangulations/internal/Refinement/dyadic_steiner_points.h>
 #include <CGAL/Intrinsic_triangulations/internal/Refinement/segments.h>
 
 #include <algorithm>
@@ -120,8 +121,11 @@ private:
       st_.flips += flipper_.run(touched_);
       return 0;
     }
-    Vertex_index w = insert_in_star(link, position, x);
-    if (!w.is_valid()) w = insert_in_star(link, position, P{0, 0});  // back where it was
+    // With exact lengths the new point is rounded (dyadic_steiner_points.h) by less than a quarter of
+    // the move that counts as converged, so that the rounding alone never keeps the rounds going.
+    const double tolerance = converged_displacement / 4 * std::sqrt(total);
+    Vertex_index w = insert_in_star(link, position, x, tolerance);
+    if (!w.is_valid()) w = insert_in_star(link, position, P{0, 0}, tolerance);  // back where it was
     if (!w.is_valid()) {
       ++st_.odt_lost_vertices;
       for (const Vertex_index u : ring) flipper_.push_edges_around(u);
@@ -135,9 +139,9 @@ private:
   }
 
   // Inserts the point x of the star's layout in the face of the
-  // retriangulated star holding it.
+  // retriangulated star holding it (with exact lengths, within `tolerance` of x).
   Vertex_index insert_in_star(const std::vector<Halfedge_index>& link,
-                              const std::unordered_map<size_type, P>& position, const P& x) {
+                              const std::unordered_map<size_type, P>& position, const P& x, double tolerance) {
     std::vector<Face_index> faces;
     std::vector<unsigned char> is_link_edge;
     const auto mark = [&](Edge_index e) {
@@ -160,6 +164,7 @@ private:
     }
     Face_index best;
     std::array<double, 3> best_b{0, 0, 0};
+    std::array<P, 3> best_c{};
     double best_min = -1e-12;
     for (const Face_index f : faces) {
       const Halfedge_index fh = t_.halfedge(f);
@@ -175,9 +180,20 @@ private:
       if (!(twice_signed_area(c[0], c[1], c[2]) > 0)) continue;
       const auto b = barycentric<Barycentric_formula::point_in_place_of_corner_over_face>(c, x);
       const double m = (std::min)({b[0], b[1], b[2]});
-      if (m > best_min) { best_min = m; best = f; best_b = b; }
+      if (m > best_min) {
+        best_min = m;
+        best = f;
+        best_b = b;
+        best_c = c;
+      }
     }
     if (!best.is_valid() || !(best_min > 1e-4)) return Vertex_index();  // near a side: see Delaunay_refiner
+    if constexpr (rounds_steiner_points_v<Traits>) {
+      const double longest = std::sqrt((std::max)({squared_distance(best_c[0], best_c[1]),
+                                                   squared_distance(best_c[1], best_c[2]),
+                                                   squared_distance(best_c[2], best_c[0])}));
+      best_b = dyadic_barycentric(best_b, longest, tolerance, 1e-4);
+    }
     try {
       return t_.insert_in_face(best, {Traits::from_double(best_b[0]), Traits::from_double(best_b[1]),
                                       Traits::from_double(best_b[2])});

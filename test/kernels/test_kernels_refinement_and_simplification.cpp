@@ -14,6 +14,10 @@
 //    those segments lie on the input's segments; the angles measured in the
 //    plane are at least the bound; edge lengths are the distances of their
 //    ends (exactly with the exact kernel);
+//  * exact refinement at scale: the same, the vertices placed in the plane from
+//    the coordinates of every insertion as the triangulation hands them to its
+//    policy (dyadic rationals with few bits), Chew's bound tested exactly on
+//    the stored squared lengths;
 //  * simplification: the coarse vertices are input points, so coarse edge
 //    lengths are distances of input points; each prolongation row holds
 //    barycentric coordinates (nonnegative, summing to 1), so it interpolates
@@ -24,6 +28,7 @@
 #include "support/index_names.h"
 
 #include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/No_correspondence.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Tracked_points.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Refinement/delaunay_refine.h>
@@ -34,7 +39,10 @@
 
 #include <gtest/gtest.h>
 
+#include <gmp.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -143,6 +151,132 @@ TYPED_TEST(KernelRefinement, RefinedDomainIsTheConstrainedDelaunayTriangulationO
   }
   EXPECT_GE(smallest, bound - 1e-6);
   EXPECT_NEAR(st.min_angle_deg, smallest, 1e-6);
+}
+
+// A policy that records the barycentric coordinates of every insertion in a face and the
+// parameter of every edge split, as the triangulation hands them to its policy, and places each
+// new vertex in the plane from them (exactly, in the traits' length type): on a flat convex
+// domain every face is the straight triangle of its corners' positions.
+template <class Traits>
+struct Recording_policy : IT::No_correspondence {
+  using FT = typename Traits::FT;
+  std::vector<FT> barycentric_coordinates, split_parameters;
+  std::vector<Position<Traits>> position;  // by vertex index
+  Position<Traits> pending;
+  template <class Tri> void before_insert_in_face(const Tri& t, Face_index f, const std::array<FT, 3>& b) {
+    barycentric_coordinates.insert(barycentric_coordinates.end(), b.begin(), b.end());
+    const Halfedge_index h = t.halfedge(f);
+    const std::array<Vertex_index, 3> c{t.source(h), t.target(h), t.target(t.next(h))};
+    for (int i = 0; i < 2; ++i)
+      pending[i] = b[0] * position[c[0].idx()][i] + b[1] * position[c[1].idx()][i] + b[2] * position[c[2].idx()][i];
+  }
+  template <class Tri> void before_split_edge(const Tri& t, Halfedge_index h, const FT& param) {
+    split_parameters.push_back(param);
+    const Position<Traits>&p = position[t.source(h).idx()], &q = position[t.target(h).idx()];
+    for (int i = 0; i < 2; ++i) pending[i] = (FT(1) - param) * p[i] + param * q[i];
+  }
+  template <class Tri, class V, class F> void after_insert_in_face(const Tri&, V v, F) { place(Vertex_index(v)); }
+  template <class Tri, class V, class E> void after_split_edge(const Tri&, V v, E) { place(Vertex_index(v)); }
+  void place(Vertex_index v) {
+    if (position.size() <= v.idx()) position.resize(std::size_t(v.idx()) + 1);
+    position[v.idx()] = pending;
+  }
+};
+
+// The fraction bits of a dyadic rational (k with x 2^k an odd integer, 0 for integers), -1 if x
+// is not a dyadic rational.
+int dyadic_fraction_bits(const IT::Exact_real& x) {
+  if (!x.is_rational()) return -1;
+  mpz_srcptr den = mpq_denref(x.rational().get_mp());
+  if (mpz_popcount(den) != 1) return -1;
+  return int(mpz_sizeinbase(den, 2)) - 1;
+}
+
+// The unit square with n points drawn uniformly inside (no spacing: close pairs make small
+// features), triangulated by a plain constrained triangulation.
+Flat_domain random_points_in_square(unsigned seed, int n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Flat_domain d;
+  d.name = "unit square with " + std::to_string(n) + " random points, seed " + std::to_string(seed);
+  add_loop(d, {Point(0, 0), Point(1, 0), Point(1, 1), Point(0, 1)});
+  while (int(d.points.size()) < 4 + n) {
+    const Point p(u(rng), u(rng));
+    if (p.x() > 0 && p.y() > 0) d.points.push_back(p);
+  }
+  d.faces = constrained_domain_faces<CT>(d.points, d.boundary, d.constraints);
+  return d;
+}
+
+// Exact refinement at scale: the Steiner points of the exact kernel have short dyadic coordinates
+// (doc/refinement.md, "Steiner points with exact lengths"), so that a refinement needing hundreds
+// of insertions takes rational arithmetic on short numbers; the guarantees are checked exactly.
+TEST(KernelRefinementExact, HundredsOfInsertionsWithShortDyadicSteinerPointsKeepEveryGuarantee) {
+  using Traits = IT::Exact_intrinsic_traits<>;
+  using FT = Traits::FT;
+  using Tri = IT::Intrinsic_triangulation<Traits, Recording_policy<Traits>>;
+  const Flat_domain d = random_points_in_square(4, 60);
+  Tri t(mesh_of(d));
+  for (const Point& p : d.points) t.correspondence().position.push_back(position_of<Traits>(p));
+  const auto st = IT::delaunay_refine(t, IT::parameters::min_angle(30));
+  EXPECT_FALSE(st.max_insertions_reached);
+  EXPECT_EQ(st.bad_faces_left, 0u);
+  EXPECT_EQ(st.exempt_faces(), 0u);  // no input angle below 60 degrees
+  EXPECT_GE(st.inserted_vertices, 300u);
+  EXPECT_GT(st.segment_splits, 0u);
+  ASSERT_EQ(t.check_validity(), "");
+  EXPECT_TRUE(t.is_Delaunay());  // by the exact predicate on the stored lengths (constrained edges aside)
+
+  // Short dyadic coordinates: the circumcenters' rounded to a few bits (53-bit doubles before).
+  const auto& corr = t.correspondence();
+  ASSERT_GE(corr.barycentric_coordinates.size(), 3 * std::size_t(st.circumcenter_insertions) / 2);
+  std::vector<int> bits;
+  for (const auto* list : {&corr.barycentric_coordinates, &corr.split_parameters})
+    for (const FT& x : *list) bits.push_back(dyadic_fraction_bits(x));
+  std::sort(bits.begin(), bits.end());
+  EXPECT_GE(bits.front(), 0) << "a coordinate that is not a dyadic rational";
+  EXPECT_LE(bits[bits.size() / 2], 8) << "median fraction bits";
+  EXPECT_LE(bits.back(), 32) << "most fraction bits";
+
+  // Chew's bound, exactly on the stored lengths: the smallest angle is opposite the shortest side s,
+  // between the sides b and c, and sin^2 = 16 area^2 / (4 b^2 c^2) >= 1/4 at 30 degrees; a relative
+  // margin of 2^-38 for the refiner, which measures the angles in double.
+  std::size_t below_bound = 0;
+  for (const Face_index f : t.faces()) {
+    const Halfedge_index h = t.halfedge(f);
+    std::array<FT, 3> sq{t.length(h).square(), t.length(t.next(h)).square(), t.length(t.prev(h)).square()};
+    std::sort(sq.begin(), sq.end());
+    const FT sixteen_area_squared = FT(4) * sq[1] * sq[2] - (sq[1] + sq[2] - sq[0]) * (sq[1] + sq[2] - sq[0]);
+    if (sixteen_area_squared < (FT(1) - FT(std::ldexp(1.0, -38))) * sq[1] * sq[2]) ++below_bound;
+  }
+  EXPECT_EQ(below_bound, 0u) << "faces below 30 degrees by the exact test";
+
+  // The result is CGAL's constrained Delaunay triangulation of its own vertices, placed in the
+  // plane from the recorded insertions; every stored squared length is exactly the squared
+  // distance of the edge's ends there.
+  std::vector<unsigned> number(t.complex().vertex_capacity(), 0);
+  std::vector<Position<Traits>> pos;
+  std::vector<Point> points;
+  for (const Vertex_index v : t.vertices()) {
+    number[v.idx()] = unsigned(pos.size());
+    pos.push_back(corr.position[v.idx()]);
+    points.emplace_back(Traits::to_double(pos.back()[0]), Traits::to_double(pos.back()[1]));
+  }
+  Edge_set refined_edges;
+  Segments refined_boundary, refined_constraints;
+  std::size_t bad_lengths = 0;
+  for (const Edge_index e : t.edges()) {
+    const Halfedge_index h = t.halfedge(e);
+    const unsigned a = number[t.source(h).idx()], b = number[t.target(h).idx()];
+    refined_edges.insert(upair(a, b));
+    if (!(t.length(e).square() == squared_distance<Traits>(pos[a], pos[b]))) ++bad_lengths;
+    if (t.is_boundary(e)) refined_boundary.emplace_back(a, b);
+    else if (t.is_constrained(e)) refined_constraints.emplace_back(a, b);
+  }
+  EXPECT_EQ(bad_lengths, 0u) << "edges whose squared length is not the squared distance of their ends";
+  const std::string diff =
+      edge_set_difference(refined_edges, constrained_Delaunay_edges(points, refined_boundary, refined_constraints));
+  EXPECT_TRUE(diff.empty()) << diff;
 }
 
 // ===========================================================================

@@ -41,8 +41,9 @@ inline constexpr int max_fraction_bits = 52;
 // there the new vertex is at distance at least B shortest from every vertex,
 // the one property of the circumcenter that the termination and grading
 // arguments use. Half of that radius is left for the rounding of the double
-// layout and walk. Zero (no rounding) when the face is bad by so little that
-// the double evaluation cannot tell the disk's radius from zero.
+// layout and walk. Zero (52 bits, as fine as the double coordinates near 1)
+// when the face is bad by so little that the double evaluation cannot tell
+// the disk's radius from zero.
 inline double circumcenter_tolerance(double R, double shortest, bool angle_bad, double min_angle) {
   double tolerance = R / 16;
   if (angle_bad) {

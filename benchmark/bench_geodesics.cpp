@@ -24,23 +24,14 @@
 #include <cstdio>
 #include <string>
 #include <vector>
+#include "../test/support/geodesic_errors.h"
 
 namespace {
 
 using namespace intrinsic_bench;
 using vertex_descriptor = Mesh::Vertex_index;
 
-double mean_relative_error(const std::vector<double>& d, const std::vector<double>& exact) {
-  const double far = 0.01 * *std::max_element(exact.begin(), exact.end());
-  double sum = 0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < d.size(); ++i)
-    if (exact[i] > far) {
-      sum += std::abs(d[i] - exact[i]) / exact[i];
-      ++n;
-    }
-  return n > 0 ? sum / double(n) : 0;
-}
+using intrinsic_test::mean_relative_error;
 
 struct Run {
   double error = 0;

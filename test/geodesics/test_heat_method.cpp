@@ -27,6 +27,7 @@
 #include <random>
 #include <string>
 #include <vector>
+#include "support/geodesic_errors.h"
 
 namespace {
 
@@ -38,19 +39,7 @@ using Mesh = CGAL::Surface_mesh<Point>;
 using vertex_descriptor = Mesh::Vertex_index;
 using Heat = IT::Heat_method<Mesh>;
 
-// The mean relative error of `d` against `exact` over the vertices farther
-// than 1% of the largest exact distance (the measure of the issue).
-double mean_relative_error(const std::vector<double>& d, const std::vector<double>& exact) {
-  const double far = 0.01 * *std::max_element(exact.begin(), exact.end());
-  double sum = 0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < d.size(); ++i)
-    if (exact[i] > far) {
-      sum += std::abs(d[i] - exact[i]) / exact[i];
-      ++n;
-    }
-  return n > 0 ? sum / double(n) : 0;
-}
+using intrinsic_test::mean_relative_error;
 
 template <class HeatMethod>
 std::vector<double> distances_of(const Mesh& m, HeatMethod& hm) {

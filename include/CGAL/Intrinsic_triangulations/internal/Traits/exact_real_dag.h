@@ -244,13 +244,14 @@ inline std::optional<Sign> sign_of(const Double_interval& i) {
   return std::nullopt;
 }
 
-// The node's MPFR interval at `precision` bits at least (cached: a tighter one is kept). The walk
-// is iterative: expressions measured across many faces are long chains.
-inline const Bigfloat_interval& refine(const Node& root, mpfr_prec_t precision) {
+// Visits the nodes below `root` that `is_done` does not accept, operands first, each once per walk
+// that `visit` makes done. Iterative: expressions measured across many faces are long chains.
+template <class Is_done, class Visit>
+void visit_operands_first(const Node& root, Is_done is_done, Visit visit) {
   std::vector<std::pair<const Node*, bool>> stack{{&root, false}};
   while (!stack.empty()) {
     auto [n, operands_done] = stack.back();
-    if (n->fine && n->fine->precision() >= precision) {
+    if (is_done(*n)) {
       stack.pop_back();
       continue;
     }
@@ -261,57 +262,56 @@ inline const Bigfloat_interval& refine(const Node& root, mpfr_prec_t precision) 
       continue;
     }
     stack.pop_back();
-    auto out = std::make_unique<Bigfloat_interval>(precision);
-    switch (n->op) {
-      case Node::Op::rational: out->set(n->q); break;
-      case Node::Op::root: root_multiple(*out, n->q, n->r); break;
-      case Node::Op::core:  // a user's CORE expression: its interval of doubles, not refined
-        mpfr_set_d(out->lo(), n->approx.inf(), MPFR_RNDD);
-        mpfr_set_d(out->hi(), n->approx.sup(), MPFR_RNDU);
-        break;
-      case Node::Op::add: add(*out, *n->a->fine, *n->b->fine); break;
-      case Node::Op::subtract: subtract(*out, *n->a->fine, *n->b->fine); break;
-      case Node::Op::multiply: multiply(*out, *n->a->fine, *n->b->fine); break;
-      case Node::Op::divide: divide(*out, *n->a->fine, *n->b->fine); break;
-      case Node::Op::negate: negate(*out, *n->a->fine); break;
-      case Node::Op::sqrt: square_root(*out, *n->a->fine); break;
-    }
-    n->fine = std::move(out);
+    visit(*n);
   }
+}
+
+// The node's MPFR interval at `precision` bits at least (cached: a tighter one is kept).
+inline const Bigfloat_interval& refine(const Node& root, mpfr_prec_t precision) {
+  visit_operands_first(
+      root, [&](const Node& n) { return n.fine && n.fine->precision() >= precision; },
+      [&](const Node& n) {
+        auto out = std::make_unique<Bigfloat_interval>(precision);
+        switch (n.op) {
+          case Node::Op::rational: out->set(n.q); break;
+          case Node::Op::root: root_multiple(*out, n.q, n.r); break;
+          case Node::Op::core:  // a user's CORE expression: its interval of doubles, not refined
+            mpfr_set_d(out->lo(), n.approx.inf(), MPFR_RNDD);
+            mpfr_set_d(out->hi(), n.approx.sup(), MPFR_RNDU);
+            break;
+          case Node::Op::add: add(*out, *n.a->fine, *n.b->fine); break;
+          case Node::Op::subtract: subtract(*out, *n.a->fine, *n.b->fine); break;
+          case Node::Op::multiply: multiply(*out, *n.a->fine, *n.b->fine); break;
+          case Node::Op::divide: divide(*out, *n.a->fine, *n.b->fine); break;
+          case Node::Op::negate: negate(*out, *n.a->fine); break;
+          case Node::Op::sqrt: square_root(*out, *n.a->fine); break;
+        }
+        n.fine = std::move(out);
+      });
   return *root.fine;
 }
 
 // The value as a CORE expression (one CORE node per DAG node, shared as in the DAG).
 inline CORE::Expr to_core(const Node& root) {
   std::unordered_map<const Node*, CORE::Expr> done;
-  std::vector<std::pair<const Node*, bool>> stack{{&root, false}};
-  while (!stack.empty()) {
-    auto [n, operands_done] = stack.back();
-    if (done.count(n)) {
-      stack.pop_back();
-      continue;
-    }
-    if (!operands_done && (n->a || n->b)) {
-      stack.back().second = true;
-      if (n->a) stack.push_back({n->a.get(), false});
-      if (n->b) stack.push_back({n->b.get(), false});
-      continue;
-    }
-    stack.pop_back();
-    CORE::Expr e;
-    switch (n->op) {
-      case Node::Op::rational: e = CORE::Expr(n->q); break;
-      case Node::Op::root: e = CORE::Expr(n->q) * CORE::sqrt(CORE::Expr(n->r)); break;
-      case Node::Op::core: e = *n->core; break;
-      case Node::Op::add: e = done.at(n->a.get()) + done.at(n->b.get()); break;
-      case Node::Op::subtract: e = done.at(n->a.get()) - done.at(n->b.get()); break;
-      case Node::Op::multiply: e = done.at(n->a.get()) * done.at(n->b.get()); break;
-      case Node::Op::divide: e = done.at(n->a.get()) / done.at(n->b.get()); break;
-      case Node::Op::negate: e = -done.at(n->a.get()); break;
-      case Node::Op::sqrt: e = CORE::sqrt(done.at(n->a.get())); break;
-    }
-    done.emplace(n, e);
-  }
+  visit_operands_first(
+      root, [&](const Node& n) { return done.count(&n) != 0; },
+      [&](const Node& n) {
+        const auto operand = [&](const Node_ptr& x) -> const CORE::Expr& { return done.at(x.get()); };
+        CORE::Expr e;
+        switch (n.op) {
+          case Node::Op::rational: e = CORE::Expr(n.q); break;
+          case Node::Op::root: e = CORE::Expr(n.q) * CORE::sqrt(CORE::Expr(n.r)); break;
+          case Node::Op::core: e = *n.core; break;
+          case Node::Op::add: e = operand(n.a) + operand(n.b); break;
+          case Node::Op::subtract: e = operand(n.a) - operand(n.b); break;
+          case Node::Op::multiply: e = operand(n.a) * operand(n.b); break;
+          case Node::Op::divide: e = operand(n.a) / operand(n.b); break;
+          case Node::Op::negate: e = -operand(n.a); break;
+          case Node::Op::sqrt: e = CORE::sqrt(operand(n.a)); break;
+        }
+        done.emplace(&n, e);
+      });
   return done.at(&root);
 }
 

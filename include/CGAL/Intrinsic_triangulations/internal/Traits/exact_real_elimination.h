@@ -411,24 +411,13 @@ inline Fraction fraction_of_operation(const Node& n, const Fraction* x, const Fr
 // The node as a fraction of polynomials, cached in the nodes (for the table's epoch).
 inline const Fraction& fraction_of(const Node& root) {
   const unsigned epoch = symbol_table().epoch;
-  std::vector<std::pair<const Node*, bool>> stack{{&root, false}};
-  while (!stack.empty()) {
-    auto [n, operands_done] = stack.back();
-    if (n->fraction && n->fraction_epoch == epoch) {
-      stack.pop_back();
-      continue;
-    }
-    if (!operands_done && (n->a || n->b)) {
-      stack.back().second = true;
-      if (n->a) stack.push_back({n->a.get(), false});
-      if (n->b) stack.push_back({n->b.get(), false});
-      continue;
-    }
-    stack.pop_back();
-    n->fraction = std::make_shared<const Fraction>(
-        fraction_of_operation(*n, n->a ? n->a->fraction.get() : nullptr, n->b ? n->b->fraction.get() : nullptr));
-    n->fraction_epoch = epoch;
-  }
+  visit_operands_first(
+      root, [&](const Node& n) { return n.fraction && n.fraction_epoch == epoch; },
+      [&](const Node& n) {
+        n.fraction = std::make_shared<const Fraction>(
+            fraction_of_operation(n, n.a ? n.a->fraction.get() : nullptr, n.b ? n.b->fraction.get() : nullptr));
+        n.fraction_epoch = epoch;
+      });
   return *root.fraction;
 }
 

@@ -259,6 +259,11 @@ std::vector<double> exact_geodesic_distances(const Mesh& m, vertex_descriptor so
 }
 
 TEST(HeatMethodCorpus, ErrorsAgainstExactGeodesicsMatchOrBeatCGALsHeatMethod) {
+#ifdef INTRINSIC_SANITIZE
+  // The oracle does not pass UBSan: CGAL's Heat_method_3 swaps an uninitialized bool
+  // (Eigen_sparse_matrix::swap, from Surface_mesh_geodesic_distances_3::build()).
+  GTEST_SKIP() << "CGAL's Heat_method_3 reads an uninitialized bool under UBSan";
+#endif
   const fs::path dir = INTRINSIC_CGAL_MESHES_DIR;
   std::size_t ran = 0;
   double ours_sum = 0, cgal_sum = 0;

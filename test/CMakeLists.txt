@@ -34,12 +34,33 @@ endif()
 # --- shared support code -------------------------------------------------
 file(GLOB _intrinsic_support_sources CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp")
+list(FILTER _intrinsic_support_sources EXCLUDE REGEX "/precompiled_headers\\.cpp$")
 if(_intrinsic_support_sources)
   add_library(intrinsic_test_support STATIC ${_intrinsic_support_sources})
   intrinsic_configure_target(intrinsic_test_support)
   target_include_directories(intrinsic_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(intrinsic_test_support PUBLIC GTest::gtest)
   target_compile_definitions(intrinsic_test_support PRIVATE ${_intrinsic_test_definitions})
+endif()
+
+# --- precompiled headers ------------------------------------------------------
+# One precompiled header (support/precompiled_headers.h) built by an object
+# library with the test executables' flags and reused by all of them: it saves
+# the parsing of CGAL, GoogleTest and the package in each translation unit,
+# a third of the sanitizer build. -Winvalid-pch (an error with -Werror) says
+# when a target's flags no longer match it.
+option(INTRINSIC_PRECOMPILED_HEADERS "Precompile the headers common to the tests" ON)
+if(INTRINSIC_PRECOMPILED_HEADERS)
+  add_library(intrinsic_test_precompiled OBJECT support/precompiled_headers.cpp)
+  intrinsic_configure_target(intrinsic_test_precompiled)
+  target_include_directories(intrinsic_test_precompiled PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(intrinsic_test_precompiled PRIVATE GTest::gtest)
+  target_compile_definitions(intrinsic_test_precompiled PRIVATE ${_intrinsic_test_definitions})
+  target_precompile_headers(intrinsic_test_precompiled PRIVATE
+    "${CMAKE_CURRENT_SOURCE_DIR}/support/precompiled_headers.h")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(intrinsic_test_precompiled PRIVATE -Winvalid-pch)
+  endif()
 endif()
 
 # --- one executable per theme ----------------------------------------------
@@ -65,8 +86,17 @@ foreach(_theme IN LISTS _intrinsic_test_children)
     target_link_libraries(${_target} PRIVATE intrinsic_test_support)
   endif()
   target_compile_definitions(${_target} PRIVATE ${_intrinsic_test_definitions})
+  if(INTRINSIC_PRECOMPILED_HEADERS)
+    target_precompile_headers(${_target} REUSE_FROM intrinsic_test_precompiled)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${_target} PRIVATE -Winvalid-pch)
+    endif()
+  endif()
   if(TARGET intrinsic)
-    add_dependencies(${_target} intrinsic)
+    # The tests run the CLI; only the link waits for it, not the compilation
+    # (add_dependencies would hold every test translation unit until the CLI,
+    # the longest one, is built).
+    set_property(TARGET ${_target} APPEND PROPERTY LINK_DEPENDS "$<TARGET_FILE:intrinsic>")
   endif()
   gtest_discover_tests(${_target}
     TEST_FILTER "-*Slow*"

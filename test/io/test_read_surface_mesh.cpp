@@ -13,8 +13,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
@@ -23,6 +25,12 @@
 
 #ifndef INTRINSIC_TEST_DATA_DIR
 #define INTRINSIC_TEST_DATA_DIR "test/data"
+#endif
+#ifndef INTRINSIC_SOURCE_DIR
+#define INTRINSIC_SOURCE_DIR "."
+#endif
+#ifndef INTRINSIC_BINARY_DIR
+#define INTRINSIC_BINARY_DIR "."
 #endif
 #ifndef INTRINSIC_CGAL_MESHES_DIR
 #define INTRINSIC_CGAL_MESHES_DIR "/tmp/cgaldata/data/meshes"
@@ -450,3 +458,95 @@ TEST(ReadSurfaceMesh, RepairMergesDuplicatePointsWithMapping) {
   EXPECT_EQ(check_against_soup(data("io/duplicate_points.off"), m, r), "");
 }
 
+
+// ---------------------------------------------------------------------------
+// The single pass over ASCII OFF files
+
+namespace {
+
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// An ASCII OFF file is parsed once, by the pre-validation, which must give the
+// soup CGAL's `read_OFF()` gives, point for point (the same doubles) and
+// polygon for polygon; what it accepts CGAL's reader must accept.
+std::string compare_single_pass_with_CGAL(const fs::path& file, bool& compared) {
+  compared = false;
+  const std::string bytes = file_bytes(file);
+  ITIO::internal::Soup ours;
+  bool filled = false;
+  try {
+    filled = ITIO::internal::validate_off(file.string(), bytes, &ours);
+  } catch (const IT::Intrinsic_error&) {
+    return "";  // rejected before any reader runs
+  }
+  if (!filled) return "";
+  ITIO::internal::Soup cgal;
+  bool cgal_ok = false;
+  try {
+    cgal_ok = ITIO::internal::read_soup_with_CGAL("off", bytes, cgal);
+  } catch (const std::exception& e) {
+    return "CGAL's reader throws (" + std::string(e.what()) + ") on a file the single pass accepts";
+  }
+  if (!cgal_ok) return "CGAL's reader fails on a file the single pass accepts";
+  compared = true;
+  if (ours.points != cgal.points) return "the points differ from CGAL's";
+  if (ours.polygons != cgal.polygons) return "the polygons differ from CGAL's";
+  return "";
+}
+
+}  // namespace
+
+TEST(ReadSurfaceMesh, AsciiOffIsParsedOnceIntoTheSoupOfCGALsReader) {
+  std::vector<fs::path> files;
+  for (const fs::path& dir : {fs::path(INTRINSIC_TEST_DATA_DIR), fs::path(INTRINSIC_SOURCE_DIR) / "test/fuzz/corpus/off"})
+    if (fs::is_directory(dir))
+      for (const auto& entry : fs::recursive_directory_iterator(dir))
+        if (entry.is_regular_file()) files.push_back(entry.path());
+  // the header variants and layouts CGAL's reader knows, written here
+  const std::string tetra_v = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  const std::vector<std::pair<std::string, std::string>> variants = {
+      {"plain", "OFF\n4 4 6\n" + tetra_v + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"},
+      {"comments", "# c\nOFF # after\n# between\n4 4 0\n0.5 0 0 # v\n1e0 0 0\n0 1.000000000000000111 0\n0 0 .5\n"
+                   "3 0 2 1\n# x\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"},
+      {"coff", "COFF\n4 4 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n0 0 1 9 9 9 255\n"
+               "3 0 2 1 1 0 0\n3 0 1 3 0 1 0\n3 0 3 2 0 0 1\n3 1 2 3 0.5 0.5 0.5\n"},
+      {"noff", "NOFF\n4 4 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n0 0 1 0 0 1\n"
+               "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"},
+      {"stoff", "STOFF\n4 4 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n0 0 1 1 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"},
+      {"counts_on_the_header_line", "OFF 4 4 0 " + std::string("0 0 0\n1 0 0\n0 1 0\n0 0 1\n") +
+                                   "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3"},
+      {"quads_crlf", "OFF\r\n4 1 0\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n4 0 1 2 3\r\n"},
+      {"signs_and_exponents", "OFF\n3 1 0\n-1.5e-3 +2 3E2\n-0 0.1 1e-310\n7 -8 9\n3 0 1 2\n"}};
+  const fs::path dir = fs::path(INTRINSIC_BINARY_DIR) / "test_single_pass_off";
+  fs::create_directories(dir);
+  for (const auto& [name, text] : variants) {
+    const fs::path p = dir / (name + ".off");
+    std::ofstream(p, std::ios::binary) << text;
+    files.push_back(p);
+  }
+  std::size_t compared = 0;
+  for (const fs::path& file : files) {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext != ".off" && file.parent_path().filename() != "off") continue;  // the fuzz corpus has no extensions
+    bool was_compared = false;
+    EXPECT_EQ(compare_single_pass_with_CGAL(file, was_compared), "") << file;
+    if (was_compared) ++compared;
+  }
+  // every written variant is compared, and some files of the repository
+  EXPECT_GE(compared, variants.size() + 10);
+}
+
+TEST(ReadSurfaceMesh, ReportsHowLongEachStepOfTheReadingTook) {
+  Mesh m;
+  const auto r = ITIO::read_surface_mesh(data("io/quad_grid.off"), m);
+  const auto& t = r.time_ms;
+  for (const double ms : {t.read, t.parse, t.checks, t.repair, t.build}) {
+    EXPECT_GE(ms, 0.0);
+    EXPECT_LT(ms, 60e3);
+  }
+  EXPECT_GT(t.parse + t.checks + t.build, 0.0);
+}

@@ -73,6 +73,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <exception>
@@ -80,6 +81,7 @@
 #include <fstream>
 #include <ios>
 #include <new>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -159,6 +161,17 @@ struct Read_report {
   /// It is non-decreasing: output triangles follow file face order, and the
   /// triangles of a triangulated polygon are consecutive.
   std::vector<std::size_t> face_to_file_face;
+
+  /// Wall-clock milliseconds of the steps of the reading.
+  struct Phase_times {
+    double read = 0;    ///< the file's bytes into memory
+    double parse = 0;   ///< the format's checks and the polygon soup (one pass for ASCII OFF)
+    double checks = 0;  ///< indices, finite points, and whether the soup is an oriented manifold mesh
+    double repair = 0;  ///< repair, isolated vertices and the triangulation of polygons (0 when not needed)
+    double build = 0;   ///< the halfedge structure and its validation
+  };
+  /// How long each step of the reading took.
+  Phase_times time_ms;
 
   /// Returns `true` if anything at all was changed with respect to the file
   /// (repair, isolated vertex removal or polygon triangulation).
@@ -263,7 +276,13 @@ inline bool read_soup_with_CGAL(const std::string& ext, const std::string& data,
   return ::CGAL::IO::read_OBJ(obj, soup.points, soup.polygons, np);
 }
 
+using Read_clock = std::chrono::steady_clock;
+inline double ms_between(Read_clock::time_point a, Read_clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
 inline void read_soup(const std::string& path, Soup& soup, Read_report& rep) {
+  const Read_clock::time_point t0 = Read_clock::now();
   check_input_file(path);
   const std::string ext = lower_extension(path);
   if (ext != "off" && ext != "obj" && ext != "ply" && ext != "stl")
@@ -275,14 +294,18 @@ inline void read_soup(const std::string& path, Soup& soup, Read_report& rep) {
   if (only_whitespace(data.data(), data.data() + data.size()))
     fail<Input_error>(path, "the file is empty (whitespace only)");
 
+  const Read_clock::time_point t1 = Read_clock::now();
+  rep.time_ms.read = ms_between(t0, t1);
+
   Ply_layout ply;
-  if (ext == "off") validate_off(path, data);
+  bool parsed = false;
+  if (ext == "off") parsed = validate_off(path, data, &soup);
   else if (ext == "obj") validate_obj(path, data);
   else if (ext == "ply") ply = validate_ply(path, data);
 
   if (ext == "stl") {
     read_stl(path, data, soup);
-  } else {
+  } else if (!parsed) {
     bool ok = false;
     std::string failure;
     try {
@@ -313,6 +336,7 @@ inline void read_soup(const std::string& path, Soup& soup, Read_report& rep) {
   for (std::size_t i = 0; i < soup.polygons.size(); ++i) soup.polygon_origin[i] = i;
   for (const Soup_polygon& poly : soup.polygons)
     if (poly.size() > 3) ++rep.file_polygons;
+  rep.time_ms.parse = ms_between(t1, Read_clock::now());
 }
 
 template <class Point, bool same = std::is_same<Point, Soup_point>::value>
@@ -326,8 +350,10 @@ struct Point_converter<Point, false> {
   Point operator()(const Soup_point& p) const { return conv(p); }
 };
 
+// `checked`: the corners of `soup` if it passed is_oriented_manifold_soup() unchanged.
 template <class Mesh>
-void build_mesh(const std::string& path, const Soup& soup, Mesh& out, Read_report& rep) {
+void build_mesh(const std::string& path, const Soup& soup, Mesh& out, Read_report& rep,
+                const Soup_corners* checked = nullptr) {
   using GT = boost::graph_traits<Mesh>;
   using vertex_descriptor = typename GT::vertex_descriptor;
   using face_descriptor = typename GT::face_descriptor;
@@ -354,7 +380,7 @@ void build_mesh(const std::string& path, const Soup& soup, Mesh& out, Read_repor
     put(vindex, v, i);
     vds.push_back(v);
   }
-  const std::vector<face_descriptor> fds = add_soup_faces(path, soup, vds, out);
+  const std::vector<face_descriptor> fds = add_soup_faces(path, soup, vds, out, checked);
   for (std::size_t f = 0; f < fds.size(); ++f) put(findex, fds[f], f);
 
   // -- validation
@@ -464,14 +490,25 @@ Read_report read_surface_mesh(const std::string& path, Mesh& out, const Read_opt
   rep.path = path;
   internal::Soup soup;
   internal::read_soup(path, soup, rep);
+  using internal::ms_between;
+  const internal::Read_clock::time_point t0 = internal::Read_clock::now();
   internal::validate_soup(path, soup);
-  if (!internal::is_oriented_manifold_soup(soup.polygons)) {
+  std::optional<internal::Soup_corners> corners(std::in_place, soup.polygons);
+  const bool mesh_as_is = internal::is_oriented_manifold_soup(soup.polygons, *corners);
+  const internal::Read_clock::time_point t1 = internal::Read_clock::now();
+  rep.time_ms.checks = ms_between(t0, t1);
+  if (!mesh_as_is) {
+    corners.reset();
     if (!opts.repair) internal::diagnose_connectivity(path, soup);
     internal::record(internal::repair_soup(path, soup, opts.allow_non_manifold_vertex_split), rep);
   }
   rep.removed_isolated_vertices = internal::remove_isolated_points(soup);
   internal::record(internal::triangulate_soup(path, soup), rep);
-  internal::build_mesh(path, soup, out, rep);
+  if (rep.removed_isolated_vertices > 0 || rep.triangulated_polygons > 0) corners.reset();  // other polygons now
+  const internal::Read_clock::time_point t2 = internal::Read_clock::now();
+  rep.time_ms.repair = ms_between(t1, t2);
+  internal::build_mesh(path, soup, out, rep, corners ? &*corners : nullptr);
+  rep.time_ms.build = ms_between(t2, internal::Read_clock::now());
   return rep;
 }
 

@@ -12,6 +12,7 @@
 // naming the line and the problem; what it accepts is left to CGAL's reader.
 
 #include <CGAL/Intrinsic_triangulations/IO/internal/read_errors.h>
+#include <CGAL/Intrinsic_triangulations/IO/internal/soup.h>
 #include <CGAL/Intrinsic_triangulations/IO/internal/text_scanning.h>
 
 #include <algorithm>
@@ -60,7 +61,12 @@ inline void find_line_end_and_comment(const char* ls, const char* e, const char*
   if (!ce) ce = le;
 }
 
-inline void validate_off(const std::string& path, const std::string& data) {
+// Checks an OFF file. When `soup` is given and the file is ASCII OFF without
+// homogeneous coordinates, also stores its points and polygons there, as
+// CGAL's `read_OFF()` would read them (the first three numbers of a vertex
+// line; the indices of a face line), and returns `true`: the file is then
+// parsed once. Otherwise CGAL's reader is still to run.
+inline bool validate_off(const std::string& path, const std::string& data, Soup* soup = nullptr) {
   const char* const b = data.data();
   const char* const e = b + data.size();
   const Line_numbers lines{b};
@@ -185,7 +191,7 @@ inline void validate_off(const std::string& path, const std::string& data) {
                                                std::to_string(nv - 1) + ")");
       }
     }
-    return;
+    return false;
   }
 
   // CGAL converts a color to unsigned char (integers as they are, other
@@ -207,6 +213,14 @@ inline void validate_off(const std::string& path, const std::string& data) {
   bool vcolor_seen = false;
   Number_status stop;
   const char* stop_at;
+  const bool fill = soup != nullptr && !homogeneous;
+  if (fill) {
+    // the declared counts bound by what the file can hold (a vertex line has at least 6 bytes)
+    soup->points.clear();
+    soup->polygons.clear();
+    soup->points.reserve(std::min(static_cast<std::size_t>(nv), data.size() / 6));
+    soup->polygons.reserve(std::min(static_cast<std::size_t>(nf), data.size() / 8));
+  }
   for (long long i = 0; i < nv; ++i) {
     skip_comment_OFF(p, e);
     if (p >= e)
@@ -247,6 +261,7 @@ inline void validate_off(const std::string& path, const std::string& data) {
         if (color_entries >= 3) check_color(&entries[required], where());
       }
     }
+    if (fill) soup->points.emplace_back(entries[0], entries[1], entries[2]);
     p = le;
   }
 
@@ -310,8 +325,13 @@ inline void validate_off(const std::string& path, const std::string& data) {
         if (color_entries >= 3) check_color(&entries[k + 1], where());
       }
     }
+    if (fill) {
+      soup->polygons.emplace_back(k);
+      for (std::size_t t = 0; t < k; ++t) soup->polygons.back()[t] = static_cast<std::size_t>(entries[t + 1]);
+    }
     p = le;
   }
+  return fill;
 }
 
 // ---------------------------------------------------------------------------

@@ -75,68 +75,116 @@ struct Pair_hash {
   }
 };
 
+// The corners of a soup's polygons grouped by vertex (compressed rows): corner
+// `c` of polygon `f` at position `t` is `first[f] + t`, at vertex `vertex[c]`,
+// with the side from it to the polygon's next corner `next[c]`. The sides
+// leaving each vertex are sorted by their other end, so that the side a -> b is
+// found by a binary search among a's: linear time and memory in the soup,
+// without the node allocations and cache misses of a hash map of edges.
+struct Soup_corners {
+  static constexpr std::size_t none = std::size_t(-1);
+  std::vector<std::size_t> first;   // first corner of each polygon, and the total
+  std::vector<std::size_t> vertex;  // vertex of each corner
+  std::vector<std::size_t> next;    // the next corner of the same polygon
+  std::vector<std::size_t> row;     // row[v] .. row[v + 1]: the sides leaving v
+  std::vector<std::pair<std::size_t, std::size_t>> leaving;  // (other end, corner), sorted per row
+  std::vector<std::size_t> twin;    // after find_twins(): the corner of the opposite side, or `none`
+
+  explicit Soup_corners(const std::vector<Soup_polygon>& polygons) {
+    first.assign(polygons.size() + 1, 0);
+    std::size_t max_id = 0;
+    for (std::size_t f = 0; f < polygons.size(); ++f) {
+      first[f + 1] = first[f] + polygons[f].size();
+      for (std::size_t id : polygons[f]) max_id = std::max(max_id, id);
+    }
+    const std::size_t corners = first.back();
+    vertex.resize(corners);
+    next.resize(corners);
+    row.assign(corners == 0 ? 1 : max_id + 2, 0);
+    for (std::size_t f = 0; f < polygons.size(); ++f) {
+      const std::size_t c0 = first[f], n = polygons[f].size();
+      for (std::size_t t = 0; t < n; ++t) {
+        vertex[c0 + t] = polygons[f][t];
+        next[c0 + t] = t + 1 == n ? c0 : c0 + t + 1;
+        ++row[polygons[f][t] + 1];
+      }
+    }
+    for (std::size_t v = 1; v < row.size(); ++v) row[v] += row[v - 1];
+    leaving.resize(corners);
+    std::vector<std::size_t> fill(row.begin(), row.end() - 1);
+    for (std::size_t c = 0; c < corners; ++c) leaving[fill[vertex[c]]++] = {vertex[next[c]], c};
+    for (std::size_t v = 0; v + 1 < row.size(); ++v)
+      if (row[v + 1] - row[v] > 1) std::sort(leaving.begin() + row[v], leaving.begin() + row[v + 1]);
+  }
+  std::size_t size() const { return vertex.size(); }
+  // the corner at a of a side a -> b (the first in soup order if several), or `none`
+  std::size_t side(std::size_t a, std::size_t b) const {
+    if (a + 1 >= row.size()) return none;
+    const auto lo = leaving.begin() + row[a], hi = leaving.begin() + row[a + 1];
+    const auto it = std::lower_bound(lo, hi, std::make_pair(b, std::size_t(0)));
+    return it != hi && it->first == b ? it->second : none;
+  }
+  // whether some side a -> b appears twice
+  bool has_repeated_side() const {
+    for (std::size_t k = 0; k + 1 < leaving.size(); ++k)
+      if (leaving[k].first == leaving[k + 1].first && vertex[leaving[k].second] == vertex[leaving[k + 1].second])
+        return true;
+    return false;
+  }
+  void find_twins() {
+    twin.resize(size());
+    for (std::size_t c = 0; c < size(); ++c) twin[c] = side(vertex[next[c]], vertex[c]);
+  }
+};
+
 // Whether the polygons form an oriented manifold polygon mesh: the test of
 // `CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh()` (at least
 // 3 distinct vertices per polygon, no oriented edge twice, at most two
 // polygons on an edge, the polygons around each vertex one fan), in linear
-// expected time: CGAL's keeps the edges leaving a vertex in a sorted vector,
-// whose insertions are quadratic in the valence of a vertex. Here the corners
-// at each vertex are joined across the edges they share (union-find), and each
-// vertex must have its corners in one class.
-inline bool is_oriented_manifold_soup(const std::vector<Soup_polygon>& polygons) {
-  std::vector<std::size_t> first(polygons.size() + 1, 0);  // first corner of each polygon
-  std::size_t max_id = 0;
-  for (std::size_t f = 0; f < polygons.size(); ++f) {
-    if (polygons[f].size() < 3) return false;
-    first[f + 1] = first[f] + polygons[f].size();
-    for (std::size_t id : polygons[f]) max_id = std::max(max_id, id);
-  }
-  const std::size_t corners = first.back();
-  if (corners == 0) return true;
-  std::vector<std::size_t> vertex_of(corners);
-  std::unordered_map<std::pair<std::size_t, std::size_t>, std::size_t, Pair_hash> corner_of_edge;  // (a, b) -> corner at a
-  corner_of_edge.reserve(corners);
+// time: CGAL's keeps the edges leaving a vertex in a sorted vector, whose
+// insertions are quadratic in the valence of a vertex. Here the corners at
+// each vertex are joined across the edges they share (union-find), and each
+// vertex must have its corners in one class. `corners` are those of
+// `polygons`; their twins are found on the way (unless the test fails early).
+inline bool is_oriented_manifold_soup(const std::vector<Soup_polygon>& polygons, Soup_corners& corners) {
   std::vector<std::size_t> sorted;
-  for (std::size_t f = 0; f < polygons.size(); ++f) {
-    const Soup_polygon& poly = polygons[f];
+  for (const Soup_polygon& poly : polygons) {
+    if (poly.size() < 3) return false;
     sorted.assign(poly.begin(), poly.end());
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) return false;
-    for (std::size_t t = 0; t < poly.size(); ++t) {
-      vertex_of[first[f] + t] = poly[t];
-      if (!corner_of_edge.emplace(std::make_pair(poly[t], poly[(t + 1) % poly.size()]), first[f] + t).second)
-        return false;
-    }
   }
-  std::vector<std::size_t> parent(corners);
-  for (std::size_t c = 0; c < corners; ++c) parent[c] = c;
+  const std::size_t n = corners.size();
+  if (n == 0) return true;
+  if (corners.has_repeated_side()) return false;
+  corners.find_twins();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t c = 0; c < n; ++c) parent[c] = c;
   const auto find = [&](std::size_t c) {
     while (parent[c] != c) c = parent[c] = parent[parent[c]];
     return c;
   };
   const auto unite = [&](std::size_t a, std::size_t b) { parent[find(a)] = find(b); };
-  for (std::size_t f = 0; f < polygons.size(); ++f) {
-    const Soup_polygon& poly = polygons[f];
-    const std::size_t n = poly.size();
-    for (std::size_t t = 0; t < n; ++t) {
-      const auto twin = corner_of_edge.find(std::make_pair(poly[(t + 1) % n], poly[t]));
-      if (twin == corner_of_edge.end()) continue;
-      // the twin runs b -> a in polygon g: its corner at b, and the next one, at a
-      const std::size_t at_b = twin->second;
-      std::size_t g = static_cast<std::size_t>(std::upper_bound(first.begin(), first.end(), at_b) - first.begin()) - 1;
-      const std::size_t at_a = (at_b + 1 == first[g + 1]) ? first[g] : at_b + 1;
-      unite(first[f] + t, at_a);
-      unite(first[f] + (t + 1) % n, at_b);
-    }
+  for (std::size_t c = 0; c < n; ++c) {
+    // the twin runs b -> a: its corner at b, and the next one, at a
+    const std::size_t at_b = corners.twin[c];
+    if (at_b == Soup_corners::none) continue;
+    unite(c, corners.next[at_b]);
+    unite(corners.next[c], at_b);
   }
-  std::vector<std::size_t> class_of_vertex(max_id + 1, corners);
-  for (std::size_t c = 0; c < corners; ++c) {
-    std::size_t& k = class_of_vertex[vertex_of[c]];
+  std::vector<std::size_t> class_of_vertex(corners.row.size(), n);
+  for (std::size_t c = 0; c < n; ++c) {
+    std::size_t& k = class_of_vertex[corners.vertex[c]];
     const std::size_t r = find(c);
-    if (k == corners) k = r;
+    if (k == n) k = r;
     else if (k != r) return false;
   }
   return true;
+}
+
+inline bool is_oriented_manifold_soup(const std::vector<Soup_polygon>& polygons) {
+  Soup_corners corners(polygons);
+  return is_oriented_manifold_soup(polygons, corners);
 }
 
 }  // namespace internal

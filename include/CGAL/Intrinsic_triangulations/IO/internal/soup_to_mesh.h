@@ -20,8 +20,8 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <cstddef>
+#include <optional>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -37,75 +37,72 @@ namespace internal {
 template <class Mesh>
 std::vector<typename boost::graph_traits<Mesh>::face_descriptor> add_soup_faces(
     const std::string& path, const Soup& soup,
-    const std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>& vds, Mesh& g) {
+    const std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>& vds, Mesh& g,
+    const Soup_corners* checked = nullptr) {
   using GT = boost::graph_traits<Mesh>;
   using halfedge_descriptor = typename GT::halfedge_descriptor;
   using face_descriptor = typename GT::face_descriptor;
-  using Key = std::pair<std::size_t, std::size_t>;
 
-  std::size_t sides = 0;
-  for (const Soup_polygon& poly : soup.polygons) sides += poly.size();
-  // per edge: the halfedge in the direction of its first face, and whether each side has a face
-  std::unordered_map<Key, std::size_t, Pair_hash> edge_of;
-  edge_of.reserve(sides);
-  std::vector<halfedge_descriptor> first;
-  std::vector<Key> ends;  // (source, target) soup points of `first`
-  std::vector<char> has_face[2];
-  first.reserve(sides);
-  ends.reserve(sides);
+  // the corners of a soup that passed is_oriented_manifold_soup() (with their twins), or made here
+  std::optional<Soup_corners> own;
+  if (checked == nullptr) {
+    own.emplace(soup.polygons);
+    own->find_twins();
+  }
+  const Soup_corners& corners = checked != nullptr ? *checked : *own;
+  // per corner, the halfedge of its side; an edge is made at the first of its two sides in soup order
+  std::vector<halfedge_descriptor> side_halfedge(corners.size(), GT::null_halfedge());
+  struct Made_edge {
+    halfedge_descriptor h;  // in the direction of its first face
+    std::size_t corner;     // the corner of that face at its source
+  };
+  std::vector<Made_edge> made;
+  made.reserve(corners.size() / 2 + 1);
   std::vector<face_descriptor> faces_out;
   faces_out.reserve(soup.polygons.size());
-  std::vector<halfedge_descriptor> hs;
   for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
-    const Soup_polygon& poly = soup.polygons[f];
-    const std::size_t n = poly.size();
-    hs.resize(n);
-    for (std::size_t t = 0; t < n; ++t) {
-      const std::size_t a = poly[t], c = poly[(t + 1) % n];
-      const Key key = a < c ? Key(a, c) : Key(c, a);
-      const auto ins = edge_of.emplace(key, first.size());
-      if (ins.second) {
-        const halfedge_descriptor h = halfedge(add_edge(g), g);
-        set_target(h, vds[c], g);
-        set_target(opposite(h, g), vds[a], g);
-        first.push_back(h);
-        ends.emplace_back(a, c);
-        has_face[0].push_back(1);
-        has_face[1].push_back(0);
-        hs[t] = h;
+    const std::size_t n = soup.polygons[f].size();
+    for (std::size_t c = corners.first[f]; c < corners.first[f + 1]; ++c) {
+      const std::size_t a = corners.vertex[c], b = corners.vertex[corners.next[c]];
+      const std::size_t twin = corners.twin[c];
+      if (checked == nullptr && corners.side(a, b) != c)  // a side a -> b met twice
+        fail<Invalid_connectivity>(path, "face " + std::to_string(soup.polygon_origin[f]) +
+                                             " could not be added to the mesh (non-manifold or "
+                                             "inconsistently oriented edge)");
+      if (twin != Soup_corners::none && side_halfedge[twin] != GT::null_halfedge()) {
+        side_halfedge[c] = opposite(side_halfedge[twin], g);
       } else {
-        const std::size_t e = ins.first->second;
-        if (has_face[1][e] || ends[e].second != a)
-          fail<Invalid_connectivity>(path, "face " + std::to_string(soup.polygon_origin[f]) +
-                                               " could not be added to the mesh (non-manifold or "
-                                               "inconsistently oriented edge)");
-        has_face[1][e] = 1;
-        hs[t] = opposite(first[e], g);
+        const halfedge_descriptor h = halfedge(add_edge(g), g);
+        set_target(h, vds[b], g);
+        set_target(opposite(h, g), vds[a], g);
+        made.push_back({h, c});
+        side_halfedge[c] = h;
       }
     }
     const face_descriptor fd = add_face(g);
+    const std::size_t c0 = corners.first[f];
     for (std::size_t t = 0; t < n; ++t) {
-      set_face(hs[t], fd, g);
-      set_next(hs[t], hs[(t + 1) % n], g);
-      set_halfedge(target(hs[t], g), hs[t], g);
+      const halfedge_descriptor h = side_halfedge[c0 + t];
+      set_face(h, fd, g);
+      set_next(h, side_halfedge[c0 + (t + 1) % n], g);
+      set_halfedge(target(h, g), h, g);
     }
-    set_halfedge(fd, hs[n - 1], g);
+    set_halfedge(fd, side_halfedge[c0 + n - 1], g);
     faces_out.push_back(fd);
   }
   // border: each border halfedge continues with the border halfedge leaving its target
   std::vector<halfedge_descriptor> border_out(soup.points.size(), GT::null_halfedge());
   std::vector<std::pair<halfedge_descriptor, std::size_t>> border;  // (halfedge, its target point)
-  for (std::size_t e = 0; e < first.size(); ++e)
-    for (int side = 0; side < 2; ++side) {
-      if (has_face[side][e]) continue;
-      const halfedge_descriptor h = side == 0 ? first[e] : opposite(first[e], g);
-      const std::size_t from = side == 0 ? ends[e].first : ends[e].second;
-      set_face(h, GT::null_face(), g);
-      if (border_out[from] != GT::null_halfedge())
-        fail<Invalid_connectivity>(path, "the faces around a vertex do not form one fan (non-manifold vertex)");
-      border_out[from] = h;
-      border.emplace_back(h, side == 0 ? ends[e].second : ends[e].first);
-    }
+  for (const Made_edge& e : made) {
+    if (corners.twin[e.corner] != Soup_corners::none) continue;  // a face on both sides
+    const std::size_t source = corners.vertex[e.corner], target = corners.vertex[corners.next[e.corner]];
+    const halfedge_descriptor h = opposite(e.h, g);
+    set_face(h, GT::null_face(), g);
+    if (border_out[target] != GT::null_halfedge())
+      fail<Invalid_connectivity>(path, "the faces around a vertex do not form one fan (non-manifold vertex)");
+    border_out[target] = h;
+    border.emplace_back(h, source);
+  }
   for (const auto& hb : border) {
     set_next(hb.first, border_out[hb.second], g);
     set_halfedge(target(hb.first, g), hb.first, g);

@@ -47,7 +47,9 @@ inline Number_status parse_double(const char*& p, const char* e, double& v) {
   {
     const char* w = q;
     if (w < tok_end && (*w == '+' || *w == '-')) ++w;
+    const char first = w < tok_end ? static_cast<char>(std::tolower(static_cast<unsigned char>(*w))) : '0';
     std::string word;
+    if (first == 'n' || first == 'i')  // the words below; the test runs for every number of a file
     for (const char* c = w; c < tok_end && word.size() < 9; ++c)
       word += static_cast<char>(std::tolower(static_cast<unsigned char>(*c)));
     if (word == "nan" || word == "inf" || word == "infinity" || word.rfind("nan(", 0) == 0)

@@ -626,6 +626,13 @@ inline void add_option_keys(Json_object& j, const Common_options& o, const Prepa
 
 // The last keys, repairs and time_ms (with `total`); returns the JSON line.
 inline std::string finish_json(Json_object& j, const Loaded_input& in, Step_times& time) {
+  const IT::Read_report::Phase_times& load = in.report.time_ms;  // the steps of `load`
+  time.json()
+      .real("load_read", load.read, 3)
+      .real("load_parse", load.parse, 3)
+      .real("load_checks", load.checks, 3)
+      .real("load_repair", load.repair, 3)
+      .real("load_build", load.build, 3);
   time.add("total", in.t_start);
   j.object("repairs", repairs_json(in.report)).object("time_ms", time.json());
   return j.text();

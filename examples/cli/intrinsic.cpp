@@ -14,6 +14,7 @@
 // Each subcommand is a header command_<name>.h; what they share (options,
 // reading, kernel dispatch, statistics, JSON) is cli_common.h.
 #include "cli_common.h"
+#include "command_batch.h"
 #include "command_delaunay.h"
 #include "command_distance.h"
 #include "command_refine.h"
@@ -48,6 +49,7 @@ constexpr const char* usage_text =
     "  simplify IN --target-vertices N [options]  intrinsic simplification of IN\n"
     "  view IN [--refine DEG | --simplify N] [--out VIEW.html]  an HTML page (three.js) of the result\n"
     "  distance IN --source V[,V...] [--refine DEG] [--out DIST.csv]  heat-method geodesic distances\n"
+    "  batch MANIFEST --command \"SUBCOMMAND [OPTIONS]\" --out RESULTS.jsonl  a subcommand on every mesh of a list\n"
     "  help [COMMAND]          print this help (or the help of COMMAND)\n"
     "\n"
     "  --help, -h              print this help\n"
@@ -97,6 +99,10 @@ int run(int argc, char** argv) {
         std::cout << view_usage_text;
         return 0;
       }
+      if (topic == "batch") {
+        std::cout << batch_usage_text;
+        return 0;
+      }
       if (topic != "help")
         throw Usage_error("unknown command '" + std::string(topic) + "' (expected delaunay, refine, simplify or view)");
     }
@@ -112,6 +118,7 @@ int run(int argc, char** argv) {
   if (cmd == "simplify") return command_simplify(argc, argv);
   if (cmd == "view") return command_view(argc, argv);
   if (cmd == "distance") return command_distance(argc, argv);
+  if (cmd == "batch") return command_batch(argc, argv);
   if (cmd.size() > 1 && cmd[0] == '-') throw Usage_error("unknown option '" + std::string(cmd) + "' (try 'intrinsic --help')");
   throw Usage_error("unknown command '" + std::string(cmd) + "' (expected delaunay, refine, simplify, view or help)");
 }

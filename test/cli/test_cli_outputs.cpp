@@ -418,6 +418,203 @@ TEST(CliOutputs, MollifyDeltaMustBeInZeroOne) {
   }
 }
 
+
+// ---------------------------------------------------------------------------
+// intrinsic batch: a subcommand over a manifest, one record per mesh
+
+std::vector<Json> read_records(const fs::path& p) {
+  std::vector<Json> v;
+  for (const std::string& line : Cli_run::lines(slurp(p))) v.push_back(Json_parser(line).parse_document());
+  return v;
+}
+
+// Equal JSON values, but for the objects under "time_ms" (wall-clock times).
+bool same_but_times(const Json& a, const Json& b) {
+  if (a.type != b.type) return false;
+  switch (a.type) {
+    case Json::Type::object:
+      if (a.obj.size() != b.obj.size()) return false;
+      for (const auto& [k, v] : a.obj)
+        if (k != "time_ms" && (!b.has(k) || !same_but_times(v, b[k]))) return false;
+      return true;
+    case Json::Type::array:
+      if (a.arr.size() != b.arr.size()) return false;
+      for (std::size_t i = 0; i < a.arr.size(); ++i)
+        if (!same_but_times(a.arr[i], b.arr[i])) return false;
+      return true;
+    case Json::Type::number: return a.num == b.num;
+    case Json::Type::string: return a.str == b.str;
+    case Json::Type::boolean: return a.b == b.b;
+    default: return true;
+  }
+}
+
+TEST(CliBatch, EveryMeshOfTheManifestGetsTheSubcommandsOwnLineOrAnErrorRecord) {
+  const fs::path dir = scratch_file("batch", "");
+  fs::create_directories(dir);
+  const fs::path garbage = dir / "garbage.off";
+  std::ofstream(garbage) << "OFF\n3 1 0\n0 0 0\n1 0 0\n";  // truncated
+  const std::vector<std::string> good{(cli_data / "wavy.off").string(), (cli_data / "blob.off").string(),
+                                      (cli_data / "wavy.obj").string(), (cli_data / "quads.obj").string()};
+  const fs::path manifest = dir / "meshes.txt";
+  {
+    std::ofstream m(manifest);
+    m << "# a comment, then an empty line\n\n";
+    for (const std::string& g : good) m << g << "\n";
+    m << "garbage.off\n";           // relative to the manifest's directory
+    m << (dir / "missing.off").string() << "\n";
+  }
+  const fs::path results = dir / "results.jsonl";
+  const Cli_run r = run_cli({"batch", manifest.string(), "--command", "refine --min-angle 25", "--jobs", "2",
+                             "--out", results.string()});
+  SCOPED_TRACE(describe(r));
+  ASSERT_EQ(r.status, 0);
+  const Json summary = r.json();
+  EXPECT_EQ(summary["meshes"].count(), 6u);
+  EXPECT_EQ(summary["ran"].count(), 6u);
+  EXPECT_EQ(summary["failed"].count(), 2u);
+  EXPECT_EQ(summary["succeeded"].count(), 4u);
+  const std::vector<Json> records = read_records(results);
+  ASSERT_EQ(records.size(), 6u);
+  std::set<std::string> inputs;
+  for (const Json& rec : records) inputs.insert(rec["input"].str);
+  EXPECT_EQ(inputs.size(), 6u) << "one record per mesh";
+  for (const Json& rec : records) {
+    const std::string& in = rec["input"].str;
+    if (in == garbage.string() || in == (dir / "missing.off").string()) {
+      EXPECT_TRUE(rec.has("error")) << in;
+      EXPECT_EQ(rec["exit_status"].count(), 1u) << in;
+      EXPECT_EQ(rec["error"].str.find("intrinsic: error:"), std::string::npos) << "the message, not the prefix";
+      continue;
+    }
+    // the oracle: the same subcommand run directly on that mesh
+    const Cli_run direct = run_cli({"refine", in, "--min-angle", "25"});
+    ASSERT_EQ(direct.status, 0) << describe(direct);
+    EXPECT_TRUE(same_but_times(rec, direct.json())) << in;
+  }
+}
+
+TEST(CliBatch, ResumesWhereItStoppedAndShardsPartitionTheManifest) {
+  const fs::path dir = scratch_file("batch_resume", "");
+  fs::create_directories(dir);
+  const fs::path manifest = dir / "meshes.txt";
+  std::vector<std::string> meshes;
+  {
+    std::ofstream m(manifest);
+    for (const char* f : {"wavy.off", "blob.off", "wavy.obj", "wavy.ply", "wavy.stl", "quads.obj"}) {
+      meshes.push_back((cli_data / f).string());
+      m << meshes.back() << "\n";
+    }
+  }
+  const fs::path results = dir / "all.jsonl";
+  const std::vector<std::string> args{"batch", manifest.string(), "--command", "delaunay", "--out", results.string()};
+  ASSERT_EQ(run_cli(args).status, 0);
+  ASSERT_EQ(read_records(results).size(), meshes.size());
+  // nothing left to do
+  {
+    const Cli_run again = run_cli(args);
+    ASSERT_EQ(again.status, 0) << describe(again);
+    EXPECT_EQ(again.json()["skipped"].count(), meshes.size());
+    EXPECT_EQ(again.json()["ran"].count(), 0u);
+    EXPECT_EQ(read_records(results).size(), meshes.size());
+  }
+  // a kill while writing: the last record cut in the middle is dropped and its mesh run again
+  {
+    std::string text = slurp(results);
+    const std::size_t last_start = text.rfind('\n', text.size() - 2) + 1;
+    const std::string last_input = Json_parser(text.substr(last_start, text.size() - 1 - last_start)).parse_document()["input"].str;
+    text.resize(last_start + 20);
+    std::ofstream(results, std::ios::binary | std::ios::trunc) << text;
+    const Cli_run resumed = run_cli(args);
+    ASSERT_EQ(resumed.status, 0) << describe(resumed);
+    EXPECT_EQ(resumed.json()["ran"].count(), 1u);
+    const std::vector<Json> recs = read_records(results);
+    ASSERT_EQ(recs.size(), meshes.size());
+    EXPECT_EQ(recs.back()["input"].str, last_input);
+  }
+  // three shards: disjoint, together the manifest, shard k has the meshes of index k mod 3
+  std::multiset<std::string> seen;
+  for (int k = 0; k < 3; ++k) {
+    const fs::path part = dir / ("part" + std::to_string(k) + ".jsonl");
+    const Cli_run s = run_cli({"batch", manifest.string(), "--command", "delaunay", "--shard",
+                               std::to_string(k) + "/3", "--out", part.string()});
+    ASSERT_EQ(s.status, 0) << describe(s);
+    for (const Json& rec : read_records(part)) {
+      seen.insert(rec["input"].str);
+      const auto at = std::find(meshes.begin(), meshes.end(), rec["input"].str);
+      ASSERT_NE(at, meshes.end());
+      EXPECT_EQ(std::size_t(at - meshes.begin()) % 3, std::size_t(k));
+    }
+  }
+  EXPECT_EQ(seen, std::multiset<std::string>(meshes.begin(), meshes.end()));
+}
+
+TEST(CliBatch, OutputOptionsOfTheSubcommandNeedAPlaceholderAndBadOptionsAreUsageErrors) {
+  const fs::path dir = scratch_file("batch_usage", "");
+  fs::create_directories(dir);
+  const fs::path manifest = dir / "meshes.txt";
+  std::ofstream(manifest) << (cli_data / "wavy.off").string() << "\n" << (cli_data / "blob.off").string() << "\n";
+  const std::string out = (dir / "r.jsonl").string();
+  const std::string m = manifest.string();
+  for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+           {"batch", m, "--out", out},                                          // no --command
+           {"batch", m, "--command", "delaunay"},                              // no --out
+           {"batch", "--command", "delaunay", "--out", out},                   // no manifest
+           {"batch", (dir / "none.txt").string(), "--command", "delaunay", "--out", out},
+           {"batch", m, "--command", "batch", "--out", out},                   // no recursion
+           {"batch", m, "--command", "delaunay --out same.itri", "--out", out},
+           {"batch", m, "--command", "delaunay", "--jobs", "0", "--out", out},
+           {"batch", m, "--command", "delaunay", "--shard", "3/3", "--out", out},
+           {"batch", m, "--command", "delaunay", "--shard", "1", "--out", out},
+           {"batch", m, "--command", "delaunay 'unterminated", "--out", out},
+           {"batch", m, "--command", "delaunay", "--frobnicate", "--out", out}})
+    expect_usage_error(run_cli(bad));
+  EXPECT_FALSE(fs::exists(out)) << "a usage error writes nothing";
+  // with a placeholder, each mesh writes its own file
+  const Cli_run r = run_cli({"batch", m, "--command", "delaunay --out " + (dir / "{stem}-{index}.itri").string(),
+                             "--out", out});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  EXPECT_EQ(r.json()["failed"].count(), 0u);
+  EXPECT_TRUE(fs::exists(dir / "wavy-0.itri"));
+  EXPECT_TRUE(fs::exists(dir / "blob-1.itri"));
+}
+
+TEST(CliBatchSlow, CorpusMeshesEachGetARecord) {
+  const fs::path corpus(INTRINSIC_CGAL_MESHES_DIR);
+  if (!fs::is_directory(corpus)) GTEST_SKIP() << "CGAL's data meshes not found";
+  // the corpus's OFF files up to 200 kB (109 of its 138 OFF files): seconds of refinement
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(corpus))
+    if (e.is_regular_file() && e.path().extension() == ".off" && e.file_size() < 200000) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  ASSERT_GT(files.size(), 20u);
+  const fs::path dir = scratch_file("batch_corpus", "");
+  fs::create_directories(dir);
+  const fs::path manifest = dir / "corpus.txt", results = dir / "corpus.jsonl";
+  {
+    std::ofstream m(manifest);
+    for (const fs::path& f : files) m << f.string() << "\n";
+  }
+  const Cli_run r = run_cli({"batch", manifest.string(), "--command", "refine --min-angle 30 --time-limit 20",
+                             "--jobs", "2", "--out", results.string()});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  std::set<std::string> recorded;
+  std::size_t failed = 0;
+  for (const Json& rec : read_records(results)) {
+    recorded.insert(rec["input"].str);
+    if (rec.has("error")) {
+      ++failed;
+      std::cout << "  [batch] " << rec["input"].str << ": " << rec["error"].str << "\n";
+    } else {
+      EXPECT_EQ(rec["command"].str, "refine");
+    }
+  }
+  for (const fs::path& f : files) EXPECT_EQ(recorded.count(f.string()), 1u) << f;
+  EXPECT_EQ(r.json()["failed"].count(), failed);
+  std::cout << "  [batch] " << files.size() << " corpus meshes, " << failed << " error records, "
+            << r.json()["time_ms"]["total"].number() / 1000 << " s\n";
+}
+
 } // namespace
 
 #else

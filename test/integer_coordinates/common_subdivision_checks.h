@@ -7,12 +7,14 @@
 // CGAL's Surface_mesh makes of the written polygons (its own edge count and
 // Euler characteristic), areas from the 3D input (PMP::face_area), intrinsic
 // lengths and areas (from the triangulation's stored lengths), and the policy's
-// own intrinsic -> input point map (Integer_coordinates::to_input).
+// own intrinsic -> input point map (Integer_coordinates::to_input). Also for
+// signpost triangulations, without what needs normal coordinates.
 #ifndef INTRINSIC_TEST_COMMON_SUBDIVISION_CHECKS_H
 #define INTRINSIC_TEST_COMMON_SUBDIVISION_CHECKS_H
 
 #include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Signposts.h>
 #include <CGAL/Intrinsic_triangulations/internal/Common_subdivision/common_subdivision_face_arcs.h>
 #include <CGAL/Intrinsic_triangulations/Common_subdivision/trace_input_edges.h>
 
@@ -50,17 +52,20 @@ inline double polygon_area(const std::vector<CGAL::Epick::Point_3>& pts, std::sp
 
 inline double rel(double x, double ref) { return std::abs(x - ref) / (std::abs(ref) > 0 ? std::abs(ref) : 1.0); }
 
-// Runs every check on the subdivision of `tri` (built from `mesh`, unchanged since).
-template <class Traits>
-Subdivision_report check_common_subdivision(const IT::Integer_coordinates_triangulation<Traits>& tri,
-                                            const Mesh3& mesh, double tolerance = 1e-9) {
-  using Tri = IT::Integer_coordinates_triangulation<Traits>;
+// Runs every check on the subdivision of `tri` (built from `mesh`, unchanged since). With
+// signposts (no normal coordinates, no to_input) the closed-form counts, the corners' to_input
+// positions and the roundabouts are not checked (`closed_form` is then the counts).
+template <class Tri>
+Subdivision_report check_common_subdivision(const Tri& tri, const Mesh3& mesh, double tolerance = 1e-9) {
+  using Traits = typename Tri::Traits_type;
+  constexpr bool integer = requires { tri.correspondence().normal_coordinate(IT::Edge_index()); };
   Subdivision_report r;
   std::ostringstream p;
   const auto& corr = tri.correspondence();
   const IT::Common_subdivision<Tri> sub = IT::make_common_subdivision(tri);
   r.counts = sub.counts();
-  r.closed_form = IT::common_subdivision_counts(tri);
+  if constexpr (integer) r.closed_form = IT::common_subdivision_counts(tri);
+  else r.closed_form = r.counts;
   if (!(r.counts == r.closed_form))
     p << " counts V/E/F " << r.counts.vertices << "/" << r.counts.edges << "/" << r.counts.faces
       << " differ from the closed form " << r.closed_form.vertices << "/" << r.closed_form.edges << "/"
@@ -122,6 +127,8 @@ Subdivision_report check_common_subdivision(const IT::Integer_coordinates_triang
           const double x = Traits::to_double(b[j]);
           if (!(x >= -1e-12 && x <= 1 + 1e-12)) ++bad_bary;
         }
+      if constexpr (!integer) continue;
+      else {
       const auto l = corr.to_input(tri, sub.intrinsic_face(f), sub.intrinsic_barycentric(f, k));
       CGAL::Epick::Point_3 q;
       const auto& in = corr.input();
@@ -136,6 +143,7 @@ Subdivision_report check_common_subdivision(const IT::Integer_coordinates_triang
       const double d = std::sqrt(CGAL::squared_distance(q, pts[fv[k]])) / diag;
       r.worst_position_error = (std::max)(r.worst_position_error, d);
       if (d > (tolerance > 1e-3 ? 1e300 : 1e-7)) ++bad_position;
+      }
     }
   }
   if (bad_bary) p << " " << bad_bary << " corner barycentric coordinates outside [0,1];";
@@ -163,6 +171,7 @@ Subdivision_report check_common_subdivision(const IT::Integer_coordinates_triang
   // of halfedge h out of v) is input direction roundabout(h) + [h shared] + q
   // at v; the crossing where that arc ends names its input edge.
   std::size_t bad_roundabout = 0;
+  if constexpr (integer)
   for (const auto f : tri.faces()) {
     const auto h0 = tri.halfedge(f);
     const std::array<IT::Halfedge_index, 3> h{h0, tri.next(h0), tri.prev(h0)};

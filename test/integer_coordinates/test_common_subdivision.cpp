@@ -8,6 +8,7 @@
 // Galerkin mass matrices; the policy's own intrinsic -> input map.
 
 #include "common_subdivision_checks.h"
+#include "support/arrangement_overlay.h"
 
 #include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision.h>
 #include <CGAL/Intrinsic_triangulations/internal/Common_subdivision/common_subdivision_face_arcs.h>
@@ -92,46 +93,6 @@ Mesh3 spiky_octahedron() {
   m.add_face(a, c, e); m.add_face(c, b, e); m.add_face(b, d, e); m.add_face(d, a, e);
   m.add_face(c, a, f); m.add_face(b, c, f); m.add_face(d, b, f); m.add_face(a, d, f);
   return m;
-}
-
-// The planar position of an intrinsic vertex of a flat triangulation, in kernel K
-// (exactly, with an exact kernel, so that a vertex inserted on an input edge
-// lies exactly on it).
-template <class K, class T>
-typename K::Point_2 planar_position(const T& tri, const Mesh3& m, IT::Vertex_index v) {
-  using FT = typename K::FT;
-  const auto& in = tri.correspondence().input();
-  const auto l = tri.correspondence().vertex_location(v);
-  const auto P = [&](IT::Vertex_index w) {
-    const auto& p = m.point(Mesh3::Vertex_index(w.idx()));
-    return typename K::Point_2(p.x(), p.y());
-  };
-  if (l.is_vertex()) return P(l.vertex);
-  if (l.is_edge()) return P(in.source(l.halfedge)) + (P(in.target(l.halfedge)) - P(in.source(l.halfedge))) * FT(l.t);
-  const auto h0 = in.halfedge(l.face), h1 = in.next(h0);
-  const FT s = FT(l.barycentric[0]) + FT(l.barycentric[1]) + FT(l.barycentric[2]);
-  return P(in.source(h0)) + (P(in.target(h0)) - P(in.source(h0))) * (FT(l.barycentric[1]) / s) +
-         (P(in.target(h1)) - P(in.source(h0))) * (FT(l.barycentric[2]) / s);
-}
-
-// The exact overlay of the input edges and the intrinsic edges (straight in the plane).
-struct Overlay_counts { std::size_t vertices, edges, bounded_faces; };
-template <class T>
-Overlay_counts arrangement_overlay(const T& tri, const Mesh3& m) {
-  using K = CGAL::Epeck;
-  using Traits = CGAL::Arr_segment_traits_2<K>;
-  CGAL::Arrangement_2<Traits> arr;
-  std::vector<Traits::X_monotone_curve_2> segs;
-  for (const auto e : edges(m)) {
-    const auto& p = m.point(source(e, m)); const auto& q = m.point(target(e, m));
-    segs.emplace_back(K::Point_2(p.x(), p.y()), K::Point_2(q.x(), q.y()));
-  }
-  for (const auto e : tri.edges()) {
-    const auto h = tri.halfedge(e);
-    segs.emplace_back(planar_position<K>(tri, m, tri.source(h)), planar_position<K>(tri, m, tri.target(h)));
-  }
-  CGAL::insert(arr, segs.begin(), segs.end());
-  return {arr.number_of_vertices(), arr.number_of_edges(), arr.number_of_faces() - 1};
 }
 
 // The regions of one face, for every admissible triple of crossing counts up to 7,

@@ -19,6 +19,7 @@
 // integer_coordinates_corpus.log. INTRINSIC_CORPUS_VERBOSE=1 prints every mesh.
 
 #include "common_subdivision_checks.h"
+#include "support/corpus_files.h"
 
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
@@ -49,7 +50,6 @@ using Traits = IT::Filtered_intrinsic_traits;
 using Tri = IT::Integer_coordinates_triangulation<Traits>;
 using Clock = std::chrono::steady_clock;
 
-const std::set<std::string> non_surface_files = {"b9.ply"};
 constexpr std::size_t expected_surfaces = 142;
 
 bool verbose() {
@@ -57,18 +57,7 @@ bool verbose() {
   return v != nullptr && *v != '\0' && std::string(v) != "0";
 }
 
-std::vector<std::string> corpus_files() {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(INTRINSIC_CGAL_MESHES_DIR)) {
-    std::string ext = entry.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    if (entry.is_regular_file() && (ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl") &&
-        !non_surface_files.count(entry.path().filename().string()))
-      names.push_back(entry.path().filename().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> corpus_files() { return intrinsic_test::corpus_files(INTRINSIC_CGAL_MESHES_DIR); }
 
 bool strict_triangle_inequality_exact(double a, double b, double c) {
   const CGAL::Exact_rational qa(a), qb(b), qc(c);

@@ -14,7 +14,19 @@
 // boundary); the trace of every intrinsic halfedge ends at its target; a
 // line traced on a flat input from a face, an edge or a vertex (also through
 // vertices and along edges) ends at the straight-line point.
+// The common subdivision built from the signposts' traces passes every check
+// of common_subdivision_checks.h and has the integer coordinates' counts after
+// the same operations; on flat inputs it equals CGAL's exact Arrangement_2
+// overlay; on CGAL's corpus refined at 25 and 30 degrees it is valid on every
+// mesh (small meshes here, the others in the Slow test).
 
+#include "common_subdivision_checks.h"
+#include "support/arrangement_overlay.h"
+#include "support/corpus_files.h"
+
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/trace_input_edges.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/transfer_functions.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Signposts.h>
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
@@ -28,6 +40,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <iostream>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -288,6 +301,21 @@ std::string compare_locations(const S& s, const I& ic, const std::vector<Point_3
   return {};
 }
 
+// The signposts' common subdivision passes every check, and has the integer coordinates' counts.
+template <class S, class I>
+std::string compare_common_subdivisions(const S& s, const I& ic, const Mesh& mesh) {
+  const intrinsic_test::Subdivision_report r = intrinsic_test::check_common_subdivision(s, mesh);
+  if (!r.problems.empty()) return "the signposts' common subdivision:" + r.problems;
+  const IT::Common_subdivision_counts c = IT::make_common_subdivision(ic).counts();
+  if (!(r.counts == c)) {
+    std::ostringstream o;
+    o << "common subdivision V/E/F " << r.counts.vertices << "/" << r.counts.edges << "/" << r.counts.faces
+      << " with signposts, " << c.vertices << "/" << c.edges << "/" << c.faces << " with integer coordinates";
+    return o.str();
+  }
+  return {};
+}
+
 template <class Traits>
 void cross_check(const Mesh& mesh, double min_angle, unsigned seed) {
   IT::Signpost_triangulation<Traits> s(mesh);
@@ -304,6 +332,7 @@ void cross_check(const Mesh& mesh, double min_angle, unsigned seed) {
     ASSERT_EQ(s.check_validity(), "");
     ASSERT_EQ(check_directions(s, 1e-9), "");
     ASSERT_EQ(compare_locations(s, ic, pts, 1e-9 * diag, worst, worst_trace), "");
+    ASSERT_EQ(compare_common_subdivisions(s, ic, mesh), "");
   }
   EXPECT_GT(s.number_of_vertices(), s.number_of_input_vertices());  // the scenario inserted vertices
 }
@@ -365,6 +394,7 @@ TEST(Signposts, ExactKernelFollowsTheSameOperations) {
   ASSERT_EQ(same_triangulation(s, ic), "");
   ASSERT_EQ(check_directions(s, 1e-9), "");
   ASSERT_EQ(compare_locations(s, ic, pts, 1e-9 * diagonal_of(pts), worst, worst_trace), "");
+  ASSERT_EQ(compare_common_subdivisions(s, ic, mesh), "");
 }
 
 // --- flat inputs: the plane points, computed from the operations' own arguments ------------
@@ -598,5 +628,120 @@ TEST(Signposts, RemovingABoundarySplitVertexRestoresTheInputDirections) {
   }
   ASSERT_EQ(check_directions(s, 1e-12), "");
 }
+
+// --- the common subdivision from the traces ------------------------------------------------
+
+// On flat inputs the intrinsic edges are straight segments of the plane: the
+// subdivision is the exact overlay of both edge sets, after every phase. The
+// regular grid (no jitter) puts many inserted vertices and intrinsic edges on
+// the lines of its edges and diagonals, the cases a trace decides by rounding.
+TEST(SignpostsCommonSubdivision, FlatSubdivisionEqualsTheExactArrangementOverlay) {
+  for (const double jitter : {0.0, 0.3}) {
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      SCOPED_TRACE("jitter " + std::to_string(jitter) + ", seed " + std::to_string(seed));
+      const Mesh mesh = flat_grid(5 + int(seed), jitter, seed, 2.0 + seed);
+      IT::Signpost_triangulation<> s(mesh);
+      for (int phase = 0; phase < number_of_phases; ++phase) {
+        SCOPED_TRACE(phase_names[phase]);
+        run_phase(s, phase, 24.0 + 2 * seed, seed);
+        const intrinsic_test::Subdivision_report r = intrinsic_test::check_common_subdivision(s, mesh);
+        ASSERT_EQ(r.problems, "");
+        const intrinsic_test::Overlay_counts o = intrinsic_test::arrangement_overlay(s, mesh);
+        EXPECT_EQ(r.counts.vertices, o.vertices);
+        EXPECT_EQ(r.counts.edges, o.edges);
+        EXPECT_EQ(r.counts.faces, o.bounded_faces);
+      }
+      EXPECT_GT(s.number_of_vertices(), s.number_of_input_vertices());
+    }
+  }
+}
+
+// Everything downstream takes the signposts' subdivision: the written mesh,
+// the traces of the input edges over the intrinsic triangulation, and the
+// transfer of a linear function of a flat input (exact on both sides).
+TEST(SignpostsCommonSubdivision, DownstreamFunctionsTakeTheSignpostsSubdivision) {
+  const Mesh mesh = flat_grid(6, 0.25, 5, 3.0);
+  IT::Signpost_triangulation<> s(mesh);
+  IT::delaunay_refine(s, IT::parameters::min_angle(28));
+  ASSERT_GT(s.number_of_vertices(), s.number_of_input_vertices());
+  const auto sub = IT::make_common_subdivision(s);
+  const auto traces = IT::trace_input_halfedges(s, sub);
+  std::size_t crossings = 0;
+  for (const auto& t : traces)
+    for (const auto& q : t.points) crossings += q.kind == IT::Input_trace_point<double>::Kind::crossing;
+  EXPECT_EQ(crossings, 2 * (sub.number_of_vertices() - sub.number_of_intrinsic_vertices()));
+  EXPECT_GT(crossings, 0u);
+  const std::vector<Point_3> pts = points_of(mesh);
+  Eigen::VectorXd u(s.complex().vertex_capacity());
+  for (const Vertex_index v : s.vertices())
+    u[Eigen::Index(v.idx())] = 2 * position_3(s.correspondence().input(), pts, s.correspondence().vertex_location(v)).x() + 1;
+  const IT::Function_transfer<IT::Signpost_triangulation<>> transfer(s, sub);
+  const Eigen::VectorXd on_input = transfer.interpolate_to_input(u);
+  for (const auto w : vertices(mesh)) EXPECT_NEAR(on_input[Eigen::Index(w.idx())], 2 * mesh.point(w).x() + 1, 1e-9);
+}
+
+// An edge whose traces from both ends miss its target is a typed error,
+// never a subdivision: scale_vertex() lengthens the edges of a vertex, which
+// the signposts do not follow.
+TEST(SignpostsCommonSubdivision, TracesThatMissTheirTargetsThrow) {
+  IT::Signpost_triangulation<> s(flat_grid(5, 0.2, 3));
+  const Vertex_index v = s.insert_in_face(Face_index(7), {0.3, 0.3, 0.4});
+  s.flip_to_Delaunay();
+  EXPECT_NO_THROW(IT::make_common_subdivision(s));
+  ASSERT_TRUE(s.scale_vertex(v, 1.3));
+  EXPECT_THROW(IT::make_common_subdivision(s), IT::Invalid_argument);
+}
+
+// CGAL's corpus refined at 25 and 30 degrees: the subdivision from the traces
+// passes every check on every mesh (the target; geometry-central's
+// fails on 22-24 of its 130). Meshes of at most `small_faces` faces here, the
+// others in the Slow test.
+constexpr std::size_t small_faces = 1500;
+
+void signposts_corpus(bool small) {
+  const std::vector<std::string> names = intrinsic_test::corpus_files(INTRINSIC_CGAL_MESHES_DIR);
+  if (names.empty()) GTEST_SKIP() << "CGAL data meshes not found";
+  std::size_t tried = 0, valid = 0;
+  std::vector<std::string> failures;
+  for (const std::string& name : names) {
+    Mesh mesh;
+    try {
+      IT::read_surface_mesh((fs::path(INTRINSIC_CGAL_MESHES_DIR) / name).string(), mesh, IT::Read_options{});
+    } catch (const std::exception&) {
+      continue;  // the integer coordinates' corpus test counts the files that read
+    }
+    if ((mesh.number_of_faces() <= small_faces) != small) continue;
+    for (const double angle : {25.0, 30.0}) {
+      ++tried;
+      std::string problems;
+      try {
+        IT::Signpost_triangulation<> s(mesh, CGAL::parameters::default_values(),
+                                       IT::Geometry_check::allow_degenerate_faces);
+        bool degenerate = false;
+        for (const Face_index f : s.faces()) {
+          const auto l = s.side_lengths(f);
+          if (!(l[0] < l[1] + l[2] && l[1] < l[2] + l[0] && l[2] < l[0] + l[1])) degenerate = true;
+        }
+        if (degenerate) s.mollify();  // lengths and areas then differ from the 3D ones
+        s.flip_to_Delaunay();
+        IT::delaunay_refine(s, IT::parameters::min_angle(angle));
+        problems = intrinsic_test::check_common_subdivision(s, mesh, degenerate ? 1e300 : 1e-8).problems;
+      } catch (const std::exception& e) {
+        problems = std::string(" threw: ") + e.what();
+      }
+      if (problems.empty()) ++valid;
+      else failures.push_back(name + " at " + std::to_string(int(angle)) + " degrees:" + problems);
+    }
+  }
+  std::cout << "[signposts corpus" << (small ? "" : ", large meshes") << "] the common subdivision is valid in "
+            << valid << " of " << tried << " refinements" << std::endl;
+  std::string all;
+  for (const auto& f : failures) all += "\n  " + f;
+  EXPECT_TRUE(failures.empty()) << failures.size() << " refinements failed:" << all;
+}
+
+TEST(SignpostsCommonSubdivision, ValidOnSmallCorpusMeshesRefinedAt25And30Degrees) { signposts_corpus(true); }
+
+TEST(SignpostsCommonSubdivisionSlow, ValidOnLargeCorpusMeshesRefinedAt25And30Degrees) { signposts_corpus(false); }
 
 } // namespace

@@ -36,7 +36,7 @@ struct Common_subdivision_counts {
 ///
 /// The common subdivision of the input surface and of an intrinsic
 /// triangulation `Tri` whose correspondence policy is
-/// `Integer_coordinates`: the cell complex cut out by both edge sets.
+/// `Integer_coordinates` or `Signposts`: the cell complex cut out by both edge sets.
 ///
 /// *Vertices* (numbered from 0): first the live intrinsic vertices in index
 /// order (the input vertices, then the inserted ones), then the crossings of
@@ -59,7 +59,9 @@ struct Common_subdivision_counts {
 /// once per intrinsic edge, so that the crossing of an input edge and an
 /// intrinsic edge is the same vertex seen from both.
 ///
-/// \tparam Tri an `Intrinsic_triangulation<Traits, Integer_coordinates<Traits>>`.
+/// \tparam Tri an `Intrinsic_triangulation<Traits, Integer_coordinates<Traits>>` or a
+///         `Signpost_triangulation<Traits>` (with signposts the arcs come from the crossing counts of
+///         the traces, see `make_common_subdivision()`).
 template <class Tri>
 class Common_subdivision {
 public:

@@ -14,10 +14,12 @@
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Common_subdivision/common_subdivision_access.h>
 #include <CGAL/Intrinsic_triangulations/internal/Common_subdivision/common_subdivision_face_arcs.h>
+#include <CGAL/Intrinsic_triangulations/internal/Common_subdivision/input_edge_order.h>
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -117,9 +119,17 @@ struct Common_subdivision_progress {
 /// Named parameter: `progress`, a callback
 /// `void(const Common_subdivision_progress&)` told of the edges traced and
 /// the faces cut so far (default none; see `Named_parameters::progress()`).
+/// With `Signposts`, the crossings come from the traces of the intrinsic
+/// edges over the input (from the other end when a trace misses its target
+/// or runs through an input vertex), their counts are the faces' normal
+/// coordinates, and crossings a rounding out of the order of the arcs along
+/// an input edge are put in that order (see `doc/signposts.md`).
 /// \throws Invalid_argument if the normal coordinates of a face are not
 ///         consistent, or the traces of the intrinsic edges disagree with them
-///         (a corrupted correspondence).
+///         (a corrupted correspondence); with `Signposts`, also if an edge
+///         cannot be traced from either end, or the traces disagree with each
+///         other (counts of a face not admissible, an arc between two input
+///         edges, crossings out of order along an input edge).
 template <class Tri, class NamedParameters>
 Common_subdivision<Tri> make_common_subdivision(const Tri& tri, const NamedParameters& np) {
   using FT = typename Tri::FT;
@@ -162,17 +172,9 @@ Common_subdivision<Tri> make_common_subdivision(const Tri& tri, const NamedParam
     const Edge_index e(ei);
     if (dc.is_removed(e)) continue;
     report(done.edges_traced);
-    const std::int64_t n = corr.normal_coordinate(e);
-    if (n < 0) {
-      s.shared_[ei] = Access::shared_halfedge_along(tri, tri.halfedge(e));
-      continue;
-    }
-    if (n == 0) continue;
-    const auto crossings = Access::crossings(tri, tri.halfedge(e));
-    if (crossings.size() != std::size_t(n))
-      throw Invalid_argument("make_common_subdivision: the trace of intrinsic edge " + std::to_string(ei) + " has " +
-                             std::to_string(crossings.size()) + " crossings, its normal coordinate is " +
-                             std::to_string(n));
+    const auto traced = Access::edge_crossings(tri, e);
+    s.shared_[ei] = traced.shared;
+    const auto& crossings = traced.crossings;
     for (const auto& x : crossings) {
       s.crossing_edge_.push_back(e);
       s.crossing_input_.push_back(x.input_halfedge);
@@ -180,7 +182,7 @@ Common_subdivision<Tri> make_common_subdivision(const Tri& tri, const NamedParam
       s.t_intrinsic_.push_back(x.t_intrinsic);
       s.kind_.push_back(Sub::Vertex_kind::crossing);
     }
-    s.crossing_offset_[ei + 1] += std::size_t(n);
+    s.crossing_offset_[ei + 1] += crossings.size();
   }
   const std::size_t ncross = s.crossing_edge_.size();
   s.next_on_input_.assign(ncross, std::size_t(null_index));
@@ -193,6 +195,9 @@ Common_subdivision<Tri> make_common_subdivision(const Tri& tri, const NamedParam
   };
   const auto input_across = [&](Halfedge_index h, std::size_t c) -> Halfedge_index {
     return (h.idx() & 1u) == 0 ? s.crossing_input_[c] : Delta_complex::opposite(s.crossing_input_[c]);
+  };
+  const auto crossings_of = [&](Halfedge_index h) -> Count {
+    return Count(s.crossing_offset_[h.idx() / 2 + 1] - s.crossing_offset_[h.idx() / 2]);
   };
   const auto t_along = [&](Halfedge_index h, std::size_t c) -> FT {
     return (h.idx() & 1u) == 0 ? s.t_intrinsic_[c] : FT(1) - s.t_intrinsic_[c];
@@ -220,7 +225,7 @@ Common_subdivision<Tri> make_common_subdivision(const Tri& tri, const NamedParam
     if (dc.is_removed(f)) continue;
     report(done.faces_done);
     const Halfedge_index h[3] = {tri.halfedge(f), tri.next(tri.halfedge(f)), tri.prev(tri.halfedge(f))};
-    const internal::Face_arcs arcs(internal::face_crossing_counts(tri, f));
+    const internal::Face_arcs arcs(std::array<Count, 3>{crossings_of(h[0]), crossings_of(h[1]), crossings_of(h[2])});
     const Count N = arcs.boundary_size();
     point_vertex.assign(std::size_t(N), 0);
     point_bary.assign(std::size_t(N), {});
@@ -308,6 +313,17 @@ Common_subdivision<Tri> make_common_subdivision(const Tri& tri, const NamedParam
   for (std::size_t c = 0; c < ncross; ++c)
     if (s.next_on_input_[c] == std::size_t(null_index) || s.prev_on_input_[c] == std::size_t(null_index))
       throw Invalid_argument("make_common_subdivision: a crossing is not on two arcs");
+  if constexpr (Access::has_signposts) {
+    const auto param = [&](std::size_t w, Halfedge_index a, bool at_end) -> std::optional<FT> {
+      const typename Sub::Input_location& l = s.vertex_input_location_[w];
+      if (l.is_vertex() && input.source(a) == l.vertex && input.target(a) == l.vertex) return FT(at_end ? 1 : 0);
+      return Access::parameter_on(input, a, l);
+    };
+    internal::order_crossings_along_input_edges(nvi, s.crossing_input_, s.t_input_, s.next_on_input_,
+                                                s.prev_on_input_, param,
+                                                [](const FT& x) { return Tri::Traits_type::to_double(x); },
+                                                internal::crossing_order_tolerance);
+  }
 
   // Input barycentric coordinates of every corner.
   s.corner_input_bary_.resize(s.corner_vertex_.size());

@@ -3,16 +3,20 @@
 #ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_COMMON_SUBDIVISION_COMMON_SUBDIVISION_ACCESS_H
 #define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_COMMON_SUBDIVISION_COMMON_SUBDIVISION_ACCESS_H
 
-// What the common subdivision reads from the integer-coordinates policy, in
-// one place: the input complex, normal coordinates, vertex locations, the
-// traces of intrinsic halfedges; plus small location helpers on the input.
+// What the common subdivision reads from its correspondence policy, in one
+// place: the input complex, vertex locations, the crossings of every intrinsic
+// edge (from the normal coordinates and traces of the integer coordinates, or
+// from the checked traces of the signposts, signpost_edge_traces.h); plus
+// small location helpers on the input.
 
 #include <CGAL/Intrinsic_triangulations/Delta_complex.h>
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
 #include <CGAL/Intrinsic_triangulations/Surface_point.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
+#include <CGAL/Intrinsic_triangulations/internal/Common_subdivision/signpost_edge_traces.h>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +55,32 @@ struct Correspondence_access {
       if (l.halfedge == Delta_complex::opposite(a)) return FT(1) - l.t;
     }
     return std::nullopt;
+  }
+
+  // Signposts: crossings from checked traces; the order of the crossings along the input
+  // edges is checked against the arcs (input_edge_order.h).
+  static constexpr bool has_signposts = Has_signposts<Tri>;
+
+  // The crossings of intrinsic edge e along halfedge 2e, or the input halfedge it runs along.
+  static Edge_crossings<FT> edge_crossings(const Tri& tri, Edge_index e) {
+    const Halfedge_index h = tri.halfedge(e);
+    if constexpr (has_signposts) {
+      const Delta_complex& in = input(tri);
+      return signpost_edge_crossings(
+          tri, e, [&](const Input_location& l, std::vector<Face_index>& out) { faces_at(in, l, out); },
+          [&](Face_index F, const Input_location& l) { return barycentric_in_face(in, F, l); });
+    } else {
+      Edge_crossings<FT> out;
+      const std::int64_t n = tri.correspondence().normal_coordinate(e);
+      if (n < 0) out.shared = shared_halfedge_along(tri, h);
+      if (n <= 0) return out;
+      out.crossings = crossings(tri, h);
+      if (out.crossings.size() != std::size_t(n))
+        throw Invalid_argument("make_common_subdivision: the trace of intrinsic edge " + std::to_string(e.idx()) +
+                               " has " + std::to_string(out.crossings.size()) + " crossings, its normal coordinate is " +
+                               std::to_string(n));
+      return out;
+    }
   }
 
   // The input halfedge that the shared intrinsic halfedge h runs along, oriented like h.
@@ -132,10 +162,15 @@ struct Correspondence_access {
       common.swap(next);
     }
     if (common.size() == 1) return common.front();
-    const FT third = FT(1) / FT(3);
-    const auto l = corr.to_input(tri, f, std::array<FT, 3>{third, third, third});
-    if (l.is_face()) return l.face;
-    return common.empty() ? Face_index() : common.front();
+    if constexpr (has_signposts) {
+      const Face_index F = signpost_face_of_centroid(tri, f);
+      return F.is_valid() ? F : (common.empty() ? Face_index() : common.front());
+    } else {
+      const FT third = FT(1) / FT(3);
+      const auto l = corr.to_input(tri, f, std::array<FT, 3>{third, third, third});
+      if (l.is_face()) return l.face;
+      return common.empty() ? Face_index() : common.front();
+    }
   }
 };
 

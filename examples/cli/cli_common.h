@@ -258,6 +258,7 @@ struct Common_options {
   std::string common_subdivision;
   double time_limit_s = 0;  // --time-limit; 0: none
   bool progress = false;    // --progress (progress.h)
+  std::string correspondence;  // --correspondence (correspondence_option.h); empty: the command's default
 };
 
 // The options of the command that runs, kept for the hint of its error line (error_hints.h).

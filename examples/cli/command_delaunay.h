@@ -16,6 +16,7 @@
 #include "cli_common.h"
 #include "command_delaunay_tufted.h"
 #include "common_subdivision_option.h"
+#include "correspondence_option.h"
 #include "location_options.h"
 
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
@@ -65,6 +66,9 @@ constexpr const char* delaunay_usage_text =
     "                       subdivision of the input and the Delaunay triangulation\n"
     "                       to FILE (.off, .ply or .obj; polygons, 3D positions on\n"
     "                       the input); --out then also stores the coordinates\n"
+    "  --correspondence C   'integer-coordinates' (default) or 'signposts': track\n"
+    "                       it (--kernel filtered or double for signposts) and build\n"
+    "                       --common-subdivision and --out from it\n"
     "  --write-input FILE   write the mesh the .itri locations refer to (.off;\n"
     "                       differs from IN when its polygons were triangulated or\n"
     "                       repaired)\n"
@@ -95,6 +99,7 @@ inline bool parse_delaunay(int argc, char** argv, Common_options& opt, Location_
   return parse_arguments(argc, argv, "delaunay", "intrinsic delaunay IN [options]", opt.input,
                          [&](std::string_view a, int& i) {
                            if (parse_location_option(a, i, argc, argv, locations, false)) return true;
+                           if (parse_correspondence_option(a, i, argc, argv, opt)) return true;
                            if (parse_common_option(a, i, argc, argv, opt, Kernel_options::accepted)) return true;
                            if (a == "--tufted") return tufted = true;
                            if (!matches_option(a, "--mollify-delta")) return false;
@@ -134,6 +139,7 @@ std::string run_delaunay(const Common_options& opt, const Location_options& loca
   add_delaunay_keys(j, flips, after, prepared);
   add_option_keys(j, opt, prepared, after);
   add_common_subdivision_keys(j, opt.common_subdivision, subdivision);
+  add_correspondence_key<Correspondence>(j, opt);
   add_location_keys(j, opt.out, locations, in.report);
   return finish_json(j, in, time);
 }
@@ -150,12 +156,13 @@ inline int command_delaunay(int argc, char** argv) {
     if (!locations.write_input.empty()) throw Usage_error("--tufted writes no triangulation: --write-input does not apply");
     return command_delaunay_tufted(opt);
   }
+  check_correspondence_option(opt, false);
   Output_files outputs(opt.input, {{"--out", opt.out}, {"--common-subdivision", opt.common_subdivision},
                                    {"--write-input", locations.write_input}});
   return run_on_input(opt, [&](const Loaded_input& in) {
-    return outputs.commit(dispatch_kernel(opt, [&]<class Traits, class Correspondence>() {
+    return outputs.commit(dispatch_correspondence(opt, [&]<class Traits, class Correspondence>() {
       return run_delaunay<Traits, Correspondence>(opt, locations, outputs, in);
-    }));
+    }, [&](auto& run) { return dispatch_kernel(opt, run); }));
   });
 }
 

@@ -15,6 +15,7 @@
 
 #include "cli_common.h"
 #include "common_subdivision_option.h"
+#include "correspondence_option.h"
 #include "location_options.h"
 
 #include <CGAL/Intrinsic_triangulations/Refinement/delaunay_refine.h>
@@ -54,6 +55,9 @@ constexpr const char* refine_usage_text =
     "                          refine while tracking integer coordinates and write the\n"
     "                          common subdivision of the refined and the input mesh to\n"
     "                          FILE (.off, .ply or .obj; 3D points on the input)\n"
+    "  --correspondence C      'integer-coordinates' (default) or 'signposts' (with\n"
+    "                          --kernel filtered or double): the correspondence\n"
+    "                          tracked, --common-subdivision and --out built from it\n"
     "  --mollify, --mollify-delta D, --no-repair, --allow-non-manifold, --check,\n"
     "  --time-limit S\n"
     "                          as for 'intrinsic delaunay'\n"
@@ -92,6 +96,7 @@ inline bool parse_refine(int argc, char** argv, Refine_options& opt) {
   const bool parsed = parse_arguments(argc, argv, "refine", "intrinsic refine IN [options]", b.input, [&](std::string_view a,
                                                                                               int& i) {
     if (parse_location_option(a, i, argc, argv, opt.locations, true)) return true;
+    if (parse_correspondence_option(a, i, argc, argv, b)) return true;
     if (matches_option(a, "--min-angle")) {
       opt.min_angle = parse_real_option(option_value(a, "--min-angle", i, argc, argv), "--min-angle");
       if (!(opt.min_angle > 0) || !(opt.min_angle <= 35))
@@ -119,6 +124,7 @@ inline bool parse_refine(int argc, char** argv, Refine_options& opt) {
     return true;
   });
   if (parsed) {
+    check_correspondence_option(b, opt.locations.no_correspondence);
     refuse_without_correspondence(opt.locations, "--out", !b.out.empty(), "an .itri file records where every vertex lies");
     refuse_without_correspondence(opt.locations, "--common-subdivision", !b.common_subdivision.empty(),
                                   "it is built from the correspondence");
@@ -205,7 +211,7 @@ std::string run_refine(const Refine_options& opt, const Output_files& outputs, c
   add_refinement_keys(j, opt, st);
   add_option_keys(j, b, prepared, after);
   add_common_subdivision_keys(j, b.common_subdivision, subdivision);
-  j.str("correspondence", std::is_same_v<Correspondence, IT::No_correspondence> ? "none" : "integer_coordinates");
+  j.str("correspondence", correspondence_name<Correspondence>());
   add_location_keys(j, b.out, opt.locations, in.report);
   return finish_json(j, in, time);
 }
@@ -220,10 +226,9 @@ inline int command_refine(int argc, char** argv) {
                        {{"--out", opt.base.out}, {"--common-subdivision", opt.base.common_subdivision},
                         {"--write-input", opt.locations.write_input}});
   return run_on_input(opt.base, [&](const Loaded_input& in) {
-    return outputs.commit(dispatch_kernel_tracking(opt.base, !opt.locations.no_correspondence,
-                                                   [&]<class Traits, class Correspondence>() {
+    return outputs.commit(dispatch_correspondence(opt.base, [&]<class Traits, class Correspondence>() {
       return run_refine<Traits, Correspondence>(opt, outputs, in);
-    }));
+    }, [&](auto& run) { return dispatch_kernel_tracking(opt.base, !opt.locations.no_correspondence, run); }));
   });
 }
 

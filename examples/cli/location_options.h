@@ -15,6 +15,7 @@
 #define INTRINSIC_CLI_LOCATION_OPTIONS_H
 
 #include "cli_common.h"
+#include "correspondence_option.h"
 #include "input_scale.h"
 #include "output_files.h"
 
@@ -86,6 +87,7 @@ void write_itri_with_locations(const Tri& tr, const std::string& path, const Loa
   wo.input_vertex_to_file_vertex = in.report.vertex_to_file_vertex;
   wo.input_face_first_vertex = first;
   wo.length_exponent = in.scale.exponent;
+  add_signpost_locations(tr, wo);
   IT::IO::write_itri(path, tr, wo);
   time.add("write", t0);
 }

@@ -694,9 +694,9 @@ TEST(SignpostsCommonSubdivision, TracesThatMissTheirTargetsThrow) {
 
 // CGAL's corpus refined at 25 and 30 degrees: the subdivision from the traces
 // passes every check on every mesh (the target; geometry-central's
-// fails on 22-24 of its 130). Meshes of at most `small_faces` faces here, the
-// others in the Slow test.
-constexpr std::size_t small_faces = 1500;
+// fails on 22-24 of its 130). Files below `small_file_bytes` here (67 of the
+// 142 surfaces), the others in the Slow test.
+constexpr std::uintmax_t small_file_bytes = 16 * 1024;
 
 void signposts_corpus(bool small) {
   const std::vector<std::string> names = intrinsic_test::corpus_files(INTRINSIC_CGAL_MESHES_DIR);
@@ -704,13 +704,13 @@ void signposts_corpus(bool small) {
   std::size_t tried = 0, valid = 0;
   std::vector<std::string> failures;
   for (const std::string& name : names) {
+    if ((fs::file_size(fs::path(INTRINSIC_CGAL_MESHES_DIR) / name) < small_file_bytes) != small) continue;
     Mesh mesh;
     try {
       IT::read_surface_mesh((fs::path(INTRINSIC_CGAL_MESHES_DIR) / name).string(), mesh, IT::Read_options{});
     } catch (const std::exception&) {
       continue;  // the integer coordinates' corpus test counts the files that read
     }
-    if ((mesh.number_of_faces() <= small_faces) != small) continue;
     for (const double angle : {25.0, 30.0}) {
       ++tried;
       std::string problems;

@@ -42,6 +42,7 @@
 #include <filesystem>
 #include <iostream>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -690,6 +691,38 @@ TEST(SignpostsCommonSubdivision, TracesThatMissTheirTargetsThrow) {
   EXPECT_NO_THROW(IT::make_common_subdivision(s));
   ASSERT_TRUE(s.scale_vertex(v, 1.3));
   EXPECT_THROW(IT::make_common_subdivision(s), IT::Invalid_argument);
+}
+
+// The order of the crossings along an input edge is the arcs' (exact); two
+// crossings that independent traces put a rounding out of it get their sorted
+// parameters, a larger disorder throws. One input halfedge from intrinsic
+// vertex 0 to intrinsic vertex 1, crossed twice; the second crossing named
+// by the same halfedge or by its opposite.
+TEST(SignpostsCommonSubdivision, CrossingsARoundingOutOfOrderAlongAnInputEdgeAreSortedLargerDisordersThrow) {
+  const Halfedge_index a(0);
+  const auto param = [](std::size_t w, Halfedge_index, bool) { return std::optional<double>(w == 0 ? 0.0 : 1.0); };
+  const auto to_double = [](double x) { return x; };
+  const double tol = IT::internal::crossing_order_tolerance;
+  for (const bool opposite : {false, true}) {
+    SCOPED_TRACE(opposite ? "second crossing on the opposite halfedge" : "both on one halfedge");
+    const std::vector<Halfedge_index> input{a, opposite ? IT::Delta_complex::opposite(a) : a};
+    // Along a: vertex 0, crossing 0 (id 2), crossing 1 (id 3), vertex 1.
+    const std::vector<std::size_t> next{3, opposite ? std::size_t(2) : std::size_t(1)},
+        prev{0, opposite ? std::size_t(1) : std::size_t(2)};
+    const auto along_a = [&](const std::vector<double>& t, int k) { return k == 1 && opposite ? 1 - t[1] : t[k]; };
+    const auto stored = [&](double x, int k) { return k == 1 && opposite ? 1 - x : x; };
+    std::vector<double> t{stored(0.5 + tol / 2, 0), stored(0.5, 1)};
+    IT::internal::order_crossings_along_input_edges(2, input, t, next, prev, param, to_double, tol);
+    EXPECT_LT(along_a(t, 0), along_a(t, 1));
+    EXPECT_NEAR(along_a(t, 0), 0.5, 1e-15);
+    t = {stored(0.25, 0), stored(0.75, 1)};  // in order: unchanged
+    IT::internal::order_crossings_along_input_edges(2, input, t, next, prev, param, to_double, tol);
+    EXPECT_EQ(along_a(t, 0), 0.25);
+    EXPECT_EQ(along_a(t, 1), 0.75);
+    t = {stored(0.7, 0), stored(0.3, 1)};
+    EXPECT_THROW(IT::internal::order_crossings_along_input_edges(2, input, t, next, prev, param, to_double, tol),
+                 IT::Invalid_argument);
+  }
 }
 
 // CGAL's corpus refined at 25 and 30 degrees: the subdivision from the traces

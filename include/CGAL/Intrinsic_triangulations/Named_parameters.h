@@ -39,6 +39,9 @@ enum progress_t { progress };
 // Heat-method distances.
 enum time_step_factor_t { time_step_factor };
 enum time_step_edges_t { time_step_edges };
+// FlipOut geodesic paths.
+enum max_flips_t { max_flips };
+enum constrain_path_t { constrain_path };
 } // namespace internal_np
 /// \endcond
 
@@ -126,6 +129,16 @@ public:
 
   /// @}
 
+  /// \name Options of flip_geodesic_path() and flip_geodesic_loop()
+  /// @{
+
+  /// The largest number of edge flips (default `100 * (number of edges) + 1000`).
+  template <class K> auto max_flips(const K& n) const { return add<internal_np::max_flips_t>(n); }
+  /// Whether the path's edges stay constrained afterwards (default `true`), so that later flips keep the path.
+  template <class K> auto constrain_path(const K& b) const { return add<internal_np::constrain_path_t>(b); }
+
+  /// @}
+
   /// \name Progress of long work
   /// @{
 
@@ -198,6 +211,10 @@ template <class K> auto flattening_tolerance(const K& k) { return Named_paramete
 template <class K> auto time_step_factor(const K& k) { return Named_parameters<>().time_step_factor(k); }
 /// See `Named_parameters::time_step_edges()`.
 template <class K> auto time_step_edges(const K& k) { return Named_parameters<>().time_step_edges(k); }
+/// See `Named_parameters::max_flips()`.
+template <class K> auto max_flips(const K& k) { return Named_parameters<>().max_flips(k); }
+/// See `Named_parameters::constrain_path()`.
+template <class K> auto constrain_path(const K& k) { return Named_parameters<>().constrain_path(k); }
 /// See `Named_parameters::progress()`.
 template <class K> auto progress(const K& k) { return Named_parameters<>().progress(k); }
 /// See `Named_parameters::edge_is_constrained_map()`.

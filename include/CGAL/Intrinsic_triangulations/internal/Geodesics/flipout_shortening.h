@@ -1,0 +1,223 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_GEODESICS_FLIPOUT_SHORTENING_H
+#define CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_GEODESICS_FLIPOUT_SHORTENING_H
+
+// FlipOut (Sharp & Crane 2020): an edge path of an intrinsic triangulation
+// shortened, wedge by wedge, by flipping the edges inside each wedge below pi
+// until the path there runs along the wedge's outer side.
+
+#include <CGAL/Intrinsic_triangulations/Index_types.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geodesics/wedge_angle.h>
+
+#include <CGAL/enum.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Intrinsic_triangulations {
+namespace internal {
+
+// What one run of the shortening did.
+struct Flipout_outcome {
+  std::size_t flips = 0;        // edge flips
+  std::size_t shortenings = 0;  // wedges replaced by their outer side
+  bool limit_reached = false;   // stopped by the flip budget
+  bool blocked = false;         // a wedge below pi could not be opened (an edge inside it is constrained)
+};
+
+// Shortens the edge path `path` (halfedges, each starting where the previous
+// one ends; `closed`: the last one ends where the first starts, and every
+// vertex is a path vertex) of `t` in place. The path's edges are constrained
+// in `t` while it runs and afterwards (`keep_constrained`), the flags of
+// edges the caller constrained are kept.
+template <class Tri>
+class Flipout_shortening {
+public:
+  Flipout_shortening(Tri& t, std::vector<Halfedge_index>& path, bool closed, std::size_t max_flips)
+      : t_(t), path_(path), closed_(closed), max_flips_(max_flips) {
+    const std::size_t E = t.complex().edge_capacity();
+    uses_.assign(E, 0);
+    was_constrained_.assign(E, 0);
+    for (std::size_t e = 0; e < E; ++e)
+      was_constrained_[e] = !t.complex().is_removed(Edge_index(size_type(e))) &&
+                            t.is_constrained(Edge_index(size_type(e)));
+    for (const Halfedge_index h : path_) use(h, +1);
+  }
+
+  // Shortens the wedge of smallest angle below pi first (the order of the
+  // paper, and of geometry-central), both sides of every path vertex
+  // considered, until no wedge below pi is left or none can be opened.
+  Flipout_outcome run() {
+    std::vector<std::pair<Halfedge_index, Halfedge_index>> blocked;  // wedges found blocked since the last change
+    while (!out_.limit_reached) {
+      if (path_.size() >= 2)
+        for (std::size_t j = first_vertex(); j < end_vertex(); ++j)
+          if (path_[j] == Tri::opposite(path_[before(j)])) {  // the path turns back along an edge: drop the detour
+            splice(j, {});
+            ++out_.shortenings;
+            blocked.clear();
+            break;
+          }
+      double best = std::numbers::pi * 2;
+      std::size_t best_j = 0;
+      int best_side = -1;
+      for (std::size_t j = first_vertex(); j < end_vertex(); ++j)
+        for (int side = 0; side < 2; ++side) {
+          if (!wedge_at(j, side, corners_)) continue;
+          const double angle = wedge_angle_in_double(t_, corners_);
+          if (!(angle < best) || wedge_sign(t_, corners_) != POSITIVE) continue;
+          const auto key = std::make_pair(corners_.front(), t_.next(corners_.back()));
+          if (std::find(blocked.begin(), blocked.end(), key) != blocked.end()) continue;
+          best = angle;
+          best_j = j;
+          best_side = side;
+        }
+      if (best_side < 0) break;
+      if (shorten_at(best_j, best_side)) {
+        blocked.clear();
+      } else {
+        wedge_at(best_j, best_side, corners_);
+        blocked.emplace_back(corners_.front(), t_.next(corners_.back()));
+      }
+    }
+    out_.blocked = !blocked.empty();
+    return out_;
+  }
+
+  // Releases the constraints the path put on its edges.
+  void release() {
+    for (const Halfedge_index h : path_) t_.set_constrained(Tri::edge(h), was_constrained_[Tri::edge(h).idx()] != 0);
+  }
+
+  // Whether every wedge at a path vertex is at least pi (border wedges excepted).
+  bool is_straight() const {
+    std::vector<Halfedge_index> c;
+    for (std::size_t j = first_vertex(); j < end_vertex(); ++j)
+      for (int side = 0; side < 2; ++side)
+        if (wedge_at(j, side, c) && wedge_sign(t_, c) == POSITIVE) return false;
+    return true;
+  }
+
+  // The smallest wedge angle (radians, in double) at a path vertex, pi when none.
+  double smallest_wedge_angle() const {
+    double m = 2 * std::numbers::pi;
+    bool any = false;
+    std::vector<Halfedge_index> c;
+    for (std::size_t j = first_vertex(); j < end_vertex(); ++j)
+      for (int side = 0; side < 2; ++side)
+        if (wedge_at(j, side, c)) {
+          m = std::min(m, wedge_angle_in_double(t_, c));
+          any = true;
+        }
+    return any ? m : std::numbers::pi;
+  }
+
+private:
+  // Path vertex j sits between path_[j - 1] and path_[j] (closed: indices mod size).
+  std::size_t first_vertex() const { return closed_ ? 0 : 1; }
+  std::size_t end_vertex() const { return path_.size(); }
+  std::size_t before(std::size_t j) const { return j == 0 ? path_.size() - 1 : j - 1; }
+
+  // The wedge of side 0 (left of the path) or 1 (right) at path vertex j.
+  bool wedge_at(std::size_t j, int side, std::vector<Halfedge_index>& corners) const {
+    if (path_.size() < 2 && !(closed_ && path_.size() == 1)) return false;
+    const Halfedge_index in = path_[before(j)], out = path_[j];
+    if (out == Tri::opposite(in)) return false;
+    return side == 0 ? collect_wedge(t_, in, out, corners)
+                     : collect_wedge(t_, Tri::opposite(out), Tri::opposite(in), corners);
+  }
+
+  void use(Halfedge_index h, int d) {
+    const Edge_index e = Tri::edge(h);
+    uses_[e.idx()] = std::uint32_t(int(uses_[e.idx()]) + d);
+    t_.set_constrained(e, uses_[e.idx()] > 0 || was_constrained_[e.idx()] != 0);
+  }
+
+  // Replaces path_[before(j)], path_[j] by `with` (which may be empty).
+  void splice(std::size_t j, const std::vector<Halfedge_index>& with) {
+    const std::size_t i = before(j);
+    use(path_[i], -1);
+    use(path_[j], -1);
+    for (const Halfedge_index h : with) use(h, +1);
+    if (i < j) {
+      path_.erase(path_.begin() + std::ptrdiff_t(i), path_.begin() + std::ptrdiff_t(j) + 1);
+      path_.insert(path_.begin() + std::ptrdiff_t(i), with.begin(), with.end());
+    } else {  // closed path, j == 0: the last and the first halfedge
+      path_.pop_back();
+      path_.erase(path_.begin());
+      path_.insert(path_.end(), with.begin(), with.end());
+    }
+  }
+
+  // One FlipOut step at path vertex j on `side` (its wedge below pi): true if the path changed.
+  bool shorten_at(std::size_t j, int side) {
+    const Halfedge_index in = path_[before(j)], out = path_[j];
+    const Halfedge_index a = side == 0 ? in : Tri::opposite(out), c = side == 0 ? out : Tri::opposite(in);
+    if (!open_wedge(a, c)) return false;
+    std::vector<Halfedge_index> outer;
+    for (const Halfedge_index g : corners_) outer.push_back(Tri::opposite(t_.prev(g)));
+    if (side == 1) {  // the outer side of the right wedge runs from c's end back to a's: reverse it
+      std::reverse(outer.begin(), outer.end());
+      for (Halfedge_index& h : outer) h = Tri::opposite(h);
+    }
+    splice(j, outer);
+    ++out_.shortenings;
+    return true;
+  }
+
+  // Flips the edges inside the wedge from `in` to `out` (its angle below pi)
+  // while one can be flipped; true when none is left but the ones no flip can
+  // remove (their outer angle at least pi), so that the outer side is shorter.
+  bool open_wedge(Halfedge_index in, Halfedge_index out) {
+    while (true) {
+      if (!collect_wedge(t_, in, out, corners_)) return false;
+      bool flipped = false, stuck = false;
+      for (std::size_t i = 1; i < corners_.size(); ++i) {
+        const Edge_index spoke = Tri::edge(corners_[i]);
+        const auto s = t_.flip_status(spoke);
+        if (s == decltype(s)::flipped) {
+          if (out_.flips >= max_flips_) {
+            out_.limit_reached = true;
+            return false;
+          }
+          t_.flip_unchecked(spoke);
+          ++out_.flips;
+          flipped = true;
+          break;
+        }
+        if (s != decltype(s)::not_strictly_convex) stuck = true;
+      }
+      if (flipped) continue;
+      if (stuck) return false;
+      // With inexact predicates the outer side is taken only if it is shorter.
+      double outer = 0;
+      for (const Halfedge_index g : corners_) outer += Tri::Traits_type::to_double(t_.length(t_.prev(g)));
+      using Traits = typename Tri::Traits_type;
+      if (!Traits::has_exact_predicates &&
+          !(outer < Traits::to_double(t_.length(in)) + Traits::to_double(t_.length(out))))
+        return false;
+      return true;
+    }
+  }
+
+  Tri& t_;
+  std::vector<Halfedge_index>& path_;
+  bool closed_;
+  std::size_t max_flips_;
+  std::vector<std::uint32_t> uses_;
+  std::vector<unsigned char> was_constrained_;
+  std::vector<Halfedge_index> corners_;
+  Flipout_outcome out_;
+};
+
+} // namespace internal
+} // namespace Intrinsic_triangulations
+} // namespace CGAL
+
+#endif // CGAL_INTRINSIC_TRIANGULATIONS_INTERNAL_GEODESICS_FLIPOUT_SHORTENING_H

@@ -1,0 +1,297 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// FlipOut geodesic paths and loops (Geodesics/Flip_geodesic_path.h) against
+// independent oracles: the straight segment on a flat domain, the perimeter of
+// a prism for loops, CGAL's exact polyhedral geodesic distances
+// (Surface_mesh_shortest_path) on corpus meshes; and invariants: the traced
+// polyline lies on the input and has the reported length, every wedge at the
+// end is at least pi.
+
+#include <CGAL/Intrinsic_triangulations/Geodesics/Flip_geodesic_path.h>
+#include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_shortest_path.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace IT = CGAL::Intrinsic_triangulations;
+namespace fs = std::filesystem;
+using Kernel = CGAL::Epick;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using vertex_descriptor = Mesh::Vertex_index;
+using Traits = IT::Filtered_intrinsic_traits;
+using Tri = IT::Intrinsic_triangulation<Traits, IT::Integer_coordinates<Traits>>;
+using Location = IT::Input_location<double>;
+
+// A grid of n x n squares on [0, w]^2 (z = 0), each split by a diagonal in a
+// random direction, the interior vertices jittered: a convex flat domain.
+Mesh flat_grid(int n, double w, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  Mesh m;
+  std::vector<vertex_descriptor> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const bool inner = i > 0 && i < n && j > 0 && j < n;
+      v.push_back(m.add_vertex(Point((i + (inner ? jitter(rng) : 0)) * w / n, (j + (inner ? jitter(rng) : 0)) * w / n, 0)));
+    }
+  const auto at = [&](int i, int j) { return v[std::size_t(j * (n + 1) + i)]; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (rng() % 2) {
+        m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+        m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+      } else {
+        m.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
+        m.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+      }
+    }
+  return m;
+}
+
+// An open prism of `around` sides inscribed in the circle of radius r, `rings` rings over height hgt.
+Mesh prism(double r, double hgt, int around, int rings) {
+  Mesh m;
+  std::vector<vertex_descriptor> v;
+  for (int j = 0; j < rings; ++j)
+    for (int i = 0; i < around; ++i) {
+      const double a = 2 * std::numbers::pi * i / around;
+      v.push_back(m.add_vertex(Point(r * std::cos(a), r * std::sin(a), hgt * j / (rings - 1))));
+    }
+  const auto at = [&](int i, int j) { return v[std::size_t(j * around + (i % around))]; };
+  for (int j = 0; j + 1 < rings; ++j)
+    for (int i = 0; i < around; ++i) {
+      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  return m;
+}
+
+double distance3(const Point& p, const Point& q) { return std::sqrt(CGAL::squared_distance(p, q)); }
+
+// The 3D points of a traced path (input vertex i is the mesh's vertex i).
+std::vector<Point> points_of(const Mesh& m, const Tri& t, const std::vector<Location>& polyline) {
+  std::vector<Point> out;
+  for (const Location& p : polyline)
+    out.push_back(IT::point_on_input(t.correspondence().input(), p, [&](std::size_t i) {
+      return m.point(vertex_descriptor(static_cast<Mesh::size_type>(i)));
+    }));
+  return out;
+}
+
+double polyline_length(const std::vector<Point>& p) {
+  double s = 0;
+  for (std::size_t i = 1; i < p.size(); ++i) s += distance3(p[i - 1], p[i]);
+  return s;
+}
+
+// The input faces a location lies in (its closure).
+std::set<IT::size_type> faces_holding(const IT::Delta_complex& in, const Location& p) {
+  std::set<IT::size_type> f;
+  if (p.is_face()) f.insert(p.face.idx());
+  else if (p.is_edge()) {
+    for (const IT::Halfedge_index h : {p.halfedge, IT::Delta_complex::opposite(p.halfedge)})
+      if (!in.is_border(h)) f.insert(in.face(h).idx());
+  } else {
+    for (const IT::Halfedge_index h : in.halfedges_around_target(p.vertex))
+      if (!in.is_border(h)) f.insert(in.face(h).idx());
+  }
+  return f;
+}
+
+// Every segment of the polyline in one input face, each edge point inside its edge.
+::testing::AssertionResult lies_on_input(const Tri& t, const std::vector<Location>& polyline) {
+  const IT::Delta_complex& in = t.correspondence().input();
+  for (std::size_t i = 0; i < polyline.size(); ++i) {
+    if (polyline[i].is_edge() && !(polyline[i].t >= 0 && polyline[i].t <= 1))
+      return ::testing::AssertionFailure() << "point " << i << " is off its input edge (t = " << polyline[i].t << ")";
+    if (i == 0) continue;
+    const auto a = faces_holding(in, polyline[i - 1]), b = faces_holding(in, polyline[i]);
+    if (std::none_of(a.begin(), a.end(), [&](IT::size_type f) { return b.count(f) > 0; }))
+      return ::testing::AssertionFailure() << "segment " << i << " of the polyline is in no input face";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(FlipGeodesicPathFlat, PathsOnAFlatConvexDomainAreTheStraightSegments) {
+  const Mesh m = flat_grid(12, 1.0, 7);
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<std::size_t> pick(0, m.number_of_vertices() - 1);
+  for (int k = 0; k < 20; ++k) {
+    const std::size_t a = pick(rng), b = pick(rng);
+    if (a == b) continue;
+    Tri t(m);
+    const auto r = IT::flip_geodesic_path(t, IT::Vertex_index(IT::size_type(a)), IT::Vertex_index(IT::size_type(b)));
+    const Point pa = m.point(vertex_descriptor(Mesh::size_type(a))), pb = m.point(vertex_descriptor(Mesh::size_type(b)));
+    const double straight = distance3(pa, pb);
+    EXPECT_TRUE(r.converged) << a << " -> " << b;
+    EXPECT_NEAR(r.length, straight, 1e-9 * straight) << a << " -> " << b;
+    EXPECT_GE(r.initial_length, r.length);
+    // The polyline runs along the segment.
+    const auto polyline = IT::trace_path_on_input(t, r.halfedges);
+    EXPECT_TRUE(lies_on_input(t, polyline));
+    for (const Point& p : points_of(m, t, polyline))
+      EXPECT_LT(std::sqrt(CGAL::squared_distance(p, Kernel::Segment_3(pa, pb))), 1e-9) << a << " -> " << b;
+  }
+}
+
+TEST(FlipGeodesicPathFlat, TheFreeFunctionGivesThePolylineOnTheMesh) {
+  const Mesh m = flat_grid(6, 2.0, 11);
+  std::vector<Point> points;
+  const vertex_descriptor a(0), b(static_cast<Mesh::size_type>(m.number_of_vertices() - 1));
+  const auto r = IT::geodesic_path(m, a, b, std::back_inserter(points));
+  ASSERT_GE(points.size(), 2u);
+  EXPECT_EQ(points.front(), m.point(a));
+  EXPECT_EQ(points.back(), m.point(b));
+  EXPECT_NEAR(r.length, distance3(m.point(a), m.point(b)), 1e-12);
+  EXPECT_NEAR(polyline_length(points), r.length, 1e-9 * r.length);
+}
+
+TEST(FlipGeodesicPathErrors, BadEndpointsAreTypedErrors) {
+  Mesh m = flat_grid(2, 1.0, 1);
+  // A second component: one triangle, unreachable from the grid.
+  const auto p = m.add_vertex(Point(5, 5, 0)), q = m.add_vertex(Point(6, 5, 0)), s = m.add_vertex(Point(5, 6, 0));
+  m.add_face(p, q, s);
+  Tri t(m);
+  using V = IT::Vertex_index;
+  EXPECT_THROW(IT::flip_geodesic_path(t, V(0), V(0)), IT::Invalid_argument);
+  EXPECT_THROW(IT::flip_geodesic_path(t, V(0), V(1000)), IT::Invalid_argument);
+  EXPECT_THROW(IT::flip_geodesic_path(t, V(0), V(IT::size_type(p.idx()))), IT::Invalid_argument);
+  EXPECT_THROW(IT::flip_geodesic_path(t, std::vector<IT::Halfedge_index>{}), IT::Invalid_argument);
+  EXPECT_THROW(IT::flip_geodesic_loop(t, std::vector<IT::Halfedge_index>{IT::Halfedge_index(0)}), IT::Invalid_argument);
+}
+
+TEST(FlipGeodesicPathConstraints, ThePathSurvivesLaterDelaunayFlips) {
+  const Mesh m = flat_grid(10, 1.0, 5);
+  Tri t(m);
+  const auto r = IT::flip_geodesic_path(t, IT::Vertex_index(0), IT::Vertex_index(IT::size_type(m.number_of_vertices() - 1)));
+  std::vector<std::pair<IT::Vertex_index, IT::Vertex_index>> ends;
+  for (const auto h : r.halfedges) {
+    EXPECT_TRUE(t.is_constrained(t.edge(h)));
+    ends.emplace_back(t.source(h), t.target(h));
+  }
+  t.flip_to_Delaunay();
+  for (std::size_t i = 0; i < r.halfedges.size(); ++i) {
+    EXPECT_EQ(t.source(r.halfedges[i]), ends[i].first);
+    EXPECT_EQ(t.target(r.halfedges[i]), ends[i].second);
+  }
+  // Without the constraint the path's edges are released.
+  Tri u(m);
+  const auto s = IT::flip_geodesic_path(u, IT::Vertex_index(0), IT::Vertex_index(IT::size_type(m.number_of_vertices() - 1)),
+                                        IT::parameters::constrain_path(false));
+  for (const auto h : s.halfedges) EXPECT_FALSE(u.is_constrained(u.edge(h)));
+}
+
+TEST(FlipGeodesicPathExact, TheExactKernelFindsTheSameLength) {
+  const Mesh m = prism(1.0, 2.0, 8, 5);
+  using ETraits = IT::Exact_intrinsic_traits<>;
+  IT::Intrinsic_triangulation<ETraits> e(m);
+  Tri t(m);
+  const IT::Vertex_index a(1), b(IT::size_type(m.number_of_vertices() - 3));
+  const auto re = IT::flip_geodesic_path(e, a, b);
+  const auto rf = IT::flip_geodesic_path(t, a, b);
+  EXPECT_TRUE(re.converged);
+  EXPECT_TRUE(rf.converged);
+  EXPECT_NEAR(CGAL::to_double(re.length), rf.length, 1e-9 * rf.length);
+  EXPECT_GE(re.smallest_wedge_angle, std::numbers::pi - 1e-9);
+}
+
+TEST(FlipGeodesicLoop, AZigzagAroundAPrismBecomesItsPerimeter) {
+  const int around = 10;
+  const Mesh m = prism(1.0, 1.0, around, 3);
+  Tri t(m);
+  // Alternate between ring 0 and ring 1: a closed edge path winding once around.
+  std::vector<IT::Halfedge_index> loop;
+  const auto edge_between = [&](IT::size_type a, IT::size_type b) {
+    for (const auto h : t.halfedges_around_target(IT::Vertex_index(b)))
+      if (t.source(h) == IT::Vertex_index(a)) return h;
+    ADD_FAILURE() << "no edge " << a << " - " << b;
+    return IT::Halfedge_index();
+  };
+  // Ring 0 is vertices 0..around-1, ring 1 the next ones; each square's diagonal joins (i, 0) to (i+1, 1).
+  for (int i = 0; i < around; ++i) {
+    const IT::size_type up = IT::size_type(around + (i + 1) % around);
+    loop.push_back(edge_between(IT::size_type(i), up));
+    loop.push_back(edge_between(up, IT::size_type((i + 1) % around)));
+  }
+  const double perimeter = around * 2 * std::sin(std::numbers::pi / around);
+  const auto r = IT::flip_geodesic_loop(t, loop);
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(r.initial_length, perimeter * 1.05);
+  EXPECT_NEAR(r.length, perimeter, 1e-9 * perimeter);
+  EXPECT_GE(r.smallest_wedge_angle, std::numbers::pi - 1e-9);
+  const auto polyline = IT::trace_path_on_input(t, r.halfedges);
+  EXPECT_TRUE(lies_on_input(t, polyline));
+  EXPECT_NEAR(polyline_length(points_of(m, t, polyline)), r.length, 1e-9 * r.length);
+}
+
+// ---------------------------------------------------------------------------
+// Corpus meshes against CGAL's exact polyhedral geodesics.
+
+TEST(FlipGeodesicPathCorpus, LengthsMatchExactGeodesicDistances) {
+  const fs::path dir = INTRINSIC_CGAL_MESHES_DIR;
+  using SP_traits = CGAL::Surface_mesh_shortest_path_traits<Kernel, Mesh>;
+  std::size_t pairs = 0, equal = 0, ran = 0;
+  double worst = 0;
+  for (const char* name : {"elephant", "cow"}) {
+    const fs::path path = dir / (std::string(name) + ".off");
+    if (!fs::exists(path)) continue;
+    ++ran;
+    Mesh m;
+    IT::IO::read_surface_mesh(path.string(), m);
+    const Tri input(m);
+    std::mt19937 rng(17);
+    std::uniform_int_distribution<std::size_t> pick(0, m.number_of_vertices() - 1);
+    for (int s = 0; s < 3; ++s) {
+      const std::size_t a = pick(rng);
+      CGAL::Surface_mesh_shortest_path<SP_traits> sp(m);
+      sp.add_source_point(vertex_descriptor(Mesh::size_type(a)));
+      sp.build_sequence_tree();
+      for (int k = 0; k < 10; ++k) {
+        const std::size_t b = pick(rng);
+        if (a == b) continue;
+        const double exact = sp.shortest_distance_to_source_points(vertex_descriptor(Mesh::size_type(b))).first;
+        // From the input's own edges: FlipOut keeps the initial path's side of every vertex, and the
+        // shortest edge path of the input is near the shortest geodesic.
+        Tri t = input;
+        const auto r = IT::flip_geodesic_path(t, IT::Vertex_index(IT::size_type(a)), IT::Vertex_index(IT::size_type(b)));
+        EXPECT_TRUE(r.converged) << name << " " << a << " -> " << b;
+        EXPECT_GE(r.smallest_wedge_angle, std::numbers::pi - 1e-9) << name << " " << a << " -> " << b;
+        EXPECT_GE(r.length, exact * (1 - 1e-9)) << name << " " << a << " -> " << b;
+        const auto polyline = IT::trace_path_on_input(t, r.halfedges);
+        EXPECT_TRUE(lies_on_input(t, polyline)) << name << " " << a << " -> " << b;
+        EXPECT_NEAR(polyline_length(points_of(m, t, polyline)), r.length, 1e-9 * r.length) << name;
+        EXPECT_LE(r.length, r.initial_length) << name;
+        worst = std::max(worst, r.length / exact - 1);
+        ++pairs;
+        equal += std::abs(r.length - exact) <= 1e-6 * exact;
+      }
+    }
+  }
+  if (ran == 0) GTEST_SKIP() << "CGAL data meshes not found in " << INTRINSIC_CGAL_MESHES_DIR;
+  std::cout << "FlipOut equals the exact geodesic distance within 1e-6 on " << equal << " of " << pairs
+            << " pairs; the largest relative excess is " << worst << "\n";
+  // FlipOut finds the shortest path on the same side of every vertex as its start (Dijkstra's edge path):
+  // on these coarse, bumpy meshes that path is caught at saddle vertices (both wedges >= pi) in about a
+  // quarter of the pairs, a locally shortest geodesic slightly longer than the shortest one.
+  EXPECT_GE(double(equal), 0.6 * double(pairs));
+  EXPECT_LT(worst, 0.1);
+}
+
+} // namespace

@@ -16,6 +16,7 @@
 #include "cli_common.h"
 #include "command_delaunay.h"
 #include "command_distance.h"
+#include "command_path.h"
 #include "command_refine.h"
 #include "command_simplify.h"
 #include "command_view.h"
@@ -48,6 +49,7 @@ constexpr const char* usage_text =
     "  simplify IN --target-vertices N [options]  intrinsic simplification of IN\n"
     "  view IN [--refine DEG | --simplify N] [--out VIEW.html]  an HTML page (three.js) of the result\n"
     "  distance IN --source V[,V...] [--refine DEG] [--out DIST.csv]  heat-method geodesic distances\n"
+    "  path IN --from A --to B [--out PATH.obj]  a geodesic path by FlipOut\n"
     "  help [COMMAND]          print this help (or the help of COMMAND)\n"
     "\n"
     "  --help, -h              print this help\n"
@@ -93,6 +95,10 @@ int run(int argc, char** argv) {
         std::cout << distance_usage_text;
         return 0;
       }
+      if (topic == "path") {
+        std::cout << path_usage_text;
+        return 0;
+      }
       if (topic == "view") {
         std::cout << view_usage_text;
         return 0;
@@ -112,6 +118,7 @@ int run(int argc, char** argv) {
   if (cmd == "simplify") return command_simplify(argc, argv);
   if (cmd == "view") return command_view(argc, argv);
   if (cmd == "distance") return command_distance(argc, argv);
+  if (cmd == "path") return command_path(argc, argv);
   if (cmd.size() > 1 && cmd[0] == '-') throw Usage_error("unknown option '" + std::string(cmd) + "' (try 'intrinsic --help')");
   throw Usage_error("unknown command '" + std::string(cmd) + "' (expected delaunay, refine, simplify, view or help)");
 }

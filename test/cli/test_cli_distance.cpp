@@ -3,13 +3,16 @@
 //
 // `intrinsic distance`: its JSON line, its CSV (one row per input vertex in
 // file order, distances in the file's unit, checked against straight segments
-// on a flat grid) and its errors for bad sources.
+// on a flat grid) and its errors for bad sources. `intrinsic path`: its JSON
+// line, its OBJ polyline (the straight segment on a flat grid, in the file's
+// unit) and its errors for bad endpoints.
 
 #include "cli_test_helpers.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -107,6 +110,95 @@ TEST(CliDistance, BadSourcesAreOneLineErrors) {
   expect_error({"distance", in.string()}, "--source");
   expect_error({"distance", in.string(), "--source", "0", "--refine", "40"}, "--refine");
   expect_usage_error(run_cli({"distance", in.string(), "--source", "99"}));
+}
+
+// ---------------------------------------------------------------------------
+// intrinsic path
+
+struct Obj_polyline {
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::size_t> line;  // the indices of the 'l' line, from 1
+};
+
+Obj_polyline read_obj_polyline(const fs::path& p) {
+  std::ifstream f(p);
+  Obj_polyline o;
+  std::string line;
+  while (std::getline(f, line)) {
+    std::istringstream s(line);
+    std::string tag;
+    s >> tag;
+    if (tag == "v") {
+      std::array<double, 3> x{};
+      s >> x[0] >> x[1] >> x[2];
+      o.points.push_back(x);
+    } else if (tag == "l") {
+      std::size_t i = 0;
+      while (s >> i) o.line.push_back(i);
+    }
+  }
+  return o;
+}
+
+TEST(CliPath, APathOnAFlatGridIsTheStraightSegmentInTheFileUnit) {
+  const int n = 12;  // rows at multiples of 3 are exact in the file: the endpoints below are
+  const double step = 250;
+  const fs::path in = write_flat_grid(n, step), out = scratch_file("path", ".obj");
+  // From vertex (0, 0) to vertex (n, n/2): not along the grid's diagonals.
+  const std::size_t to = (n / 2) * (n + 1) + n;
+  for (const std::string kernel : {"filtered", "exact"}) {
+    const Cli_run r = run_cli({"path", in.string(), "--from", "0", "--to", std::to_string(to), "--out", out.string(),
+                               "--kernel", kernel});
+    ASSERT_EQ(r.status, 0) << describe(r);
+    const Json j = r.json();
+    EXPECT_EQ(j["command"].str, "path");
+    EXPECT_EQ(j["kernel"].str, kernel);
+    const double straight = std::hypot(n * step, (n / 2) * step / 3);
+    EXPECT_NEAR(j["length"].number(), straight, 1e-9 * straight) << kernel;
+    EXPECT_GT(j["initial_length"].number(), straight * 1.01);
+    EXPECT_GT(j["flips"].count(), 0u);
+    EXPECT_GE(j["segments"].count(), 1u);
+    EXPECT_TRUE(j["converged"].b);
+    EXPECT_GE(j["time_ms"]["total"].number(), 0);
+    const Obj_polyline o = read_obj_polyline(out);
+    ASSERT_GE(o.points.size(), 2u);
+    EXPECT_EQ(j["points"].count(), o.points.size());
+    ASSERT_EQ(o.line.size(), o.points.size());
+    for (std::size_t i = 0; i < o.line.size(); ++i) EXPECT_EQ(o.line[i], i + 1);
+    const std::array<double, 3> a{0, 0, 0}, b{n * step, (n / 2) * step / 3, 0};
+    EXPECT_EQ(o.points.front(), a);
+    EXPECT_EQ(o.points.back(), b);
+    double along = 0;
+    for (std::size_t i = 0; i < o.points.size(); ++i) {
+      const auto& p = o.points[i];
+      // On the segment: the cross product with its direction vanishes, z stays 0.
+      EXPECT_NEAR(p[0] * b[1] - p[1] * b[0], 0, 1e-9 * straight * straight);
+      EXPECT_EQ(p[2], 0);
+      if (i > 0) along += std::hypot(p[0] - o.points[i - 1][0], p[1] - o.points[i - 1][1]);
+    }
+    EXPECT_NEAR(along, j["length"].number(), 1e-9 * straight);
+  }
+}
+
+TEST(CliPath, BadEndpointsAreOneLineErrors) {
+  const fs::path in = write_flat_grid(4, 1);
+  expect_error({"path", in.string(), "--from", "0", "--to", "25"}, "vertex 25");
+  expect_usage_error(run_cli({"path", in.string(), "--from", "30", "--to", "1"}));
+  expect_error({"path", in.string(), "--from", "3", "--to", "3"}, "same vertex");
+  expect_error({"path", in.string(), "--from", "x", "--to", "3"}, "bad vertex 'x'");
+  expect_error({"path", in.string(), "--from", "-1", "--to", "3"}, "bad vertex '-1'");
+  expect_error({"path", in.string(), "--to", "3"}, "--from");
+  expect_error({"path", in.string(), "--from", "3"}, "--to");
+  // Two triangles apart: no path between them.
+  const fs::path apart = scratch_file("apart", ".off");
+  {
+    std::ofstream f(apart);
+    f << "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 4 5\n";
+  }
+  const Cli_run r = run_cli({"path", apart.string(), "--from", "0", "--to", "4"});
+  EXPECT_EQ(r.status, 1) << describe(r);
+  EXPECT_EQ(r.err_lines().size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("cannot be reached"), std::string::npos) << r.err;
 }
 
 } // namespace

@@ -1,0 +1,170 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The `path` subcommand of the `intrinsic` tool:
+//
+//   intrinsic path IN --from A --to B [--out PATH.obj] [--kernel filtered|double|exact]
+//
+// A geodesic path between two input vertices by FlipOut
+// (Geodesics/Flip_geodesic_path.h), written as an OBJ polyline on the input.
+
+#ifndef INTRINSIC_CLI_COMMAND_PATH_H
+#define INTRINSIC_CLI_COMMAND_PATH_H
+
+#include "cli_common.h"
+
+#include <CGAL/Intrinsic_triangulations/Geodesics/Flip_geodesic_path.h>
+
+#include <charconv>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr const char* path_usage_text =
+    "usage: intrinsic path IN --from A --to B [--out PATH.obj] [--kernel filtered|double|exact]\n"
+    "\n"
+    "Reads the surface mesh IN and computes a geodesic path from input vertex A to\n"
+    "input vertex B by FlipOut (edge flips of the intrinsic triangulation, from the\n"
+    "shortest path along the mesh's edges); prints one JSON line on stdout.\n"
+    "\n"
+    "options:\n"
+    "  --from A                the first vertex: an input vertex number (from 0, in\n"
+    "                          file order) (required)\n"
+    "  --to B                  the last vertex, another input vertex (required)\n"
+    "  --out FILE, -o FILE     write the path on the input surface as an OBJ polyline:\n"
+    "                          'v x y z' per point (A, each crossing of an input edge,\n"
+    "                          each vertex passed through, B), then one 'l' line\n"
+    "  --kernel K              'filtered' (default), 'double' or 'exact' (slow)\n"
+    "  --no-repair, --allow-non-manifold, --time-limit S, --progress\n"
+    "                          as for 'intrinsic delaunay'\n"
+    "  --help, -h              print this help\n"
+    "\n"
+    "JSON keys: command, input, format, kernel, from, to, length, initial_length,\n"
+    "flips, segments (intrinsic edges of the path), initial_segments, shortenings,\n"
+    "converged, smallest_wedge_angle_deg, points (of the polyline), out (with --out),\n"
+    "time_ms {load, build, path, trace, write, total}. Lengths are in the unit of the file.\n";
+
+struct Path_options {
+  Common_options base;
+  long long from = -1, to = -1;
+};
+
+inline long long parse_vertex_number(const std::string& v, const char* option) {
+  unsigned long long n = 0;
+  const auto r = std::from_chars(v.data(), v.data() + v.size(), n);
+  if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size() || n > (1ull << 40))
+    throw Usage_error("bad vertex '" + v + "' for '" + option + "' (expected a vertex number from 0)");
+  return static_cast<long long>(n);
+}
+
+// Parses the arguments of `path`; returns false if help was asked for.
+inline bool parse_path(int argc, char** argv, Path_options& opt) {
+  Common_options& b = opt.base;
+  const bool parsed = parse_arguments(argc, argv, "path", "intrinsic path IN --from A --to B [options]", b.input,
+                                      [&](std::string_view a, int& i) {
+    if (matches_option(a, "--from")) opt.from = parse_vertex_number(option_value(a, "--from", i, argc, argv), "--from");
+    else if (matches_option(a, "--to")) opt.to = parse_vertex_number(option_value(a, "--to", i, argc, argv), "--to");
+    else if (a == "--mollify" || matches_option(a, "--mollify-delta") || a == "--check") return false;
+    else return parse_common_option(a, i, argc, argv, b, Kernel_options::kernel_only);
+    return true;
+  });
+  if (parsed && opt.from < 0) throw Usage_error("missing '--from A' (the first vertex) for 'path'");
+  if (parsed && opt.to < 0) throw Usage_error("missing '--to B' (the last vertex) for 'path'");
+  if (parsed && opt.from == opt.to)
+    throw Usage_error("'--from' and '--to' are the same vertex " + std::to_string(opt.from) +
+                      " (a path needs two different vertices)");
+  return parsed;
+}
+
+inline std::string obj_number(double x) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, std::size_t(r.ptr - buf));
+}
+
+template <class Traits>
+std::string run_path(const Path_options& opt, const Output_files& outputs, const Loaded_input& in) {
+  using Tri = IT::Intrinsic_triangulation<Traits, IT::Integer_coordinates<Traits>>;
+  const Common_options& b = opt.base;
+  const std::size_t n = in.mesh.number_of_vertices();
+  for (const long long v : {opt.from, opt.to})
+    if (std::size_t(v) >= n)
+      throw Usage_error("vertex " + std::to_string(v) + " is not a vertex of '" + b.input + "' (it has " +
+                        std::to_string(n) + " vertices, numbered from 0)");
+  Step_times time(in.load_ms);
+  Time_limit::set_phase("building");
+  auto t0 = Clock::now();
+  Tri t(in.mesh);
+  time.add("build", t0);
+
+  Time_limit::set_phase("shortening the path");
+  t0 = Clock::now();
+  const IT::Vertex_index a(IT::size_type(opt.from)), c(IT::size_type(opt.to));
+  if (IT::shortest_edge_path(t, a, c).empty())
+    throw IT::Input_error("vertex " + std::to_string(opt.to) + " cannot be reached from vertex " +
+                          std::to_string(opt.from) + " in '" + b.input + "' (another connected component)");
+  const auto r = IT::flip_geodesic_path(t, a, c);
+  time.add("path", t0);
+
+  Time_limit::set_phase("tracing the path");
+  t0 = Clock::now();
+  std::vector<Mesh::Point> points;
+  for (const auto& p : IT::trace_path_on_input(t, r.halfedges))
+    points.push_back(scaled_point(IT::point_on_input(t.correspondence().input(), p, [&](std::size_t i) {
+                                    return in.mesh.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(i)));
+                                  }),
+                                  in.scale.exponent));
+  time.add("trace", t0);
+
+  if (!b.out.empty()) {
+    t0 = Clock::now();
+    outputs.write(b.out, [&](const std::string& path) {
+      std::ofstream f(path, std::ios::binary);
+      f << "# geodesic path from vertex " << opt.from << " to vertex " << opt.to << " of " << b.input << '\n';
+      for (const Mesh::Point& p : points)
+        f << "v " << obj_number(p.x()) << ' ' << obj_number(p.y()) << ' ' << obj_number(p.z()) << '\n';
+      f << 'l';
+      for (std::size_t i = 1; i <= points.size(); ++i) f << ' ' << i;
+      f << '\n';
+      if (!f.flush()) throw IT::Intrinsic_error("cannot write '" + b.out + "'");
+    });
+    time.add("write", t0);
+  }
+
+  Json_object j;
+  j.str("command", "path")
+      .str("input", b.input)
+      .str("format", in.report.format)
+      .str("kernel", Traits::name())
+      .num("from", std::size_t(opt.from))
+      .num("to", std::size_t(opt.to))
+      .real("length", in.scale.to_file(Traits::to_double(r.length)))
+      .real("initial_length", in.scale.to_file(Traits::to_double(r.initial_length)))
+      .num("flips", r.flips)
+      .num("segments", r.halfedges.size())
+      .num("initial_segments", r.initial_segments)
+      .num("shortenings", r.shortenings)
+      .boolean("converged", r.converged)
+      .real("smallest_wedge_angle_deg", r.smallest_wedge_angle * 180 / 3.141592653589793)
+      .num("points", points.size());
+  if (!b.out.empty()) j.str("out", b.out);
+  return finish_json(j, in, time);
+}
+
+inline int command_path(int argc, char** argv) {
+  Path_options opt;
+  if (!parse_path(argc, argv, opt)) {
+    std::cout << path_usage_text;
+    return 0;
+  }
+  Output_files outputs(opt.base.input, {{"--out", opt.base.out}});
+  return run_on_input(opt.base, [&](const Loaded_input& in) {
+    return outputs.commit(dispatch_traits(opt.base, [&]<class Traits>() { return run_path<Traits>(opt, outputs, in); }));
+  });
+}
+
+} // namespace
+
+#endif // INTRINSIC_CLI_COMMAND_PATH_H

@@ -55,15 +55,15 @@ public:
   // considered, until no wedge below pi is left or none can be opened.
   Flipout_outcome run() {
     std::vector<std::pair<Halfedge_index, Halfedge_index>> blocked;  // wedges found blocked since the last change
-    while (!out_.limit_reached) {
-      if (path_.size() >= 2)
-        for (std::size_t j = first_vertex(); j < end_vertex(); ++j)
-          if (path_[j] == Tri::opposite(path_[before(j)])) {  // the path turns back along an edge: drop the detour
-            splice(j, {});
-            ++out_.shortenings;
-            blocked.clear();
-            break;
-          }
+    while (!out_.limit_reached && path_.size() >= 2) {
+      for (std::size_t j = first_vertex(); j < end_vertex(); ++j)
+        if (path_[j] == Tri::opposite(path_[before(j)])) {  // the path turns back along an edge: drop the detour
+          splice(j, {});
+          ++out_.shortenings;
+          blocked.clear();
+          break;
+        }
+      if (path_.size() < 2) break;
       double best = std::numbers::pi * 2;
       std::size_t best_j = 0;
       int best_side = -1;
@@ -157,6 +157,7 @@ private:
 
   // One FlipOut step at path vertex j on `side` (its wedge below pi): true if the path changed.
   bool shorten_at(std::size_t j, int side) {
+    if (path_.size() < 2) return false;  // a closed path of one loop edge has no outer side to take
     const Halfedge_index in = path_[before(j)], out = path_[j];
     const Halfedge_index a = side == 0 ? in : Tri::opposite(out), c = side == 0 ? out : Tri::opposite(in);
     if (!open_wedge(a, c)) return false;

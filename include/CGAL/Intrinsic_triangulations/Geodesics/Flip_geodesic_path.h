@@ -129,6 +129,9 @@ std::vector<Halfedge_index> shortest_edge_path(const Intrinsic_triangulation<Tra
 /// `constrain_path(false)`, afterwards, so that later `flip_to_Delaunay()`
 /// calls keep the path. Edges the caller constrained stay constrained.
 ///
+/// \param t the triangulation, flipped by the call.
+/// \param from the first vertex of the path.
+/// \param to its last vertex.
 /// \param np named parameters: `max_flips` (default `100 E + 1000`, `E` the
 ///        number of edges), `constrain_path` (default `true`).
 /// \throws Invalid_argument if a vertex is not a live vertex of `t`, if
@@ -238,6 +241,10 @@ auto point_on_input(const Delta_complex& input, const Input_location<FT>& p, con
 /// `flip_geodesic_path()` on it. Returns its result (the halfedges are those
 /// of that triangulation, which is gone).
 ///
+/// \param tm the input mesh (triangles, a valid halfedge graph).
+/// \param source the first vertex of the path.
+/// \param target its last vertex.
+/// \param points an output iterator of the vertex point map's point type.
 /// \param np named parameters: `vertex_point_map`, `vertex_index_map`,
 ///        `face_index_map`, `halfedge_index_map` (as for the constructor of
 ///        `Intrinsic_triangulation`), `max_flips`.

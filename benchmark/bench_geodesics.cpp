@@ -9,11 +9,15 @@
 // edge length; and the time of precompute + one solve. The error is the mean
 // relative error over the vertices farther than 1% of the largest exact
 // distance, from vertex 0. Prints a Markdown table (doc/geodesics.md).
+// Then FlipOut geodesic paths (Flip_geodesic_path.h) from vertex 0 to random
+// vertices against the same exact distances: the time per pair and how often
+// the length is the exact distance.
 //
 //   bench_geodesics [MESH...]    (corpus names without .off, or paths)
 
 #include "bench_common.h"
 
+#include <CGAL/Intrinsic_triangulations/Geodesics/Flip_geodesic_path.h>
 #include <CGAL/Intrinsic_triangulations/Geodesics/Heat_method.h>
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
@@ -22,6 +26,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 #include "../test/support/geodesic_errors.h"
@@ -51,6 +56,33 @@ Run measure(const Mesh& m, const std::vector<double>& exact, Make&& make) {
   return r;
 }
 
+// FlipOut from vertex 0 to `pairs` random vertices, each on a fresh copy of the input's triangulation.
+void flipout_row(const std::string& name, const Mesh& m, const std::vector<double>& exact, int pairs) {
+  using Traits = ITri::Filtered_intrinsic_traits;
+  using Tri = ITri::Intrinsic_triangulation<Traits, ITri::Integer_coordinates<Traits>>;
+  const Tri input(m);
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<std::size_t> pick(1, m.number_of_vertices() - 1);
+  double ms = 0, excess = 0, worst = 0;
+  std::size_t equal = 0, flips = 0;
+  for (int k = 0; k < pairs; ++k) {
+    const std::size_t b = pick(rng);
+    Tri t = input;
+    const auto t0 = Clock::now();
+    const auto r = ITri::flip_geodesic_path(t, ITri::Vertex_index(0), ITri::Vertex_index(ITri::size_type(b)));
+    ms += ms_since(t0);
+    const double e = r.length / exact[b] - 1;
+    equal += std::abs(e) <= 1e-6;
+    excess += e;
+    worst = std::max(worst, e);
+    flips += r.flips;
+  }
+  std::printf("| %s | %zu | %d | %.3f | %.0f | %.0f%% | %.3f%% | %.2f%% |\n", name.c_str(),
+              std::size_t(m.number_of_vertices()), pairs, ms / pairs, double(flips) / pairs,
+              100.0 * double(equal) / pairs, 100 * excess / pairs, 100 * worst);
+  std::fflush(stdout);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -62,6 +94,7 @@ int main(int argc, char** argv) {
               "ours 25 deg, h refined | ours 30 deg, h input | ours 30 deg, h refined | time CGAL / ours 25 (ms) |\n");
   std::printf("| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
   double sum_cgal = 0, sum_25 = 0;
+  std::vector<std::vector<double>> exact_of;
   for (const std::string& name : names) {
     const Mesh& m = mesh(name);
     using SP = CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, Mesh>>;
@@ -87,10 +120,15 @@ int main(int argc, char** argv) {
                 std::size_t(m.number_of_vertices()), 100 * cgal.error, 100 * plain.error, 100 * r[0][0].error,
                 100 * r[0][1].error, 100 * r[1][0].error, 100 * r[1][1].error, cgal.ms, r[0][0].ms);
     std::fflush(stdout);
+    exact_of.push_back(exact);
     sum_cgal += cgal.error;
     sum_25 += r[0][0].error;
   }
   std::printf("\nmean over the meshes: CGAL %.2f%%, ours (25 degrees, h input) %.2f%%\n",
               100 * sum_cgal / double(names.size()), 100 * sum_25 / double(names.size()));
+  std::printf("\nFlipOut from vertex 0 to random vertices, against the exact geodesic distances:\n\n"
+              "| mesh | vertices | pairs | ms per pair | flips per pair | equal (1e-6) | mean excess | largest excess |\n"
+              "| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  for (std::size_t i = 0; i < names.size(); ++i) flipout_row(names[i], mesh(names[i]), exact_of[i], 100);
   return 0;
 }

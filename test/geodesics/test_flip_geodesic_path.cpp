@@ -294,4 +294,25 @@ TEST(FlipGeodesicPathCorpus, LengthsMatchExactGeodesicDistances) {
   EXPECT_LT(worst, 0.1);
 }
 
+TEST(FlipGeodesicPathCorpus, FlatCADRegionsWithCornersWithinRoundingOfPiDoNotStopIt) {
+  // fandisk's flat faces hold nearly collinear vertices: some flips inside a wedge would make a face
+  // thinner than double lengths represent; the path goes on without them.
+  const fs::path path = fs::path(INTRINSIC_CGAL_MESHES_DIR) / "fandisk.off";
+  if (!fs::exists(path)) GTEST_SKIP() << "CGAL data meshes not found in " << INTRINSIC_CGAL_MESHES_DIR;
+  Mesh m;
+  IT::IO::read_surface_mesh(path.string(), m);
+  const Tri input(m);
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<std::size_t> pick(1, m.number_of_vertices() - 1);
+  for (int k = 0; k < 100; ++k) {
+    const std::size_t b = pick(rng);
+    Tri t = input;
+    const auto r = IT::flip_geodesic_path(t, IT::Vertex_index(0), IT::Vertex_index(IT::size_type(b)));
+    EXPECT_LE(r.length, r.initial_length) << b;
+    EXPECT_FALSE(r.limit_reached) << b;
+    EXPECT_GE(r.smallest_wedge_angle, std::numbers::pi - 1e-9) << b;
+    EXPECT_TRUE(t.is_valid()) << b;
+  }
+}
+
 } // namespace

@@ -8,6 +8,7 @@
 // until the path there runs along the wedge's outer side.
 
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
+#include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geodesics/wedge_angle.h>
 
 #include <CGAL/enum.h>
@@ -168,42 +169,49 @@ private:
       for (Halfedge_index& h : outer) h = Tri::opposite(h);
     }
     splice(j, outer);
-    ++out_.shortenings;
+    if (++out_.shortenings >= max_flips_) out_.limit_reached = true;  // a bound for the double-length steps too
     return true;
   }
 
   // Flips the edges inside the wedge from `in` to `out` (its angle below pi)
   // while one can be flipped; true when none is left but the ones no flip can
   // remove (their outer angle at least pi), so that the outer side is shorter.
+  // A flip whose new face double lengths cannot represent (a corner within
+  // rounding of pi, on flat CAD regions) is not made; the outer side is then
+  // taken only if it is shorter in double, as with inexact predicates.
   bool open_wedge(Halfedge_index in, Halfedge_index out) {
+    using Traits = typename Tri::Traits_type;
+    std::vector<Edge_index> unrepresentable;
     while (true) {
       if (!collect_wedge(t_, in, out, corners_)) return false;
       bool flipped = false, stuck = false;
-      for (std::size_t i = 1; i < corners_.size(); ++i) {
+      for (std::size_t i = 1; i < corners_.size() && !flipped; ++i) {
         const Edge_index spoke = Tri::edge(corners_[i]);
+        if (std::find(unrepresentable.begin(), unrepresentable.end(), spoke) != unrepresentable.end()) continue;
         const auto s = t_.flip_status(spoke);
         if (s == decltype(s)::flipped) {
           if (out_.flips >= max_flips_) {
             out_.limit_reached = true;
             return false;
           }
-          t_.flip_unchecked(spoke);
+          try {
+            t_.flip_unchecked(spoke);  // throws before any change when the new length is unrepresentable
+          } catch (const Invalid_geometry&) {
+            unrepresentable.push_back(spoke);
+            continue;
+          }
           ++out_.flips;
           flipped = true;
-          break;
+        } else if (s != decltype(s)::not_strictly_convex) {
+          stuck = true;
         }
-        if (s != decltype(s)::not_strictly_convex) stuck = true;
       }
       if (flipped) continue;
       if (stuck) return false;
-      // With inexact predicates the outer side is taken only if it is shorter.
+      if (Traits::has_exact_predicates && unrepresentable.empty()) return true;
       double outer = 0;
-      for (const Halfedge_index g : corners_) outer += Tri::Traits_type::to_double(t_.length(t_.prev(g)));
-      using Traits = typename Tri::Traits_type;
-      if (!Traits::has_exact_predicates &&
-          !(outer < Traits::to_double(t_.length(in)) + Traits::to_double(t_.length(out))))
-        return false;
-      return true;
+      for (const Halfedge_index g : corners_) outer += Traits::to_double(t_.length(t_.prev(g)));
+      return outer < Traits::to_double(t_.length(in)) + Traits::to_double(t_.length(out));
     }
   }
 

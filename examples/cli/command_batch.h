@@ -160,7 +160,7 @@ inline Batch_options parse_batch_options(int argc, char** argv) {
   if (o.out.empty()) throw Usage_error("batch: missing --out RESULTS.jsonl");
   const std::string& sub = o.command.front();
   if (sub == "batch" || sub == "help" || sub.empty() || sub[0] == '-')
-    throw Usage_error("batch: --command must start with a subcommand (delaunay, refine, simplify, view, distance), "
+    throw Usage_error("batch: --command must start with a subcommand (delaunay, refine, simplify, view, distance, path), "
                       "not '" + sub + "'");
   for (std::size_t k = 1; k < o.command.size(); ++k) {
     std::string name = o.command[k];

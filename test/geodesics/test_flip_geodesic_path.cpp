@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/generated_meshes.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -39,48 +41,9 @@ using Traits = IT::Filtered_intrinsic_traits;
 using Tri = IT::Intrinsic_triangulation<Traits, IT::Integer_coordinates<Traits>>;
 using Location = IT::Input_location<double>;
 
-// A grid of n x n squares on [0, w]^2 (z = 0), each split by a diagonal in a
-// random direction, the interior vertices jittered: a convex flat domain.
-Mesh flat_grid(int n, double w, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
-  Mesh m;
-  std::vector<vertex_descriptor> v;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      const bool inner = i > 0 && i < n && j > 0 && j < n;
-      v.push_back(m.add_vertex(Point((i + (inner ? jitter(rng) : 0)) * w / n, (j + (inner ? jitter(rng) : 0)) * w / n, 0)));
-    }
-  const auto at = [&](int i, int j) { return v[std::size_t(j * (n + 1) + i)]; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      if (rng() % 2) {
-        m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-        m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-      } else {
-        m.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
-        m.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-      }
-    }
-  return m;
-}
-
-// An open prism of `around` sides inscribed in the circle of radius r, `rings` rings over height hgt.
+Mesh flat_grid(int n, double w, unsigned seed) { return intrinsic_test::jittered_flat_grid<Mesh>(n, w, seed, 0.3); }
 Mesh prism(double r, double hgt, int around, int rings) {
-  Mesh m;
-  std::vector<vertex_descriptor> v;
-  for (int j = 0; j < rings; ++j)
-    for (int i = 0; i < around; ++i) {
-      const double a = 2 * std::numbers::pi * i / around;
-      v.push_back(m.add_vertex(Point(r * std::cos(a), r * std::sin(a), hgt * j / (rings - 1))));
-    }
-  const auto at = [&](int i, int j) { return v[std::size_t(j * around + (i % around))]; };
-  for (int j = 0; j + 1 < rings; ++j)
-    for (int i = 0; i < around; ++i) {
-      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return m;
+  return intrinsic_test::open_cylinder<Mesh>(r, hgt, around, rings);
 }
 
 double distance3(const Point& p, const Point& q) { return std::sqrt(CGAL::squared_distance(p, q)); }

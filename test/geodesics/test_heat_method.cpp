@@ -27,6 +27,7 @@
 #include <random>
 #include <string>
 #include <vector>
+#include "support/generated_meshes.h"
 #include "support/geodesic_errors.h"
 
 namespace {
@@ -50,49 +51,9 @@ std::vector<double> distances_of(const Mesh& m, HeatMethod& hm) {
   return d;
 }
 
-// A grid of n x n squares on [0, w] x [0, w] (z = 0), each split by a
-// diagonal in a random direction, the interior vertices jittered.
-Mesh flat_grid(int n, double w, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
-  Mesh m;
-  std::vector<vertex_descriptor> v;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      const bool inner = i > 0 && i < n && j > 0 && j < n;
-      const double x = (i + (inner ? jitter(rng) : 0)) * w / n, y = (j + (inner ? jitter(rng) : 0)) * w / n;
-      v.push_back(m.add_vertex(Point(x, y, 0)));
-    }
-  const auto at = [&](int i, int j) { return v[std::size_t(j * (n + 1) + i)]; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      if (rng() % 2) {
-        m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-        m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-      } else {
-        m.add_face(at(i, j), at(i + 1, j), at(i, j + 1));
-        m.add_face(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
-      }
-    }
-  return m;
-}
-
-// An open cylinder of radius r and height hgt: `around` vertices per ring, `rings` rings.
+Mesh flat_grid(int n, double w, unsigned seed) { return intrinsic_test::jittered_flat_grid<Mesh>(n, w, seed, 0.25); }
 Mesh cylinder(double r, double hgt, int around, int rings) {
-  Mesh m;
-  std::vector<vertex_descriptor> v;
-  for (int j = 0; j < rings; ++j)
-    for (int i = 0; i < around; ++i) {
-      const double a = 2 * std::numbers::pi * i / around;
-      v.push_back(m.add_vertex(Point(r * std::cos(a), r * std::sin(a), hgt * j / (rings - 1))));
-    }
-  const auto at = [&](int i, int j) { return v[std::size_t(j * around + (i % around))]; };
-  for (int j = 0; j + 1 < rings; ++j)
-    for (int i = 0; i < around; ++i) {
-      m.add_face(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      m.add_face(at(i, j), at(i + 1, j + 1), at(i, j + 1));
-    }
-  return m;
+  return intrinsic_test::open_cylinder<Mesh>(r, hgt, around, rings);
 }
 
 // A cone with its apex at the origin (vertex 0), opening along +z with half

@@ -51,7 +51,9 @@ if ((sanitize)); then
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$PWD/test/ubsan-suppressions.txt}"
 else
   build="build"
-  configure_args=("${release_configure_args[@]}")
+  # The benchmarks (benchmark/) are built by hand or by demo.sh, not here: nine
+  # translation units, five minutes of CI on two cores.
+  configure_args=("${release_configure_args[@]}" -DINTRINSIC_BUILD_BENCHMARKS=OFF)
   ctest_filter=()
 fi
 

@@ -483,6 +483,10 @@ std::string compare_single_pass_with_CGAL(const fs::path& file, bool& compared) 
     return "";  // rejected before any reader runs
   }
   if (!filled) return "";
+  // CGAL's reader reads out of bounds on texture coordinates (ST...OFF): see the next test
+  std::size_t k = bytes.find_first_not_of(" \t\r\n");
+  while (k != std::string::npos && bytes[k] == '#') k = bytes.find_first_not_of(" \t\r\n", bytes.find('\n', k));
+  if (k != std::string::npos && bytes.compare(k, 2, "ST") == 0) return "";
   ITIO::internal::Soup cgal;
   bool cgal_ok = false;
   try {
@@ -515,7 +519,6 @@ TEST(ReadSurfaceMesh, AsciiOffIsParsedOnceIntoTheSoupOfCGALsReader) {
                "3 0 2 1 1 0 0\n3 0 1 3 0 1 0\n3 0 3 2 0 0 1\n3 1 2 3 0.5 0.5 0.5\n"},
       {"noff", "NOFF\n4 4 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n0 0 1 0 0 1\n"
                "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"},
-      {"stoff", "STOFF\n4 4 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n0 0 1 1 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"},
       {"counts_on_the_header_line", "OFF 4 4 0 " + std::string("0 0 0\n1 0 0\n0 1 0\n0 0 1\n") +
                                    "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3"},
       {"quads_crlf", "OFF\r\n4 1 0\r\n0 0 0\r\n1 0 0\r\n1 1 0\r\n0 1 0\r\n4 0 1 2 3\r\n"},
@@ -538,6 +541,24 @@ TEST(ReadSurfaceMesh, AsciiOffIsParsedOnceIntoTheSoupOfCGALsReader) {
   }
   // every written variant is compared, and some files of the repository
   EXPECT_GE(compared, variants.size() + 10);
+}
+
+// With texture coordinates (STOFF) CGAL 5.5's reader reads out of bounds
+// (AddressSanitizer: SEGV in File_scanner_OFF::scan_texture), so the single
+// pass, which never runs it on ASCII OFF, is checked against the file's values.
+TEST(ReadSurfaceMesh, AsciiOffWithTextureCoordinatesIsParsedOnceWithoutCGALsReader) {
+  const std::string text = "STOFF\n4 4 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n0 0 1 1 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  ITIO::internal::Soup soup;
+  ASSERT_TRUE(ITIO::internal::validate_off("stoff.off", text, &soup));
+  EXPECT_EQ(soup.points, (std::vector<Point>{Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1)}));
+  EXPECT_EQ(soup.polygons, (std::vector<Soup_polygon>{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}));
+  const fs::path p = fs::path(INTRINSIC_BINARY_DIR) / "test_single_pass_off" / "stoff.off";
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+  Mesh m;
+  const auto r = ITIO::read_surface_mesh(p.string(), m);
+  EXPECT_EQ(m.number_of_faces(), 4u);
+  EXPECT_FALSE(r.changed());
 }
 
 TEST(ReadSurfaceMesh, ReportsHowLongEachStepOfTheReadingTook) {

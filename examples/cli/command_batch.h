@@ -16,6 +16,7 @@
 #include "cli_common.h"
 
 #include <atomic>
+#include <charconv>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -220,8 +221,10 @@ inline bool input_of_record(const std::string& line, std::string& input) {
       case 'b': input += '\b'; break;
       case 'f': input += '\f'; break;
       case 'u': {
-        if (i + 4 >= line.size()) return false;
-        const unsigned long cp = std::stoul(line.substr(i + 1, 4), nullptr, 16);
+        unsigned cp = 0;  // a damaged record is not a record, never an exception
+        if (i + 4 >= line.size() ||
+            std::from_chars(line.data() + i + 1, line.data() + i + 5, cp, 16).ptr != line.data() + i + 5)
+          return false;
         input += static_cast<char>(cp);  // json_string escapes only control characters this way
         i += 4;
         break;

@@ -10,8 +10,9 @@
 // relative error over the vertices farther than 1% of the largest exact
 // distance, from vertex 0. Prints a Markdown table (doc/geodesics.md).
 // Then FlipOut geodesic paths (Flip_geodesic_path.h) from vertex 0 to random
-// vertices against the same exact distances: the time per pair and how often
-// the length is the exact distance.
+// vertices against the same exact distances, from the paper's start (the
+// shortest edge path) and from Steiner corridors: the time per pair and how
+// often the length is the exact distance.
 //
 //   bench_geodesics [MESH...]    (corpus names without .off, or paths)
 
@@ -56,8 +57,10 @@ Run measure(const Mesh& m, const std::vector<double>& exact, Make&& make) {
   return r;
 }
 
-// FlipOut from vertex 0 to `pairs` random vertices, each on a fresh copy of the input's triangulation.
-void flipout_row(const std::string& name, const Mesh& m, const std::vector<double>& exact, int pairs) {
+// FlipOut from vertex 0 to `pairs` random vertices, each on a fresh copy of the input's triangulation,
+// from the shortest edge path (k = 0) or from the Steiner corridors of k, k-1, ... points (`starts` of them).
+void flipout_row(const std::string& name, const Mesh& m, const std::vector<double>& exact, int pairs, unsigned k,
+                 unsigned starts) {
   using Traits = ITri::Filtered_intrinsic_traits;
   using Tri = ITri::Intrinsic_triangulation<Traits, ITri::Integer_coordinates<Traits>>;
   const Tri input(m);
@@ -65,11 +68,12 @@ void flipout_row(const std::string& name, const Mesh& m, const std::vector<doubl
   std::uniform_int_distribution<std::size_t> pick(1, m.number_of_vertices() - 1);
   double ms = 0, excess = 0, worst = 0;
   std::size_t equal = 0, flips = 0;
-  for (int k = 0; k < pairs; ++k) {
+  for (int pair = 0; pair < pairs; ++pair) {
     const std::size_t b = pick(rng);
     Tri t = input;
     const auto t0 = Clock::now();
-    const auto r = ITri::flip_geodesic_path(t, ITri::Vertex_index(0), ITri::Vertex_index(ITri::size_type(b)));
+    const auto r = ITri::flip_geodesic_path(t, ITri::Vertex_index(0), ITri::Vertex_index(ITri::size_type(b)),
+                                            ITri::parameters::steiner_points_per_edge(k).start_paths(starts));
     ms += ms_since(t0);
     const double e = r.length / exact[b] - 1;
     equal += std::abs(e) <= 1e-6;
@@ -77,8 +81,9 @@ void flipout_row(const std::string& name, const Mesh& m, const std::vector<doubl
     worst = std::max(worst, e);
     flips += r.flips;
   }
-  std::printf("| %s | %zu | %d | %.3f | %.0f | %.0f%% | %.3f%% | %.2f%% |\n", name.c_str(),
-              std::size_t(m.number_of_vertices()), pairs, ms / pairs, double(flips) / pairs,
+  const std::string start = k == 0 ? "shortest edge path" : std::to_string(starts) + " Steiner corridors, k = " + std::to_string(k);
+  std::printf("| %s | %zu | %s | %d | %.3f | %.0f | %.0f%% | %.3f%% | %.2f%% |\n", name.c_str(),
+              std::size_t(m.number_of_vertices()), start.c_str(), pairs, ms / pairs, double(flips) / pairs,
               100.0 * double(equal) / pairs, 100 * excess / pairs, 100 * worst);
   std::fflush(stdout);
 }
@@ -127,8 +132,12 @@ int main(int argc, char** argv) {
   std::printf("\nmean over the meshes: CGAL %.2f%%, ours (25 degrees, h input) %.2f%%\n",
               100 * sum_cgal / double(names.size()), 100 * sum_25 / double(names.size()));
   std::printf("\nFlipOut from vertex 0 to random vertices, against the exact geodesic distances:\n\n"
-              "| mesh | vertices | pairs | ms per pair | flips per pair | equal (1e-6) | mean excess | largest excess |\n"
-              "| --- | --- | --- | --- | --- | --- | --- | --- |\n");
-  for (std::size_t i = 0; i < names.size(); ++i) flipout_row(names[i], mesh(names[i]), exact_of[i], 100);
+              "| mesh | vertices | start | pairs | ms per pair | flips per pair | equal (1e-6) | mean excess | largest excess |\n"
+              "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    flipout_row(names[i], mesh(names[i]), exact_of[i], 100, 0, 1);
+    flipout_row(names[i], mesh(names[i]), exact_of[i], 100, 2, 1);
+    flipout_row(names[i], mesh(names[i]), exact_of[i], 100, 2, 3);  // the default
+  }
   return 0;
 }

@@ -4,7 +4,9 @@
 #   scripts/test.sh             build/       Release: build, ctest, Doxygen manual
 #   scripts/test.sh --sanitize  build-asan/  RelWithDebInfo (-O0 -g1, assertions
 #                                            on) + ASan/UBSan: build, ctest
-#                                            -LE 'slow|^install$'
+#                                            -LE 'slow|^install$'; the CLI
+#                                            tests are build/'s test_cli run
+#                                            against build-asan/'s CLI
 #
 # Environment: JOBS (default: nproc); CMAKE_GENERATOR (default: Ninja, when
 # installed). Exits non-zero on any failure.
@@ -15,7 +17,7 @@ sanitize=0
 for arg in "$@"; do
   case "$arg" in
     --sanitize) sanitize=1 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "test.sh: unknown argument '$arg'" >&2; exit 2 ;;
   esac
 done
@@ -24,8 +26,18 @@ source ./scripts/common.sh
 install_dependencies
 
 if ((sanitize)); then
+  # The CLI tests only drive the CLI: the Release build's test_cli runs against
+  # the instrumented CLI (INTRINSIC_CLI_TEST_DRIVER), so the sanitizers'
+  # compile time goes to code they check. Built here when missing or stale.
+  build="build"
+  configure_args=("${release_configure_args[@]}" -DINTRINSIC_BUILD_BENCHMARKS=OFF)
+  [[ -f build/build.ninja || -f build/Makefile ]] || configure_build_tree
+  phase "build build/ test_cli (the CLI tests' driver, -j$jobs)"
+  cmake --build build -j "$jobs" --target test_cli
+
   build="build-asan"
   configure_args=(
+    -DINTRINSIC_CLI_TEST_DRIVER="$PWD/build/bin/test_cli"
     -DCMAKE_BUILD_TYPE=RelWithDebInfo
     # Without -DNDEBUG: assertions (assert, CGAL_assertion) stay on. -O0 -g1
     # (line tables for the sanitizers' stack traces) compiles the instrumented

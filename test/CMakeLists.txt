@@ -63,6 +63,37 @@ if(INTRINSIC_PRECOMPILED_HEADERS)
   endif()
 endif()
 
+# --- the CLI's tests from another build ------------------------------------
+# The CLI tests only drive the `intrinsic` executable (a subprocess): what the
+# sanitizers must instrument is the CLI, not the drivers. With
+# INTRINSIC_CLI_TEST_DRIVER (a test_cli executable of another build, as
+# scripts/test.sh --sanitize passes the Release one), test/cli is not built
+# here; the driver runs against this build's CLI, in shards, without its slow
+# tests (labels cli, like the built ones).
+set(INTRINSIC_CLI_TEST_DRIVER "" CACHE FILEPATH
+  "A test_cli executable of another build to run against this build's CLI instead of building test/cli")
+set(INTRINSIC_CLI_TEST_SHARDS 4 CACHE STRING "ctest entries the CLI test driver is split into")
+function(intrinsic_add_cli_test_shards)
+  if(NOT TARGET intrinsic)
+    message(FATAL_ERROR "INTRINSIC_CLI_TEST_DRIVER needs the CLI (INTRINSIC_BUILD_EXAMPLES=ON)")
+  endif()
+  if(NOT EXISTS "${INTRINSIC_CLI_TEST_DRIVER}")
+    message(FATAL_ERROR "INTRINSIC_CLI_TEST_DRIVER: no file '${INTRINSIC_CLI_TEST_DRIVER}'")
+  endif()
+  set(_sanitized 0)
+  if(INTRINSIC_SANITIZE)
+    set(_sanitized 1)
+  endif()
+  math(EXPR _last "${INTRINSIC_CLI_TEST_SHARDS} - 1")
+  foreach(_i RANGE ${_last})
+    add_test(NAME cli_driver_shard_${_i}
+      COMMAND "${INTRINSIC_CLI_TEST_DRIVER}" "--gtest_filter=-*Slow*")
+    set_tests_properties(cli_driver_shard_${_i} PROPERTIES
+      LABELS cli
+      ENVIRONMENT "INTRINSIC_CLI=$<TARGET_FILE:intrinsic>;INTRINSIC_CLI_SANITIZED=${_sanitized};GTEST_TOTAL_SHARDS=${INTRINSIC_CLI_TEST_SHARDS};GTEST_SHARD_INDEX=${_i}")
+  endforeach()
+endfunction()
+
 # --- one executable per theme ----------------------------------------------
 file(GLOB _intrinsic_test_children LIST_DIRECTORIES true CONFIGURE_DEPENDS
   RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/*")
@@ -75,10 +106,26 @@ foreach(_theme IN LISTS _intrinsic_test_children)
   file(GLOB _sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_theme}/*.cpp")
   # The libFuzzer targets (fuzz/fuzz_<target>.cpp) are built by scripts/fuzz.sh.
   list(FILTER _sources EXCLUDE REGEX "/fuzz/fuzz_[^/]*\\.cpp$")
+  # Under the sanitizers the slow tests are not run (scripts/test.sh): a file
+  # holding only slow tests is not compiled there either.
+  if(INTRINSIC_SANITIZE)
+    foreach(_source IN LISTS _sources)
+      file(STRINGS "${_source}" _tests REGEX "^(TEST|TEST_F|TEST_P|TYPED_TEST)\\(")
+      set(_fast "${_tests}")
+      list(FILTER _fast EXCLUDE REGEX "Slow")
+      if(_tests AND NOT _fast)
+        list(REMOVE_ITEM _sources "${_source}")
+      endif()
+    endforeach()
+  endif()
   if(NOT _sources)
     continue()
   endif()
   set(_target test_${_theme})
+  if(_theme STREQUAL "cli" AND INTRINSIC_CLI_TEST_DRIVER)
+    intrinsic_add_cli_test_shards()
+    continue()
+  endif()
   intrinsic_add_executable(${_target} ${_sources})
   target_include_directories(${_target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${_target} PRIVATE GTest::gtest GTest::gtest_main)

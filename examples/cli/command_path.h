@@ -27,7 +27,8 @@ constexpr const char* path_usage_text =
     "\n"
     "Reads the surface mesh IN and computes a geodesic path from input vertex A to\n"
     "input vertex B by FlipOut (edge flips of the intrinsic triangulation, from the\n"
-    "shortest path along the mesh's edges); prints one JSON line on stdout.\n"
+    "shortest edge paths inside corridors of faces that Steiner-point graphs find);\n"
+    "prints one JSON line on stdout.\n"
     "\n"
     "options:\n"
     "  --from A                the first vertex: an input vertex number (from 0, in\n"
@@ -37,11 +38,17 @@ constexpr const char* path_usage_text =
     "                          'v x y z' per point (A, each crossing of an input edge,\n"
     "                          each vertex passed through, B), then one 'l' line\n"
     "  --kernel K              'filtered' (default), 'double' or 'exact' (slow)\n"
+    "  --steiner-points K      Steiner points on an edge of the mean length of the\n"
+    "                          graph that chooses the start's corridor of faces\n"
+    "                          (default 2; 0: the shortest edge path, fastest)\n"
+    "  --start-paths M         shorten M starts (K, K-1, ... points) and keep the\n"
+    "                          shortest geodesic (default 3)\n"
     "  --no-repair, --allow-non-manifold, --time-limit S, --progress\n"
     "                          as for 'intrinsic delaunay'\n"
     "  --help, -h              print this help\n"
     "\n"
-    "JSON keys: command, input, format, kernel, from, to, length, initial_length,\n"
+    "JSON keys: command, input, format, kernel, from, to, steiner_points,\n"
+    "start_paths, length, initial_length,\n"
     "flips, segments (intrinsic edges of the path), initial_segments, shortenings,\n"
     "converged, smallest_wedge_angle_deg, points (of the polyline), out (with --out),\n"
     "time_ms {load, build, path, trace, write, total}. Lengths are in the unit of the file.\n";
@@ -49,7 +56,16 @@ constexpr const char* path_usage_text =
 struct Path_options {
   Common_options base;
   long long from = -1, to = -1;
+  unsigned steiner_points = 2, start_paths = 3;
 };
+
+inline unsigned parse_count_in_range(const std::string& v, const char* option, unsigned lo, unsigned hi) {
+  const std::size_t n = parse_count_option(v, option);
+  if (n < lo || n > hi)
+    throw Usage_error("bad value '" + v + "' for '" + option + "' (expected an integer from " + std::to_string(lo) +
+                      " to " + std::to_string(hi) + ")");
+  return unsigned(n);
+}
 
 inline long long parse_vertex_number(const std::string& v, const char* option) {
   unsigned long long n = 0;
@@ -66,6 +82,11 @@ inline bool parse_path(int argc, char** argv, Path_options& opt) {
                                       [&](std::string_view a, int& i) {
     if (matches_option(a, "--from")) opt.from = parse_vertex_number(option_value(a, "--from", i, argc, argv), "--from");
     else if (matches_option(a, "--to")) opt.to = parse_vertex_number(option_value(a, "--to", i, argc, argv), "--to");
+    else if (matches_option(a, "--steiner-points"))
+      opt.steiner_points =
+          parse_count_in_range(option_value(a, "--steiner-points", i, argc, argv), "--steiner-points", 0, 64);
+    else if (matches_option(a, "--start-paths"))
+      opt.start_paths = parse_count_in_range(option_value(a, "--start-paths", i, argc, argv), "--start-paths", 1, 16);
     else if (a == "--mollify" || matches_option(a, "--mollify-delta") || a == "--check") return false;
     else return parse_common_option(a, i, argc, argv, b, Kernel_options::kernel_only);
     return true;
@@ -105,7 +126,8 @@ std::string run_path(const Path_options& opt, const Output_files& outputs, const
   if (IT::shortest_edge_path(t, a, c).empty())
     throw IT::Input_error("vertex " + std::to_string(opt.to) + " cannot be reached from vertex " +
                           std::to_string(opt.from) + " in '" + b.input + "' (another connected component)");
-  const auto r = IT::flip_geodesic_path(t, a, c);
+  const auto r = IT::flip_geodesic_path(
+      t, a, c, IT::parameters::steiner_points_per_edge(opt.steiner_points).start_paths(opt.start_paths));
   time.add("path", t0);
 
   Time_limit::set_phase("tracing the path");
@@ -140,6 +162,8 @@ std::string run_path(const Path_options& opt, const Output_files& outputs, const
       .str("kernel", Traits::name())
       .num("from", std::size_t(opt.from))
       .num("to", std::size_t(opt.to))
+      .num("steiner_points", std::size_t(opt.steiner_points))
+      .num("start_paths", std::size_t(opt.start_paths))
       .real("length", in.scale.to_file(Traits::to_double(r.length)))
       .real("initial_length", in.scale.to_file(Traits::to_double(r.initial_length)))
       .num("flips", r.flips)

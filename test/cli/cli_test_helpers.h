@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
 // What the CLI tests (test/cli/*.cpp) share: running `intrinsic`
-// (INTRINSIC_CLI_PATH) as a subprocess with stdout and stderr captured to
+// (INTRINSIC_CLI_PATH, or $INTRINSIC_CLI) as a subprocess with stdout and stderr captured to
 // scratch files, a small JSON reader for its one output line, plain key
 // look-ups in that line, and the error contract (non-zero exit, nothing on
 // stdout, exactly one `intrinsic: error: ` line on stderr). One copy, so that
@@ -37,6 +37,28 @@
 namespace cli_test {
 
 namespace fs = std::filesystem;
+
+// The CLI under test: $INTRINSIC_CLI when set (the sanitizer build runs the
+// Release build's CLI tests against its own instrumented CLI), else this
+// build's.
+inline const std::string& cli_path() {
+  static const std::string path = [] {
+    const char* e = std::getenv("INTRINSIC_CLI");
+    return std::string(e && *e ? e : INTRINSIC_CLI_PATH);
+  }();
+  return path;
+}
+
+// Whether that CLI is built with the sanitizers ($INTRINSIC_CLI_SANITIZED set
+// to anything but 0 says so for a CLI of another build).
+inline bool cli_is_sanitized() {
+#ifdef INTRINSIC_SANITIZE
+  return true;
+#else
+  const char* e = std::getenv("INTRINSIC_CLI_SANITIZED");
+  return e && *e && std::string(e) != "0";
+#endif
+}
 
 // The CLI's test meshes (test/data/cli).
 inline const fs::path cli_data = fs::path(INTRINSIC_TEST_DATA_DIR) / "cli";
@@ -238,7 +260,7 @@ inline Cli_run run_cli_with(const std::string& prefix, const std::vector<std::st
                             const std::string& stdout_to = "") {
   const fs::path out = scratch_file("stdout", ".txt"), err = scratch_file("stderr", ".txt");
   Cli_run r;
-  r.command = prefix + shell_quote(INTRINSIC_CLI_PATH);
+  r.command = prefix + shell_quote(cli_path());
   // Appended piecewise: `" " + std::string&&` trips a GCC 12 -Wrestrict false positive.
   for (const auto& a : args) {
     r.command += ' ';

@@ -128,11 +128,7 @@ Snapshot snapshot(const T& tr) {
 // CGAL's CORE (extLong arithmetic, used by CORE::Expr when deciding signs of
 // deep expressions) relies on signed integer overflow, which UBSan reports as
 // fatal in sanitizer builds. Exact-kernel runs that reach it are skipped there.
-#ifdef INTRINSIC_SANITIZE
-constexpr bool sanitized_build = true;
-#else
-constexpr bool sanitized_build = false;
-#endif
+const bool sanitized_build = cli_test::cli_is_sanitized();
 
 bool corpus_available(const std::string& name) {
   return fs::exists(fs::path(INTRINSIC_CGAL_MESHES_DIR) / name);

@@ -177,7 +177,17 @@ TEST(CliPath, APathOnAFlatGridIsTheStraightSegmentInTheFileUnit) {
       if (i > 0) along += std::hypot(p[0] - o.points[i - 1][0], p[1] - o.points[i - 1][1]);
     }
     EXPECT_NEAR(along, j["length"].number(), 1e-9 * straight);
+    EXPECT_EQ(j["steiner_points"].count(), 2u);
+    EXPECT_EQ(j["start_paths"].count(), 3u);
   }
+  // The paper's start (the shortest edge path, one start) finds the same segment on a flat grid.
+  const Cli_run r = run_cli({"path", in.string(), "--from", "0", "--to", std::to_string(to), "--steiner-points", "0",
+                             "--start-paths", "1"});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  EXPECT_EQ(r.json()["steiner_points"].count(), 0u);
+  EXPECT_EQ(r.json()["start_paths"].count(), 1u);
+  const double straight = std::hypot(n * step, (n / 2) * step / 3);
+  EXPECT_NEAR(r.json()["length"].number(), straight, 1e-9 * straight);
 }
 
 TEST(CliPath, BadEndpointsAreOneLineErrors) {
@@ -189,6 +199,9 @@ TEST(CliPath, BadEndpointsAreOneLineErrors) {
   expect_error({"path", in.string(), "--from", "-1", "--to", "3"}, "bad vertex '-1'");
   expect_error({"path", in.string(), "--to", "3"}, "--from");
   expect_error({"path", in.string(), "--from", "3"}, "--to");
+  expect_error({"path", in.string(), "--from", "0", "--to", "3", "--steiner-points", "x"}, "bad value 'x'");
+  expect_error({"path", in.string(), "--from", "0", "--to", "3", "--steiner-points", "65"}, "bad value '65'");
+  expect_error({"path", in.string(), "--from", "0", "--to", "3", "--start-paths", "0"}, "bad value '0'");
   // Two triangles apart: no path between them.
   const fs::path apart = scratch_file("apart", ".off");
   {

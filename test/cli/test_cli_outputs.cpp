@@ -223,6 +223,7 @@ TEST(CliOutputs, TheTimeLimitLeavesNoTemporaryFile) {
 // Starts the CLI in `cwd` with TMPDIR=`tmp`, stdout discarded, stderr to `err`; returns its pid.
 pid_t spawn_cli(const fs::path& cwd, const fs::path& tmp, const std::vector<std::string>& args,
                 const fs::path& err = "/dev/null") {
+  const char* cli = cli_test::cli_path().c_str();  // before the fork: the child only execs
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
   if (::chdir(cwd.c_str()) != 0) ::_exit(127);
@@ -232,10 +233,10 @@ pid_t spawn_cli(const fs::path& cwd, const fs::path& tmp, const std::vector<std:
   ::dup2(null, 1);
   const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
   ::dup2(e >= 0 ? e : null, 2);
-  std::vector<char*> argv{const_cast<char*>(INTRINSIC_CLI_PATH)};
+  std::vector<char*> argv{const_cast<char*>(cli)};
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  ::execv(INTRINSIC_CLI_PATH, argv.data());
+  ::execv(cli, argv.data());
   ::_exit(127);
 }
 

@@ -35,11 +35,7 @@ const std::vector<std::string> kernels{"filtered", "double", "exact"};
 // CGAL's CORE (behind the exact kernel) relies on signed integer overflow in
 // its extLong arithmetic, which UBSan reports as fatal: exact runs of deep
 // expressions are skipped in sanitizer builds (as in test_cli.cpp).
-#ifdef INTRINSIC_SANITIZE
-constexpr bool sanitized_build = true;
-#else
-constexpr bool sanitized_build = false;
-#endif
+const bool sanitized_build = cli_test::cli_is_sanitized();
 
 // A Matrix Market prolongation read back independently: its size, and
 // whether its entries are in range, nonnegative, as many as announced, and

@@ -25,11 +25,7 @@ namespace {
 
 using namespace cli_test;
 
-#ifdef INTRINSIC_SANITIZE
-constexpr bool sanitized_build = true;
-#else
-constexpr bool sanitized_build = false;
-#endif
+const bool sanitized_build = cli_test::cli_is_sanitized();
 
 const std::string small_mesh = std::string(INTRINSIC_TEST_DATA_DIR) + "/cli/blob.off";
 

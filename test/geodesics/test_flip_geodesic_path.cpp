@@ -114,6 +114,36 @@ TEST(FlipGeodesicPathFlat, PathsOnAFlatConvexDomainAreTheStraightSegments) {
   }
 }
 
+TEST(FlipGeodesicPathFlat, EveryStartGivesTheStraightSegmentAndTheShortestStartIsKept) {
+  const Mesh m = flat_grid(9, 1.0, 13);
+  const IT::Vertex_index a(0), b(IT::size_type(m.number_of_vertices() - 5));
+  const double straight = distance3(m.point(vertex_descriptor(0)), m.point(vertex_descriptor(Mesh::size_type(b.idx()))));
+  for (const unsigned k : {0u, 1u, 2u, 5u})
+    for (const unsigned starts : {1u, 3u}) {
+      Tri t(m);
+      const auto r = IT::flip_geodesic_path(t, a, b, IT::parameters::steiner_points_per_edge(k).start_paths(starts));
+      EXPECT_TRUE(r.converged) << k << " " << starts;
+      EXPECT_NEAR(r.length, straight, 1e-9 * straight) << k << " " << starts;
+      EXPECT_TRUE(t.is_valid());
+      // The halfedges are those of t (the kept copy): they chain from a to b and trace on the input.
+      ASSERT_FALSE(r.halfedges.empty());
+      EXPECT_EQ(t.source(r.halfedges.front()), a);
+      EXPECT_EQ(t.target(r.halfedges.back()), b);
+      for (std::size_t i = 0; i + 1 < r.halfedges.size(); ++i)
+        EXPECT_EQ(t.target(r.halfedges[i]), t.source(r.halfedges[i + 1]));
+      EXPECT_TRUE(lies_on_input(t, IT::trace_path_on_input(t, r.halfedges)));
+    }
+  // A start is the shortest edge path inside its corridor: never shorter than the edge graph's shortest path.
+  Tri t(m);
+  const double dijkstra = [&] {
+    double s = 0;
+    for (const auto h : IT::shortest_edge_path(t, a, b)) s += t.length(h);
+    return s;
+  }();
+  const auto r = IT::flip_geodesic_path(t, a, b, IT::parameters::steiner_points_per_edge(3).start_paths(1));
+  EXPECT_GE(r.initial_length, dijkstra * (1 - 1e-12));
+}
+
 TEST(FlipGeodesicPathFlat, TheFreeFunctionGivesThePolylineOnTheMesh) {
   const Mesh m = flat_grid(6, 2.0, 11);
   std::vector<Point> points;
@@ -207,10 +237,10 @@ TEST(FlipGeodesicLoop, AZigzagAroundAPrismBecomesItsPerimeter) {
 // ---------------------------------------------------------------------------
 // Corpus meshes against CGAL's exact polyhedral geodesics.
 
-TEST(FlipGeodesicPathCorpus, LengthsMatchExactGeodesicDistances) {
+TEST(FlipGeodesicPathCorpusSlow, LengthsMatchExactGeodesicDistances) {
   const fs::path dir = INTRINSIC_CGAL_MESHES_DIR;
   using SP_traits = CGAL::Surface_mesh_shortest_path_traits<Kernel, Mesh>;
-  std::size_t pairs = 0, equal = 0, ran = 0;
+  std::size_t pairs = 0, equal = 0, equal_from_edge_paths = 0, ran = 0;
   double worst = 0;
   for (const char* name : {"elephant", "cow"}) {
     const fs::path path = dir / (std::string(name) + ".off");
@@ -230,10 +260,16 @@ TEST(FlipGeodesicPathCorpus, LengthsMatchExactGeodesicDistances) {
         const std::size_t b = pick(rng);
         if (a == b) continue;
         const double exact = sp.shortest_distance_to_source_points(vertex_descriptor(Mesh::size_type(b))).first;
-        // From the input's own edges: FlipOut keeps the initial path's side of every vertex, and the
-        // shortest edge path of the input is near the shortest geodesic.
+        // From the input's own edges: FlipOut keeps its start's side of every saddle vertex.
+        const IT::Vertex_index va{IT::size_type(a)}, vb{IT::size_type(b)};
         Tri t = input;
-        const auto r = IT::flip_geodesic_path(t, IT::Vertex_index(IT::size_type(a)), IT::Vertex_index(IT::size_type(b)));
+        const auto r = IT::flip_geodesic_path(t, va, vb);
+        // The paper's start (the shortest edge path) is one of the defaults' three starts.
+        Tri u = input;
+        const auto plain = IT::flip_geodesic_path(u, va, vb, IT::parameters::steiner_points_per_edge(0));
+        EXPECT_LE(r.length, plain.length * (1 + 1e-12)) << name << " " << a << " -> " << b;
+        EXPECT_GE(plain.length, exact * (1 - 1e-9)) << name << " " << a << " -> " << b;
+        equal_from_edge_paths += std::abs(plain.length - exact) <= 1e-6 * exact;
         EXPECT_TRUE(r.converged) << name << " " << a << " -> " << b;
         EXPECT_GE(r.smallest_wedge_angle, std::numbers::pi - 1e-9) << name << " " << a << " -> " << b;
         EXPECT_GE(r.length, exact * (1 - 1e-9)) << name << " " << a << " -> " << b;
@@ -249,15 +285,17 @@ TEST(FlipGeodesicPathCorpus, LengthsMatchExactGeodesicDistances) {
   }
   if (ran == 0) GTEST_SKIP() << "CGAL data meshes not found in " << INTRINSIC_CGAL_MESHES_DIR;
   std::cout << "FlipOut equals the exact geodesic distance within 1e-6 on " << equal << " of " << pairs
-            << " pairs; the largest relative excess is " << worst << "\n";
-  // FlipOut finds the shortest path on the same side of every vertex as its start (Dijkstra's edge path):
-  // on these coarse, bumpy meshes that path is caught at saddle vertices (both wedges >= pi) in about a
-  // quarter of the pairs, a locally shortest geodesic slightly longer than the shortest one.
-  EXPECT_GE(double(equal), 0.6 * double(pairs));
-  EXPECT_LT(worst, 0.1);
+            << " pairs (" << equal_from_edge_paths << " from the shortest edge path alone); the largest relative excess is "
+            << worst << "\n";
+  // FlipOut finds the shortest path on the same side of every saddle vertex as its start: on these
+  // coarse, bumpy meshes the shortest edge path is on the wrong side of one in about a quarter of the
+  // pairs (a geodesic, slightly longer than the shortest); the Steiner corridors are right far more often.
+  EXPECT_GE(double(equal), 0.8 * double(pairs));
+  EXPECT_GT(equal, equal_from_edge_paths);
+  EXPECT_LT(worst, 0.01);
 }
 
-TEST(FlipGeodesicPathCorpus, FlatCADRegionsWithCornersWithinRoundingOfPiDoNotStopIt) {
+TEST(FlipGeodesicPathCorpusSlow, FlatCADRegionsWithCornersWithinRoundingOfPiDoNotStopIt) {
   // fandisk's flat faces hold nearly collinear vertices: some flips inside a wedge would make a face
   // thinner than double lengths represent; the path goes on without them.
   const fs::path path = fs::path(INTRINSIC_CGAL_MESHES_DIR) / "fandisk.off";

@@ -42,6 +42,8 @@ enum time_step_edges_t { time_step_edges };
 // FlipOut geodesic paths.
 enum max_flips_t { max_flips };
 enum constrain_path_t { constrain_path };
+enum steiner_points_per_edge_t { steiner_points_per_edge };
+enum start_paths_t { start_paths };
 } // namespace internal_np
 /// \endcond
 
@@ -136,6 +138,15 @@ public:
   template <class K> auto max_flips(const K& n) const { return add<internal_np::max_flips_t>(n); }
   /// Whether the path's edges stay constrained afterwards (default `true`), so that later flips keep the path.
   template <class K> auto constrain_path(const K& b) const { return add<internal_np::constrain_path_t>(b); }
+  /// The Steiner points on an edge of the mean length of the graph whose
+  /// shortest path chooses FlipOut's start corridor (default 2; 0: the
+  /// shortest edge path; see `flip_geodesic_path()`).
+  template <class K> auto steiner_points_per_edge(const K& k) const {
+    return add<internal_np::steiner_points_per_edge_t>(k);
+  }
+  /// How many start paths FlipOut shortens, keeping the shortest geodesic
+  /// (default 3; see `flip_geodesic_path()`).
+  template <class K> auto start_paths(const K& m) const { return add<internal_np::start_paths_t>(m); }
 
   /// @}
 
@@ -215,6 +226,12 @@ template <class K> auto time_step_edges(const K& k) { return Named_parameters<>(
 template <class K> auto max_flips(const K& k) { return Named_parameters<>().max_flips(k); }
 /// See `Named_parameters::constrain_path()`.
 template <class K> auto constrain_path(const K& k) { return Named_parameters<>().constrain_path(k); }
+/// See `Named_parameters::start_paths()`.
+template <class K> auto start_paths(const K& m) { return Named_parameters<>().start_paths(m); }
+/// See `Named_parameters::steiner_points_per_edge()`.
+template <class K> auto steiner_points_per_edge(const K& k) {
+  return Named_parameters<>().steiner_points_per_edge(k);
+}
 /// See `Named_parameters::progress()`.
 template <class K> auto progress(const K& k) { return Named_parameters<>().progress(k); }
 /// See `Named_parameters::edge_is_constrained_map()`.

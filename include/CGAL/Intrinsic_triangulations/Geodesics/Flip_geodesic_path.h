@@ -15,6 +15,7 @@
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geodesics/flipout_shortening.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geodesics/shortest_edge_path.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geodesics/steiner_start_path.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
@@ -113,7 +114,17 @@ std::vector<Halfedge_index> shortest_edge_path(const Intrinsic_triangulation<Tra
 ///
 /// A geodesic path from vertex `from` to vertex `to` of `t` by FlipOut (Sharp
 /// & Crane, "You Can Find Geodesic Paths in Triangle Meshes by Just Flipping
-/// Edges", 2020): starting from `shortest_edge_path(t, from, to)`, at each
+/// Edges", 2020). FlipOut keeps its start path's side of every saddle vertex,
+/// so the start decides which geodesic it finds. A start is the shortest
+/// edge path inside the corridor of faces crossed by Dijkstra's shortest
+/// path over Steiner points on the edges (`k = steiner_points_per_edge` on an
+/// edge of the mean length, in proportion on the others, at least one;
+/// straight segments inside faces), which is far closer to the geodesic
+/// distance than the edge graph; with `k = 0` it is
+/// `shortest_edge_path(t, from, to)`, as in the paper, and the fastest. The
+/// graphs with `k, k-1, ..., k-m+1` points (`m = start_paths`) give `m`
+/// starts, each shortened on a copy of `t`; the shortest geodesic is kept and
+/// its copy becomes `t`. From a start, at each
 /// inner path vertex whose wedge on one side is below pi, the edges inside
 /// the wedge are flipped while one can be (its outer angle below pi) and the
 /// path is replaced there by the wedge's outer side, which is shorter; until
@@ -133,7 +144,8 @@ std::vector<Halfedge_index> shortest_edge_path(const Intrinsic_triangulation<Tra
 /// \param from the first vertex of the path.
 /// \param to its last vertex.
 /// \param np named parameters: `max_flips` (default `100 E + 1000`, `E` the
-///        number of edges), `constrain_path` (default `true`).
+///        number of edges), `constrain_path` (default `true`),
+///        `steiner_points_per_edge` (default 2), `start_paths` (default 3).
 /// \throws Invalid_argument if a vertex is not a live vertex of `t`, if
 ///         `from == to`, or if `to` cannot be reached from `from`.
 template <class Traits, class Correspondence, class NamedParameters = parameters::Default_named_parameters>
@@ -143,11 +155,26 @@ Geodesic_path<typename Traits::FT> flip_geodesic_path(Intrinsic_triangulation<Tr
   internal::require_live_vertex(t, from, "source");
   internal::require_live_vertex(t, to, "target");
   if (from == to) throw Invalid_argument("flip_geodesic_path: the source and the target are the same vertex");
-  std::vector<Halfedge_index> path = internal::shortest_edge_path(t, from, to);
+  const unsigned k = unsigned(parameters::get_parameter_or(np, internal_np::steiner_points_per_edge, 2));
+  const unsigned starts = std::max(1u, unsigned(parameters::get_parameter_or(np, internal_np::start_paths, 3)));
+  std::vector<Halfedge_index> path = internal::steiner_start_path(t, from, to, k);
   if (path.empty())
     throw Invalid_argument("flip_geodesic_path: vertex " + std::to_string(to.idx()) +
                            " cannot be reached from vertex " + std::to_string(from.idx()));
-  return internal::shorten_edge_path(t, std::move(path), false, np);
+  if (starts == 1 || k == 0) return internal::shorten_edge_path(t, std::move(path), false, np);
+  // Each start is shortened on a copy; the shortest geodesic's copy becomes t.
+  Intrinsic_triangulation<Traits, Correspondence> best_t = t;
+  auto best = internal::shorten_edge_path(best_t, std::move(path), false, np);
+  for (unsigned i = 1; i < starts && i <= k; ++i) {
+    Intrinsic_triangulation<Traits, Correspondence> c = t;
+    auto r = internal::shorten_edge_path(c, internal::steiner_start_path(t, from, to, k - i), false, np);
+    if (Traits::to_double(r.length) < Traits::to_double(best.length)) {
+      best = std::move(r);
+      best_t = std::move(c);
+    }
+  }
+  t = std::move(best_t);
+  return best;
 }
 
 /// \ingroup PkgIntrinsicTriangulationsGeodesics

@@ -20,9 +20,11 @@ namespace Intrinsic_triangulations {
 namespace internal {
 
 // The halfedges of a shortest edge path from `from` to `to`, empty if `to`
-// cannot be reached. Loops are never used. \pre from != to, both live.
+// cannot be reached. Loops are never used, nor, when `allowed` is given, the
+// edges e with allowed[e] zero. \pre from != to, both live.
 template <class Tri>
-std::vector<Halfedge_index> shortest_edge_path(const Tri& t, Vertex_index from, Vertex_index to) {
+std::vector<Halfedge_index> shortest_edge_path(const Tri& t, Vertex_index from, Vertex_index to,
+                                               const std::vector<char>* allowed = nullptr) {
   using Traits = typename Tri::Traits_type;
   const std::size_t n = t.complex().vertex_capacity();
   std::vector<double> dist(n, std::numeric_limits<double>::infinity());
@@ -38,7 +40,7 @@ std::vector<Halfedge_index> shortest_edge_path(const Tri& t, Vertex_index from, 
     if (u == to.idx()) break;
     for (const Halfedge_index h : t.halfedges_around_target(Vertex_index(u))) {
       const Vertex_index w = t.source(h);
-      if (w.idx() == u) continue;
+      if (w.idx() == u || (allowed && !(*allowed)[h.idx() / 2])) continue;
       const double dw = d + Traits::to_double(t.length(h));
       if (dw < dist[w.idx()]) {
         dist[w.idx()] = dw;

@@ -30,7 +30,7 @@ if ((sanitize)); then
   # the instrumented CLI (INTRINSIC_CLI_TEST_DRIVER), so the sanitizers'
   # compile time goes to code they check. Built here when missing or stale.
   build="build"
-  configure_args=("${release_configure_args[@]}" -DINTRINSIC_BUILD_BENCHMARKS=OFF)
+  configure_args=("${release_configure_args[@]}")
   [[ -f build/build.ninja || -f build/Makefile ]] || configure_build_tree
   phase "build build/ test_cli (the CLI tests' driver, -j$jobs)"
   cmake --build build -j "$jobs" --target test_cli
@@ -63,9 +63,9 @@ if ((sanitize)); then
   export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$PWD/test/ubsan-suppressions.txt}"
 else
   build="build"
-  # The benchmarks (benchmark/) are built by hand or by demo.sh, not here: nine
-  # translation units, five minutes of CI on two cores.
-  configure_args=("${release_configure_args[@]}" -DINTRINSIC_BUILD_BENCHMARKS=OFF)
+  # The benchmarks are built (so that they keep compiling), not run: their
+  # targets are measured by hand (benchmark/).
+  configure_args=("${release_configure_args[@]}")
   ctest_filter=()
 fi
 

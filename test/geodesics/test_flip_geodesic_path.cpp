@@ -144,6 +144,41 @@ TEST(FlipGeodesicPathFlat, EveryStartGivesTheStraightSegmentAndTheShortestStartI
   EXPECT_GE(r.initial_length, dijkstra * (1 - 1e-12));
 }
 
+TEST(FlipGeodesicPathFlipped, RandomlyFlippedTriangulationsWithBoundaryGiveGeodesicsFromEveryStart) {
+  // A prism of 7 vertices around with boundary, its triangulation flipped at random (long thin faces
+  // crossing each other's fans): the Steiner graphs and their corridors on a non-Delaunay mesh.
+  const Mesh m = prism(1.0, 0.7, 7, 2);
+  Tri flipped(m);
+  std::mt19937 rng(23);
+  std::size_t flips = 0;
+  for (int i = 0; i < 400; ++i) {
+    const IT::Edge_index e(IT::size_type(rng() % flipped.number_of_edges()));
+    try {
+      if (flipped.can_flip(e) && flipped.flip(e) == IT::Flip_status::flipped) ++flips;
+    } catch (const IT::Invalid_geometry&) {
+      // A face too thin for double lengths: the flip changed nothing.
+    }
+  }
+  ASSERT_GT(flips, 100u);
+  ASSERT_TRUE(flipped.is_valid());
+  for (std::size_t a = 0; a < m.number_of_vertices(); ++a)
+    for (std::size_t b = 0; b < m.number_of_vertices(); ++b) {
+      if (a == b) continue;
+      const double chord = distance3(m.point(vertex_descriptor(Mesh::size_type(a))), m.point(vertex_descriptor(Mesh::size_type(b))));
+      for (const unsigned k : {0u, 2u}) {
+        Tri t = flipped;
+        const auto r = IT::flip_geodesic_path(t, IT::Vertex_index{IT::size_type(a)}, IT::Vertex_index{IT::size_type(b)},
+                                              IT::parameters::steiner_points_per_edge(k));
+        EXPECT_TRUE(t.is_valid()) << a << " -> " << b;
+        EXPECT_TRUE(r.converged) << a << " -> " << b;
+        // On the surface, never shorter than the straight line between the ends in space.
+        EXPECT_GE(r.length, chord * (1 - 1e-9)) << a << " -> " << b;
+        EXPECT_LE(r.length, r.initial_length) << a << " -> " << b;
+        EXPECT_TRUE(lies_on_input(t, IT::trace_path_on_input(t, r.halfedges))) << a << " -> " << b;
+      }
+    }
+}
+
 TEST(FlipGeodesicPathFlat, TheFreeFunctionGivesThePolylineOnTheMesh) {
   const Mesh m = flat_grid(6, 2.0, 11);
   std::vector<Point> points;

@@ -215,6 +215,15 @@ inline std::size_t parse_count_option(const std::string& v, std::string_view nam
   return static_cast<std::size_t>(n);
 }
 
+// A count option within [lo, hi].
+inline unsigned parse_count_in_range(const std::string& v, const char* option, unsigned lo, unsigned hi) {
+  const std::size_t n = parse_count_option(v, option);
+  if (n < lo || n > hi)
+    throw Usage_error("bad value '" + v + "' for '" + option + "' (expected an integer from " + std::to_string(lo) +
+                      " to " + std::to_string(hi) + ")");
+  return unsigned(n);
+}
+
 // The argument loop of a subcommand (argv[2] on): one input file, `--` ends
 // the options, `--help`/`-h` asks for help (returns false). Every other
 // option goes to `parse_option(arg, i)`, which returns whether it knows it

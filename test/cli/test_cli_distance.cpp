@@ -5,7 +5,8 @@
 // file order, distances in the file's unit, checked against straight segments
 // on a flat grid) and its errors for bad sources. `intrinsic path`: its JSON
 // line, its OBJ polyline (the straight segment on a flat grid, in the file's
-// unit) and its errors for bad endpoints.
+// unit; with --bezier the plane's subdivided control polygon) and its errors
+// for bad endpoints and control vertices.
 
 #include "cli_test_helpers.h"
 
@@ -190,6 +191,75 @@ TEST(CliPath, APathOnAFlatGridIsTheStraightSegmentInTheFileUnit) {
   EXPECT_NEAR(r.json()["length"].number(), straight, 1e-9 * straight);
 }
 
+// The distance from p to the polyline q (2D).
+double distance_to_polyline(const std::array<double, 3>& p, const std::vector<std::array<double, 2>>& q) {
+  double d = 1e300;
+  for (std::size_t i = 1; i < q.size(); ++i) {
+    const double ux = q[i][0] - q[i - 1][0], uy = q[i][1] - q[i - 1][1], wx = p[0] - q[i - 1][0],
+                 wy = p[1] - q[i - 1][1];
+    const double s = std::clamp((ux * wx + uy * wy) / (ux * ux + uy * uy), 0.0, 1.0);
+    d = std::min(d, std::hypot(wx - s * ux, wy - s * uy));
+  }
+  return d;
+}
+
+TEST(CliPath, ABezierCurveOnAFlatGridIsThePlaneControlPolygonSubdivided) {
+  const int n = 12;
+  const double step = 250;
+  const fs::path in = write_flat_grid(n, step), out = scratch_file("bezier", ".obj");
+  const auto at = [&](int i, int j) { return std::size_t(j * (n + 1) + i); };
+  const std::vector<std::array<int, 2>> control{{1, 1}, {2, 11}, {10, 1}, {11, 10}};
+  std::string list;
+  for (const auto& c : control) list += (list.empty() ? "" : ",") + std::to_string(at(c[0], c[1]));
+  const unsigned rounds = 3;
+  const Cli_run r = run_cli({"path", in.string(), "--bezier", list, "--rounds", std::to_string(rounds), "--out",
+                             out.string()});
+  ASSERT_EQ(r.status, 0) << describe(r);
+  const Json j = r.json();
+  EXPECT_EQ(j["bezier"].str, list);
+  EXPECT_EQ(j["rounds"].count(), rounds);
+  EXPECT_EQ(j["from"].count(), at(1, 1));
+  EXPECT_EQ(j["to"].count(), at(11, 10));
+  EXPECT_EQ(j["polygon_vertices"].count(), 3u * (1u << rounds) + 1);
+  EXPECT_GT(j["inserted_vertices"].count(), 0u);
+  EXPECT_TRUE(j["converged"].b);
+  // The plane's de Casteljau subdivision, in the file's unit (the grid's cells are step by step / 3).
+  std::vector<std::vector<std::array<double, 2>>> pieces(1);
+  for (const auto& c : control) pieces[0].push_back({c[0] * step, c[1] * step / 3});
+  for (unsigned k = 0; k < rounds; ++k) {
+    std::vector<std::vector<std::array<double, 2>>> next;
+    for (const auto& q : pieces) {
+      std::vector<std::array<double, 2>> level = q, left{q.front()}, right{q.back()};
+      while (level.size() > 1) {
+        std::vector<std::array<double, 2>> m;
+        for (std::size_t i = 0; i + 1 < level.size(); ++i)
+          m.push_back({(level[i][0] + level[i + 1][0]) / 2, (level[i][1] + level[i + 1][1]) / 2});
+        left.push_back(m.front());
+        right.push_back(m.back());
+        level = m;
+      }
+      std::reverse(right.begin(), right.end());
+      next.push_back(left);
+      next.push_back(right);
+    }
+    pieces = next;
+  }
+  std::vector<std::array<double, 2>> polygon;
+  for (const auto& q : pieces)
+    for (const auto& p : q)
+      if (polygon.empty() || polygon.back() != p) polygon.push_back(p);
+  double expected_length = 0;
+  for (std::size_t i = 1; i < polygon.size(); ++i)
+    expected_length += std::hypot(polygon[i][0] - polygon[i - 1][0], polygon[i][1] - polygon[i - 1][1]);
+  EXPECT_NEAR(j["length"].number(), expected_length, 1e-6 * expected_length);
+  const Obj_polyline o = read_obj_polyline(out);
+  ASSERT_GE(o.points.size(), polygon.size());
+  EXPECT_EQ(j["points"].count(), o.points.size());
+  for (const auto& p : o.points) EXPECT_LT(distance_to_polyline(p, polygon), 1e-6 * step);
+  EXPECT_NEAR(o.points.front()[0], polygon.front()[0], 1e-9);
+  EXPECT_NEAR(o.points.back()[1], polygon.back()[1], 1e-9);
+}
+
 TEST(CliPath, BadEndpointsAreOneLineErrors) {
   const fs::path in = write_flat_grid(4, 1);
   expect_error({"path", in.string(), "--from", "0", "--to", "25"}, "vertex 25");
@@ -202,6 +272,12 @@ TEST(CliPath, BadEndpointsAreOneLineErrors) {
   expect_error({"path", in.string(), "--from", "0", "--to", "3", "--steiner-points", "x"}, "bad value 'x'");
   expect_error({"path", in.string(), "--from", "0", "--to", "3", "--steiner-points", "65"}, "bad value '65'");
   expect_error({"path", in.string(), "--from", "0", "--to", "3", "--start-paths", "0"}, "bad value '0'");
+  expect_error({"path", in.string(), "--bezier", "3"}, "at least two");
+  expect_error({"path", in.string(), "--bezier", "0,x,4"}, "bad vertex 'x'");
+  expect_error({"path", in.string(), "--bezier", "0,3,40"}, "vertex 40");
+  expect_error({"path", in.string(), "--bezier", "0,3", "--from", "0"}, "drop '--from'");
+  expect_error({"path", in.string(), "--bezier", "0,3", "--rounds", "13"}, "bad value '13'");
+  expect_error({"path", in.string(), "--from", "0", "--to", "3", "--rounds", "2"}, "needs '--bezier");
   // Two triangles apart: no path between them.
   const fs::path apart = scratch_file("apart", ".off");
   {
@@ -212,6 +288,9 @@ TEST(CliPath, BadEndpointsAreOneLineErrors) {
   EXPECT_EQ(r.status, 1) << describe(r);
   EXPECT_EQ(r.err_lines().size(), 1u) << r.err;
   EXPECT_NE(r.err.find("cannot be reached"), std::string::npos) << r.err;
+  const Cli_run c = run_cli({"path", apart.string(), "--bezier", "0,1,5"});
+  EXPECT_EQ(c.status, 1) << describe(c);
+  EXPECT_NE(c.err.find("vertex 5 cannot be reached"), std::string::npos) << c.err;
 }
 
 } // namespace

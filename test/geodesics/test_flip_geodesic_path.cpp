@@ -1,13 +1,16 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// FlipOut geodesic paths and loops (Geodesics/Flip_geodesic_path.h) against
-// independent oracles: the straight segment on a flat domain, the perimeter of
-// a prism for loops, CGAL's exact polyhedral geodesic distances
-// (Surface_mesh_shortest_path) on corpus meshes; and invariants: the traced
+// FlipOut geodesic paths, loops, networks (Geodesics/Flip_geodesic_path.h) and
+// Bezier curves (Geodesics/Flip_geodesic_Bezier_curve.h) against independent
+// oracles: the straight segment on a flat domain, the perimeter of a prism for
+// loops, the plane's de Casteljau subdivision on flat and developable meshes,
+// CGAL's exact polyhedral geodesic distances (Surface_mesh_shortest_path) on
+// corpus meshes; and invariants: the traced
 // polyline lies on the input and has the reported length, every wedge at the
 // end is at least pi.
 
+#include <CGAL/Intrinsic_triangulations/Geodesics/Flip_geodesic_Bezier_curve.h>
 #include <CGAL/Intrinsic_triangulations/Geodesics/Flip_geodesic_path.h>
 #include <CGAL/Intrinsic_triangulations/IO/read_surface_mesh.h>
 
@@ -20,6 +23,7 @@
 #include "support/generated_meshes.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -267,6 +271,214 @@ TEST(FlipGeodesicLoop, AZigzagAroundAPrismBecomesItsPerimeter) {
   const auto polyline = IT::trace_path_on_input(t, r.halfedges);
   EXPECT_TRUE(lies_on_input(t, polyline));
   EXPECT_NEAR(polyline_length(points_of(m, t, polyline)), r.length, 1e-9 * r.length);
+}
+
+// ---------------------------------------------------------------------------
+// Networks of paths, and Bezier curves.
+
+// The vertex of a 2D point of the flat grid's mesh nearest to (x, y).
+IT::Vertex_index nearest_vertex(const Mesh& m, double x, double y) {
+  std::size_t best = 0;
+  double d = 1e300;
+  for (const vertex_descriptor v : m.vertices()) {
+    const double e = CGAL::squared_distance(m.point(v), Point(x, y, 0));
+    if (e < d) {
+      d = e;
+      best = v.idx();
+    }
+  }
+  return IT::Vertex_index(IT::size_type(best));
+}
+
+Point point_of_vertex(const Mesh& m, const Tri& t, IT::Vertex_index v) {
+  return points_of(m, t, {t.correspondence().vertex_location(v)}).front();
+}
+
+TEST(FlipGeodesicNetworkFlat, PathsThatOnlyShareEndsAreTheStraightSegments) {
+  const Mesh m = flat_grid(12, 1.0, 11);
+  Tri t(m);
+  const IT::Vertex_index centre = nearest_vertex(m, 0.5, 0.5);
+  std::vector<std::pair<IT::Vertex_index, IT::Vertex_index>> ends;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{0, 0}, {1, 0.3}, {0.8, 1}, {0, 0.7}})
+    ends.emplace_back(centre, nearest_vertex(m, x, y));
+  ends.emplace_back(nearest_vertex(m, 0.1, 0.9), nearest_vertex(m, 0.3, 1.0));  // apart from the star
+  const auto n = IT::flip_geodesic_network(t, ends);
+  ASSERT_EQ(n.paths.size(), ends.size());
+  EXPECT_TRUE(n.converged);
+  std::size_t flips = 0;
+  for (std::size_t p = 0; p < ends.size(); ++p) {
+    const auto& r = n.paths[p];
+    ASSERT_FALSE(r.halfedges.empty());
+    EXPECT_EQ(t.source(r.halfedges.front()), ends[p].first);
+    EXPECT_EQ(t.target(r.halfedges.back()), ends[p].second);
+    const double straight = distance3(m.point(vertex_descriptor(ends[p].first.idx())),
+                                      m.point(vertex_descriptor(ends[p].second.idx())));
+    EXPECT_NEAR(r.length, straight, 1e-9 * straight) << "path " << p;
+    for (const auto h : r.halfedges) EXPECT_TRUE(t.is_constrained(t.edge(h)));
+    flips += r.flips;
+  }
+  EXPECT_EQ(flips, n.flips);
+}
+
+TEST(FlipGeodesicNetworkFlat, CrossingPathsAreNotFlippedAcrossEachOther) {
+  // The two diagonals of the square cross at its centre, which is no vertex
+  // (the interior vertices are jittered): edge paths meet only at vertices,
+  // and neither may be flipped across the other, so one stays bent there.
+  const Mesh m = flat_grid(12, 1.0, 13);
+  ASSERT_GT(CGAL::squared_distance(m.point(vertex_descriptor(nearest_vertex(m, 0.5, 0.5).idx())), Point(0.5, 0.5, 0)),
+            1e-6);
+  Tri t(m);
+  const std::vector<std::pair<IT::Vertex_index, IT::Vertex_index>> ends{
+      {nearest_vertex(m, 0, 0), nearest_vertex(m, 1, 1)}, {nearest_vertex(m, 1, 0), nearest_vertex(m, 0, 1)}};
+  const auto n = IT::flip_geodesic_network(t, ends);
+  EXPECT_FALSE(n.converged);
+  const double diagonal = std::sqrt(2.0);
+  std::set<IT::Vertex_index> first;
+  for (const auto h : n.paths[0].halfedges) first.insert(t.target(h));
+  bool meet = false;
+  for (const auto h : n.paths[1].halfedges) meet = meet || first.count(t.target(h)) > 0;
+  EXPECT_TRUE(meet) << "the two paths must still cross at a common vertex";
+  int bent = 0;
+  for (const auto& r : n.paths) {
+    EXPECT_GE(r.length, diagonal * (1 - 1e-12));
+    if (r.length > diagonal * (1 + 1e-9)) ++bent;
+  }
+  EXPECT_GE(bent, 1);
+  // Alone, each is the straight diagonal.
+  for (const auto& [a, b] : ends) {
+    Tri u(m);
+    EXPECT_NEAR(IT::flip_geodesic_path(u, a, b).length, diagonal, 1e-9);
+  }
+}
+
+TEST(FlipGeodesicNetworkErrors, BadPathsAreTypedErrors) {
+  const Mesh m = flat_grid(3, 1.0, 2);
+  Tri t(m);
+  using H = IT::Halfedge_index;
+  using V = IT::Vertex_index;
+  EXPECT_THROW(IT::flip_geodesic_network(t, std::vector<std::vector<H>>{{}}), IT::Invalid_argument);
+  EXPECT_THROW(IT::flip_geodesic_network(t, std::vector<std::vector<H>>{{H(100000)}}), IT::Invalid_argument);
+  const H h = t.halfedge(V(0));
+  EXPECT_THROW(IT::flip_geodesic_network(t, std::vector<std::vector<H>>{{h, h}}), IT::Invalid_argument);
+  using Pairs = std::vector<std::pair<V, V>>;
+  EXPECT_THROW(IT::flip_geodesic_network(t, Pairs{{V(1), V(1)}}), IT::Invalid_argument);
+  EXPECT_THROW(IT::flip_geodesic_network(t, Pairs{{V(1), V(100000)}}), IT::Invalid_argument);
+  EXPECT_NO_THROW(IT::flip_geodesic_network(t, Pairs{}));
+}
+
+// de Casteljau's subdivision at one half in the plane, `rounds` times: the
+// refined control polygon (each joint once).
+std::vector<std::array<double, 2>> plane_Bezier_polygon(const std::vector<std::array<double, 2>>& control,
+                                                        unsigned rounds) {
+  std::vector<std::vector<std::array<double, 2>>> pieces{control};
+  const auto mid = [](const std::array<double, 2>& a, const std::array<double, 2>& b) {
+    return std::array<double, 2>{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
+  };
+  for (unsigned r = 0; r < rounds; ++r) {
+    std::vector<std::vector<std::array<double, 2>>> next;
+    for (const auto& q : pieces) {
+      std::vector<std::array<double, 2>> level = q, left{q.front()}, right{q.back()};
+      while (level.size() > 1) {
+        std::vector<std::array<double, 2>> m;
+        for (std::size_t i = 0; i + 1 < level.size(); ++i) m.push_back(mid(level[i], level[i + 1]));
+        left.push_back(m.front());
+        right.push_back(m.back());
+        level = m;
+      }
+      std::reverse(right.begin(), right.end());
+      next.push_back(left);
+      next.push_back(right);
+    }
+    pieces = next;
+  }
+  std::vector<std::array<double, 2>> out;
+  for (const auto& q : pieces)
+    for (const auto& p : q)
+      if (out.empty() || out.back() != p) out.push_back(p);
+  return out;
+}
+
+// Checks the curve against the plane's subdivided polygon, given each vertex's
+// 2D coordinates on a developable surface (`unroll`).
+template <class Unroll>
+void expect_plane_Bezier(const Mesh& m, const Tri& t, const IT::Geodesic_Bezier_curve<double>& c,
+                         const std::vector<IT::Vertex_index>& control, unsigned rounds, const Unroll& unroll) {
+  std::vector<std::array<double, 2>> plane_control;
+  for (const IT::Vertex_index v : control) plane_control.push_back(unroll(point_of_vertex(m, t, v)));
+  const auto expected = plane_Bezier_polygon(plane_control, rounds);
+  ASSERT_EQ(c.polygon.size(), expected.size());
+  double polygon_length = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const auto q = unroll(point_of_vertex(m, t, c.polygon[i]));
+    EXPECT_NEAR(q[0], expected[i][0], 1e-6) << "polygon vertex " << i;
+    EXPECT_NEAR(q[1], expected[i][1], 1e-6) << "polygon vertex " << i;
+    if (i > 0) {
+      const auto p = unroll(point_of_vertex(m, t, c.polygon[i - 1]));
+      polygon_length += std::hypot(q[0] - p[0], q[1] - p[1]);
+    }
+  }
+  EXPECT_TRUE(c.converged);
+  EXPECT_NEAR(c.length, polygon_length, 1e-9 * polygon_length);
+  // The curve is one edge path through the polygon, and its trace lies on the input with its length.
+  ASSERT_FALSE(c.halfedges.empty());
+  EXPECT_EQ(t.source(c.halfedges.front()), control.front());
+  EXPECT_EQ(t.target(c.halfedges.back()), control.back());
+  for (std::size_t i = 0; i + 1 < c.halfedges.size(); ++i) EXPECT_EQ(t.target(c.halfedges[i]), t.source(c.halfedges[i + 1]));
+  const auto polyline = IT::trace_path_on_input(t, c.halfedges);
+  EXPECT_TRUE(lies_on_input(t, polyline));
+  EXPECT_NEAR(polyline_length(points_of(m, t, polyline)), c.length, 1e-9 * c.length);
+}
+
+TEST(FlipGeodesicBezierFlat, TheCurveIsThePlaneControlPolygonSubdividedAsOften) {
+  const Mesh m = flat_grid(16, 1.0, 17);
+  for (const unsigned rounds : {0u, 1u, 3u}) {
+    Tri t(m);
+    const std::vector<IT::Vertex_index> control{nearest_vertex(m, 0.1, 0.1), nearest_vertex(m, 0.2, 0.9),
+                                                nearest_vertex(m, 0.8, 0.1), nearest_vertex(m, 0.9, 0.8)};
+    const auto c = IT::flip_geodesic_Bezier_curve(t, control, IT::parameters::subdivision_rounds(rounds));
+    EXPECT_EQ(c.polygon.size(), 3 * (std::size_t(1) << rounds) + 1);
+    expect_plane_Bezier(m, t, c, control, rounds, [](const Point& p) { return std::array<double, 2>{p.x(), p.y()}; });
+  }
+}
+
+TEST(FlipGeodesicBezierCylinder, OnADevelopablePrismTheCurveIsTheUnrolledPlaneOne) {
+  // A prism is flat away from its rims: unrolled along its sides it is a strip
+  // of the plane, where the curve must be the plane's.
+  const int around = 24;
+  const double r = 1.0, side = 2 * r * std::sin(std::numbers::pi / around);
+  const Mesh m = prism(r, 2.0, around, 9);
+  const auto corner = [&](int i) {
+    const double a = 2 * std::numbers::pi * i / around;
+    return Point(r * std::cos(a), r * std::sin(a), 0);
+  };
+  const auto unroll = [&](const Point& p) {
+    double a = std::atan2(p.y(), p.x());
+    if (a < 0) a += 2 * std::numbers::pi;
+    const int i = std::min(around - 1, int(std::floor(a / (2 * std::numbers::pi / around) + 1e-12)));
+    const Point c = corner(i);
+    return std::array<double, 2>{i * side + std::hypot(p.x() - c.x(), p.y() - c.y()), p.z()};
+  };
+  // Control points on a quarter of the way round, away from the rims (vertex j * around + i is at ring j, side i).
+  const auto v = [&](int i, int j) { return IT::Vertex_index(IT::size_type(j * around + i)); };
+  Tri t(m);
+  const std::vector<IT::Vertex_index> control{v(1, 1), v(3, 7), v(5, 2)};
+  const auto c = IT::flip_geodesic_Bezier_curve(t, control, IT::parameters::subdivision_rounds(3));
+  EXPECT_GT(c.inserted_vertices, 0u);
+  expect_plane_Bezier(m, t, c, control, 3, unroll);
+}
+
+TEST(FlipGeodesicBezierErrors, BadControlPointsAreTypedErrors) {
+  const Mesh m = flat_grid(3, 1.0, 2);
+  Tri t(m);
+  using V = IT::Vertex_index;
+  EXPECT_THROW(IT::flip_geodesic_Bezier_curve(t, {V(1)}), IT::Invalid_argument);
+  EXPECT_THROW(IT::flip_geodesic_Bezier_curve(t, {V(1), V(100000)}), IT::Invalid_argument);
+  EXPECT_THROW(IT::flip_geodesic_Bezier_curve(t, {V(1), V(2)}, IT::parameters::subdivision_rounds(13)),
+               IT::Invalid_argument);
+  // Equal control points make a curve of no length.
+  const auto c = IT::flip_geodesic_Bezier_curve(t, {V(5), V(5)});
+  EXPECT_TRUE(c.halfedges.empty());
+  EXPECT_EQ(c.polygon, std::vector<V>{V(5)});
 }
 
 // ---------------------------------------------------------------------------

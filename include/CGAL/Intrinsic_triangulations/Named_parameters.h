@@ -44,6 +44,7 @@ enum max_flips_t { max_flips };
 enum constrain_path_t { constrain_path };
 enum steiner_points_per_edge_t { steiner_points_per_edge };
 enum start_paths_t { start_paths };
+enum subdivision_rounds_t { subdivision_rounds };
 } // namespace internal_np
 /// \endcond
 
@@ -131,7 +132,7 @@ public:
 
   /// @}
 
-  /// \name Options of flip_geodesic_path() and flip_geodesic_loop()
+  /// \name Options of flip_geodesic_path(), flip_geodesic_loop(), flip_geodesic_network() and flip_geodesic_Bezier_curve()
   /// @{
 
   /// The largest number of edge flips (default `100 * (number of edges) + 1000`).
@@ -147,6 +148,8 @@ public:
   /// How many start paths FlipOut shortens, keeping the shortest geodesic
   /// (default 3; see `flip_geodesic_path()`).
   template <class K> auto start_paths(const K& m) const { return add<internal_np::start_paths_t>(m); }
+  /// The rounds of de Casteljau subdivision of `flip_geodesic_Bezier_curve()` (default 4).
+  template <class K> auto subdivision_rounds(const K& r) const { return add<internal_np::subdivision_rounds_t>(r); }
 
   /// @}
 
@@ -228,6 +231,8 @@ template <class K> auto max_flips(const K& k) { return Named_parameters<>().max_
 template <class K> auto constrain_path(const K& k) { return Named_parameters<>().constrain_path(k); }
 /// See `Named_parameters::start_paths()`.
 template <class K> auto start_paths(const K& m) { return Named_parameters<>().start_paths(m); }
+/// See `Named_parameters::subdivision_rounds()`.
+template <class K> auto subdivision_rounds(const K& r) { return Named_parameters<>().subdivision_rounds(r); }
 /// See `Named_parameters::steiner_points_per_edge()`.
 template <class K> auto steiner_points_per_edge(const K& k) {
   return Named_parameters<>().steiner_points_per_edge(k);

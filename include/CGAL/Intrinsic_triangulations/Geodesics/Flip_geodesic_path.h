@@ -69,28 +69,98 @@ void require_live_vertex(const Tri& t, Vertex_index v, const char* what) {
     throw Invalid_argument(std::string("flip_geodesic_path: the ") + what + " vertex is not a vertex of the triangulation");
 }
 
-template <class Tri, class NamedParameters>
-Geodesic_path<typename Tri::FT> shorten_edge_path(Tri& t, std::vector<Halfedge_index> path, bool closed,
-                                                  const NamedParameters& np) {
+// The options of one shortening, read from the named parameters.
+struct Flipout_settings {
+  std::size_t max_flips = 0;
+  bool keep_constrained = true;
+  unsigned steiner_points = 2, start_paths = 3;
+
+  template <class Tri, class NamedParameters>
+  Flipout_settings(const Tri& t, const NamedParameters& np) {
+    using parameters::get_parameter_or;
+    max_flips = get_parameter_or(np, internal_np::max_flips, 100 * std::size_t(t.number_of_edges()) + 1000);
+    keep_constrained = get_parameter_or(np, internal_np::constrain_path, true);
+    steiner_points = unsigned(get_parameter_or(np, internal_np::steiner_points_per_edge, 2));
+    start_paths = std::max(1u, unsigned(get_parameter_or(np, internal_np::start_paths, 3)));
+  }
+};
+
+// Shortens the paths together (a network); one result per path, in order.
+template <class Tri>
+std::vector<Geodesic_path<typename Tri::FT>> shorten_edge_paths(Tri& t, std::vector<Flipout_path> paths,
+                                                                const Flipout_settings& settings,
+                                                                Flipout_outcome& o) {
   using FT = typename Tri::FT;
-  using parameters::get_parameter_or;
-  const std::size_t max_flips =
-      get_parameter_or(np, internal_np::max_flips, 100 * std::size_t(t.number_of_edges()) + 1000);
-  const bool keep = get_parameter_or(np, internal_np::constrain_path, true);
-  Geodesic_path<FT> r;
-  for (const Halfedge_index h : path) r.initial_length = r.initial_length + t.length(h);
-  r.initial_segments = path.size();
-  Flipout_shortening<Tri> shortening(t, path, closed, max_flips);
-  const Flipout_outcome o = shortening.run();
-  r.flips = o.flips;
-  r.shortenings = o.shortenings;
-  r.limit_reached = o.limit_reached;
-  r.converged = !o.limit_reached && shortening.is_straight();
-  r.smallest_wedge_angle = shortening.smallest_wedge_angle();
-  if (!keep) shortening.release();
-  for (const Halfedge_index h : path) r.length = r.length + t.length(h);
-  r.halfedges = std::move(path);
+  std::vector<Geodesic_path<FT>> r(paths.size());
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    for (const Halfedge_index h : paths[p].halfedges) r[p].initial_length = r[p].initial_length + t.length(h);
+    r[p].initial_segments = paths[p].halfedges.size();
+  }
+  Flipout_shortening<Tri> shortening(t, paths, settings.max_flips);
+  o = shortening.run();
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    r[p].flips = shortening.flips_of(p);
+    r[p].shortenings = shortening.shortenings_of(p);
+    r[p].limit_reached = o.limit_reached;
+    r[p].converged = !o.limit_reached && shortening.is_straight(p);
+    r[p].smallest_wedge_angle = shortening.smallest_wedge_angle(p);
+  }
+  if (!settings.keep_constrained) shortening.release();
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    for (const Halfedge_index h : paths[p].halfedges) r[p].length = r[p].length + t.length(h);
+    r[p].halfedges = std::move(paths[p].halfedges);
+  }
   return r;
+}
+
+template <class Tri>
+Geodesic_path<typename Tri::FT> shorten_edge_path(Tri& t, std::vector<Halfedge_index> path, bool closed,
+                                                  const Flipout_settings& settings) {
+  Flipout_outcome o;
+  std::vector<Flipout_path> one(1);
+  one[0].halfedges = std::move(path);
+  one[0].closed = closed;
+  return std::move(shorten_edge_paths(t, std::move(one), settings, o).front());
+}
+
+// FlipOut from the Steiner starts between two live vertices (see flip_geodesic_path()).
+template <class Tri>
+Geodesic_path<typename Tri::FT> geodesic_between(Tri& t, Vertex_index from, Vertex_index to,
+                                                 const Flipout_settings& settings) {
+  const unsigned k = settings.steiner_points, starts = settings.start_paths;
+  std::vector<Halfedge_index> path = steiner_start_path(t, from, to, k);
+  if (path.empty())
+    throw Invalid_argument("flip_geodesic_path: vertex " + std::to_string(to.idx()) +
+                           " cannot be reached from vertex " + std::to_string(from.idx()));
+  if (starts == 1 || k == 0) return shorten_edge_path(t, std::move(path), false, settings);
+  // Each start is shortened on a copy; the shortest geodesic's copy becomes t.
+  Tri best_t = t;
+  auto best = shorten_edge_path(best_t, std::move(path), false, settings);
+  for (unsigned i = 1; i < starts && i <= k; ++i) {
+    Tri c = t;
+    auto r = shorten_edge_path(c, steiner_start_path(t, from, to, k - i), false, settings);
+    if (Tri::Traits_type::to_double(r.length) < Tri::Traits_type::to_double(best.length)) {
+      best = std::move(r);
+      best_t = std::move(c);
+    }
+  }
+  t = std::move(best_t);
+  return best;
+}
+
+template <class Tri>
+void require_live_halfedge(const Tri& t, Halfedge_index h, const char* what) {
+  if (!h.is_valid() || h.idx() >= 2 * std::size_t(t.complex().edge_capacity()) ||
+      t.complex().is_removed(Tri::edge(h)))
+    throw Invalid_argument(std::string(what) + ": a halfedge is not a halfedge of the triangulation");
+}
+
+template <class Tri>
+void require_connected_path(const Tri& t, const std::vector<Halfedge_index>& path, bool closed, const char* what) {
+  for (std::size_t i = 0; i + (closed ? 0 : 1) < path.size(); ++i)
+    if (t.target(path[i]) != t.source(path[(i + 1) % path.size()]))
+      throw Invalid_argument(std::string(what) + ": halfedge " + std::to_string((i + 1) % path.size()) +
+                             " does not start where the previous one ends");
 }
 
 } // namespace internal
@@ -155,26 +225,7 @@ Geodesic_path<typename Traits::FT> flip_geodesic_path(Intrinsic_triangulation<Tr
   internal::require_live_vertex(t, from, "source");
   internal::require_live_vertex(t, to, "target");
   if (from == to) throw Invalid_argument("flip_geodesic_path: the source and the target are the same vertex");
-  const unsigned k = unsigned(parameters::get_parameter_or(np, internal_np::steiner_points_per_edge, 2));
-  const unsigned starts = std::max(1u, unsigned(parameters::get_parameter_or(np, internal_np::start_paths, 3)));
-  std::vector<Halfedge_index> path = internal::steiner_start_path(t, from, to, k);
-  if (path.empty())
-    throw Invalid_argument("flip_geodesic_path: vertex " + std::to_string(to.idx()) +
-                           " cannot be reached from vertex " + std::to_string(from.idx()));
-  if (starts == 1 || k == 0) return internal::shorten_edge_path(t, std::move(path), false, np);
-  // Each start is shortened on a copy; the shortest geodesic's copy becomes t.
-  Intrinsic_triangulation<Traits, Correspondence> best_t = t;
-  auto best = internal::shorten_edge_path(best_t, std::move(path), false, np);
-  for (unsigned i = 1; i < starts && i <= k; ++i) {
-    Intrinsic_triangulation<Traits, Correspondence> c = t;
-    auto r = internal::shorten_edge_path(c, internal::steiner_start_path(t, from, to, k - i), false, np);
-    if (Traits::to_double(r.length) < Traits::to_double(best.length)) {
-      best = std::move(r);
-      best_t = std::move(c);
-    }
-  }
-  t = std::move(best_t);
-  return best;
+  return internal::geodesic_between(t, from, to, internal::Flipout_settings(t, np));
 }
 
 /// \ingroup PkgIntrinsicTriangulationsGeodesics
@@ -192,7 +243,7 @@ Geodesic_path<typename Traits::FT> flip_geodesic_path(Intrinsic_triangulation<Tr
     if (t.target(path[i]) != t.source(path[i + 1]))
       throw Invalid_argument("flip_geodesic_path: halfedge " + std::to_string(i + 1) +
                              " of the edge path does not start where the previous one ends");
-  return internal::shorten_edge_path(t, std::move(path), false, np);
+  return internal::shorten_edge_path(t, std::move(path), false, internal::Flipout_settings(t, np));
 }
 
 /// \ingroup PkgIntrinsicTriangulationsGeodesics
@@ -212,7 +263,102 @@ Geodesic_path<typename Traits::FT> flip_geodesic_loop(Intrinsic_triangulation<Tr
     if (t.target(loop[i]) != t.source(loop[(i + 1) % loop.size()]))
       throw Invalid_argument("flip_geodesic_loop: halfedge " + std::to_string((i + 1) % loop.size()) +
                              " of the loop does not start where the previous one ends");
-  return internal::shorten_edge_path(t, std::move(loop), true, np);
+  return internal::shorten_edge_path(t, std::move(loop), true, internal::Flipout_settings(t, np));
+}
+
+/// \ingroup PkgIntrinsicTriangulationsGeodesics
+/// A network of geodesic paths made by `flip_geodesic_network()`.
+template <class FT>
+struct Geodesic_network {
+  /// One geodesic per given path, in their order; the `flips` and
+  /// `shortenings` of each are those made at its own wedges.
+  std::vector<Geodesic_path<FT>> paths;
+  /// The flips made in all.
+  std::size_t flips = 0;
+  /// Whether every path converged (see `Geodesic_path::converged`).
+  bool converged = false;
+  /// Whether the flip budget (`max_flips`, for the whole network) stopped the shortening.
+  bool limit_reached = false;
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+template <class Tri>
+Geodesic_network<typename Tri::FT> shorten_network(Tri& t, std::vector<Flipout_path> paths,
+                                                   const Flipout_settings& settings) {
+  Geodesic_network<typename Tri::FT> n;
+  Flipout_outcome o;
+  n.paths = shorten_edge_paths(t, std::move(paths), settings, o);
+  n.flips = o.flips;
+  n.limit_reached = o.limit_reached;
+  n.converged = std::all_of(n.paths.begin(), n.paths.end(), [](const auto& p) { return p.converged; });
+  return n;
+}
+} // namespace internal
+/// \endcond
+
+/// \ingroup PkgIntrinsicTriangulationsGeodesics
+///
+/// Shortens the edge paths `paths` of `t` (each a sequence of halfedges,
+/// each starting where the previous one ends) together into a network of
+/// geodesics: FlipOut as in `flip_geodesic_path()`, the smallest wedge below
+/// pi of any path first, until no path has one. Each path keeps its two ends
+/// (a path from a vertex back to itself keeps it as a corner; for a closed
+/// geodesic see `flip_geodesic_loop()`). No flip crosses a path: every path's
+/// edges are constrained while the network is shortened (and afterwards, as
+/// with `constrain_path`), so where paths meet or cross at a vertex, a wedge
+/// holding another path's edge is not opened, and a path is straight there
+/// only if the others leave it room; its `converged` says whether it is.
+///
+/// \param t the triangulation, flipped by the call.
+/// \param paths the edge paths, none empty.
+/// \param np named parameters: `max_flips` (for the whole network, default
+///        `100 E + 1000`), `constrain_path` (default `true`).
+/// \throws Invalid_argument if a path is empty, is not connected or has a
+///         halfedge that is not one of `t`.
+template <class Traits, class Correspondence, class NamedParameters = parameters::Default_named_parameters>
+Geodesic_network<typename Traits::FT> flip_geodesic_network(Intrinsic_triangulation<Traits, Correspondence>& t,
+                                                            std::vector<std::vector<Halfedge_index>> paths,
+                                                            const NamedParameters& np = parameters::default_values()) {
+  std::vector<internal::Flipout_path> network(paths.size());
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    const std::string what = "flip_geodesic_network: path " + std::to_string(p);
+    if (paths[p].empty()) throw Invalid_argument(what + " is empty");
+    for (const Halfedge_index h : paths[p]) internal::require_live_halfedge(t, h, what.c_str());
+    internal::require_connected_path(t, paths[p], false, what.c_str());
+    network[p].halfedges = std::move(paths[p]);
+  }
+  return internal::shorten_network(t, std::move(network), internal::Flipout_settings(t, np));
+}
+
+/// \ingroup PkgIntrinsicTriangulationsGeodesics
+///
+/// The network of geodesics between the given pairs of vertices of `t`: each
+/// pair's start is the edge path of `flip_geodesic_path()`'s first start
+/// (`steiner_points_per_edge`; one start per pair, all made before any flip),
+/// then the starts are shortened together as by the other overload.
+/// \throws Invalid_argument if a vertex is not a live vertex of `t`, if the
+///         two vertices of a pair are the same, or if one cannot be reached
+///         from the other.
+template <class Traits, class Correspondence, class NamedParameters = parameters::Default_named_parameters>
+Geodesic_network<typename Traits::FT>
+flip_geodesic_network(Intrinsic_triangulation<Traits, Correspondence>& t,
+                      const std::vector<std::pair<Vertex_index, Vertex_index>>& ends,
+                      const NamedParameters& np = parameters::default_values()) {
+  const internal::Flipout_settings settings(t, np);
+  std::vector<internal::Flipout_path> network(ends.size());
+  for (std::size_t p = 0; p < ends.size(); ++p) {
+    const auto [from, to] = ends[p];
+    internal::require_live_vertex(t, from, "source");
+    internal::require_live_vertex(t, to, "target");
+    if (from == to)
+      throw Invalid_argument("flip_geodesic_network: pair " + std::to_string(p) + " has the same vertex twice");
+    network[p].halfedges = internal::steiner_start_path(t, from, to, settings.steiner_points);
+    if (network[p].halfedges.empty())
+      throw Invalid_argument("flip_geodesic_network: vertex " + std::to_string(to.idx()) +
+                             " cannot be reached from vertex " + std::to_string(from.idx()));
+  }
+  return internal::shorten_network(t, std::move(network), settings);
 }
 
 /// \ingroup PkgIntrinsicTriangulationsGeodesics

@@ -19,6 +19,7 @@
 #include <CGAL/Intrinsic_triangulations/Surface_point.h>
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geodesics/heat_method_operators.h>
+#include <CGAL/Intrinsic_triangulations/internal/Geodesics/shared_ordering_LDLT.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/properties.h>
@@ -440,7 +441,8 @@ private:
     }
     unit.setFromTriplets(ones.begin(), ones.end());
     const Eigen::SparseMatrix<double> A = M + stats_.time_step * L + unit;
-    heat_.compute(A);
+    ordering_ = std::make_unique<internal::Fill_reducing_ordering>(A);
+    heat_.compute(A, *ordering_);
     if (heat_.info() != Eigen::Success) throw Intrinsic_error("Heat_method: factoring the heat operator failed");
     // The Dirichlet heat operator: boundary vertices decoupled, with a unit diagonal (their heat is 0).
     interior_.resize(n_, n_);
@@ -454,14 +456,15 @@ private:
       interior_.setFromTriplets(inner.begin(), inner.end());
       Eigen::SparseMatrix<double> boundary(n_, n_);
       boundary.setFromTriplets(border.begin(), border.end());
-      heat_Dirichlet_.compute(Eigen::SparseMatrix<double>(interior_ * A * interior_) + boundary + unit);
+      // Its pattern is a part of A's, so A's ordering makes no more fill than in A.
+      heat_Dirichlet_.compute(Eigen::SparseMatrix<double>(interior_ * A * interior_) + boundary + unit, *ordering_);
       if (heat_Dirichlet_.info() != Eigen::Success)
         throw Intrinsic_error("Heat_method: factoring the heat operator failed");
     }
     // L is singular (constants); L + eps M has the same solution with M-mean zero for a right-hand side summing
     // to zero on each component, whatever eps > 0: eps only needs to be small beside L and large beside rounding.
     const double eps = diag_M > 0 ? 1e-10 * diag_L / diag_M : 1e-10;
-    poisson_.compute(L + eps * M + unit);
+    poisson_.compute(L + eps * M + unit, *ordering_);  // the pattern of A
     if (poisson_.info() != Eigen::Success) throw Intrinsic_error("Heat_method: factoring the Poisson operator failed");
   }
 
@@ -475,7 +478,8 @@ private:
   std::vector<internal::Heat_face> faces_;
   std::vector<Eigen::Index> removed_;
   Eigen::Index n_ = 0;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> heat_, heat_Dirichlet_, poisson_;
+  std::unique_ptr<internal::Fill_reducing_ordering> ordering_;  // of A, shared by the three factorizations
+  internal::Ordered_LDLT heat_, heat_Dirichlet_, poisson_;
   Eigen::SparseMatrix<double> interior_;  // the projection on the interior vertices
   bool has_boundary_ = false;
   Heat_method_statistics stats_;

@@ -184,10 +184,11 @@ private:
 
   // The angle of the sector at target(h) between the segments (or boundary)
   // around the corner of face(h) at target(h); the whole angle sum when no
-  // segment ends there.
-  double sector_angle(Halfedge_index h) const {
+  // segment ends there. The corners summed are appended to `visited`.
+  double sector_angle(Halfedge_index h, std::vector<Halfedge_index>* visited = nullptr) const {
     const auto& dc = t_.complex();
     double sum = t_.corner_angle(h);
+    if (visited) visited->push_back(h);
     const size_type bound = t_.degree(t_.target(h)) + 1;
     // Clockwise: across next(h).
     Halfedge_index g = h;
@@ -197,6 +198,7 @@ private:
       g = dc.next_around_target(g);
       if (g == h) { closed = true; break; }
       sum += t_.corner_angle(g);
+      if (visited) visited->push_back(g);
     }
     if (closed) return sum;
     // Counterclockwise: across h.
@@ -206,18 +208,25 @@ private:
       g = t_.prev(Tri::opposite(g));
       if (g == h) break;
       sum += t_.corner_angle(g);
+      if (visited) visited->push_back(g);
     }
     return sum;
   }
 
+  // Every corner of a sector has the sector's angle: one sum per sector, not
+  // per corner (a vertex without segments is one sector of degree corners).
   void compute_small_input_vertices() {
     small_.assign(t_.number_of_input_vertices(), 0);
-    for (const Face_index f : t_.faces()) {
-      const Halfedge_index h0 = t_.halfedge(f);
-      for (const Halfedge_index h : {h0, t_.next(h0), t_.prev(h0)}) {
-        const Vertex_index v = t_.target(h);
-        if (t_.is_input_vertex(v) && !small_[v.idx()] && sector_angle(h) < small_input_angle * (1 - 1e-9))
+    std::vector<Halfedge_index> summed;
+    for (const Vertex_index v : t_.vertices()) {
+      if (!t_.is_input_vertex(v)) continue;
+      summed.clear();
+      for (const Halfedge_index h : t_.halfedges_around_target(v)) {
+        if (t_.complex().is_border(h) || std::find(summed.begin(), summed.end(), h) != summed.end()) continue;
+        if (sector_angle(h, &summed) < small_input_angle * (1 - 1e-9)) {
           small_[v.idx()] = 1;
+          break;
+        }
       }
     }
   }

@@ -49,6 +49,7 @@ Layer layer_of(const std::string& rel) {
       under("internal/Signposts/"))
     return {2, "correspondence"};
   if (under("Common_subdivision/") || under("internal/Common_subdivision/")) return {3, "common subdivision"};
+  if (under("Tangent_spaces/")) return {3, "tangent spaces"};
   if (under("Refinement/") || under("internal/Refinement/")) return {4, "refinement"};
   if (under("Simplification/") || under("internal/Simplification/")) return {4, "simplification"};
   if (under("IO/")) return {5, "IO"};

@@ -47,3 +47,5 @@ intrinsic_example_test(delaunay_surface_mesh
   PASS "non-Delaunay edges: [1-9][0-9]* before, 0 after [1-9][0-9]* flips\nPoisson solve: ok")
 intrinsic_example_test(simplification_accuracy ARGS "${_intrinsic_example_data}/cad_needles.off" 100
   PASS "\n\\| 100 \\|( [0-9]+\\.[0-9]+)+ \\| [0-9]+\\.[0-9]+ \\| [0-9]+\\.[0-9]+ / [0-9]+\\.[0-9]+ \\|\n")
+intrinsic_example_test(vector_field ARGS "${_intrinsic_example_data}/cad_needles.off" "${CMAKE_CURRENT_BINARY_DIR}/smoothest_field.obj"
+  PASS "\nwrote 264 segments to [^\n]*\nchecks passed")

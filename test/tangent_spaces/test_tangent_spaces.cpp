@@ -13,7 +13,8 @@
 //   it is Hermitian, its quadratic form is the energy summed edge by edge, and
 //   on an intrinsic Delaunay triangulation its smallest eigenvalue (Eigen's
 //   dense solver) is not negative (typed);
-// - on a flat input the directions of the signposts are plane directions: at
+// - on a flat input (typed over the three traits) the directions of the
+//   signposts are plane directions: at
 //   every vertex, input or inserted, the plane heading of each intrinsic edge
 //   minus its direction is one offset; the transport of a constant plane
 //   vector is that vector in the other end's coordinates; the connection
@@ -47,6 +48,7 @@
 #include <complex>
 #include <numbers>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 namespace {
@@ -77,7 +79,10 @@ std::vector<Point_3> points_of(const Mesh& m) {
 // The 3D point of an input location.
 template <class FT>
 Point_3 position_3(const IT::Delta_complex& in, const std::vector<Point_3>& pts, const IT::Input_location<FT>& l) {
-  const auto d = [](const FT& x) { return CGAL::to_double(x); };
+  const auto d = [](const FT& x) {
+    if constexpr (std::is_same_v<FT, double>) return x;
+    else return IT::Exact_intrinsic_traits<>::to_double(x);
+  };
   if (l.is_vertex()) return pts[l.vertex.idx()];
   if (l.is_edge()) {
     const Point_3 &a = pts[in.source(l.halfedge).idx()], &b = pts[in.target(l.halfedge).idx()];
@@ -220,17 +225,23 @@ TYPED_TEST(TangentSpacesTyped, SmoothestFieldHasTheSmallestEigenvalue) {
 
 using Signpost_tri = IT::Signpost_triangulation<>;
 
-Signpost_tri refined_flat_grid(Mesh& mesh) {
+// Typed over the three traits (the signposts take any; the exact kernel's lengths are Exact_real).
+template <class Traits>
+class TangentSpacesFlat : public ::testing::Test {};
+TYPED_TEST_SUITE(TangentSpacesFlat, All_traits);
+
+template <class Traits>
+IT::Signpost_triangulation<Traits> refined_flat_grid(Mesh& mesh) {
   mesh = intrinsic_test::jittered_flat_grid<Mesh>(6, 1.0, 3, 0.45);
-  Signpost_tri t(mesh);
+  IT::Signpost_triangulation<Traits> t(mesh);
   t.flip_to_Delaunay();
   IT::delaunay_refine(t, IT::parameters::min_angle(28));
   return t;
 }
 
-TEST(TangentSpacesFlat, DirectionsAreTheEdgesPlaneHeadingsUpToOneOffsetPerVertex) {
+TYPED_TEST(TangentSpacesFlat, DirectionsAreTheEdgesPlaneHeadingsUpToOneOffsetPerVertex) {
   Mesh mesh;
-  const Signpost_tri t = refined_flat_grid(mesh);
+  const auto t = refined_flat_grid<TypeParam>(mesh);
   const auto& sp = t.correspondence();
   ASSERT_GT(t.number_of_vertices(), mesh.number_of_vertices());  // some inserted vertices
   const std::vector<Point_3> pts = points_of(mesh);
@@ -260,9 +271,9 @@ TEST(TangentSpacesFlat, DirectionsAreTheEdgesPlaneHeadingsUpToOneOffsetPerVertex
 
 // The constant plane vector c is exp(i(arg c - offset(v))) at v; the transport of one vertex's is the other's, the
 // connection Laplacian of that field vanishes at the vertices away from the corners.
-TEST(TangentSpacesFlat, TransportOfAConstantPlaneVectorIsThatVector) {
+TYPED_TEST(TangentSpacesFlat, TransportOfAConstantPlaneVectorIsThatVector) {
   Mesh mesh;
-  const Signpost_tri t = refined_flat_grid(mesh);
+  const auto t = refined_flat_grid<TypeParam>(mesh);
   const auto& sp = t.correspondence();
   const std::vector<Point_3> pts = points_of(mesh);
   const IT::Angle_coordinates ac = IT::angle_coordinates(t);
@@ -297,7 +308,7 @@ TEST(TangentSpacesFlat, TransportOfAConstantPlaneVectorIsThatVector) {
 }
 
 // The open cylinder is flat with straight borders (angle sums 2 pi and pi): the smoothest field is parallel.
-TEST(TangentSpacesFlat, SmoothestFieldOnACylinderIsParallel) {
+TEST(TangentSpacesCylinder, SmoothestFieldIsParallel) {
   const Mesh mesh = intrinsic_test::open_cylinder<Mesh>(1.0, 2.0, 16, 7);
   Signpost_tri t(mesh);
   t.flip_to_Delaunay();
@@ -314,12 +325,12 @@ TEST(TangentSpacesFlat, SmoothestFieldOnACylinderIsParallel) {
 // ---------------------------------------------------------------------------------------------------------------
 // The 3D conversion.
 
-TEST(TangentSpacesInput, DirectionOfEveryIntrinsicHalfedgeIsItsChordOnAFlatInput) {
+TYPED_TEST(TangentSpacesFlat, DirectionOfEveryIntrinsicHalfedgeIsItsChord) {
   Mesh mesh;
-  const Signpost_tri t = refined_flat_grid(mesh);
+  const auto t = refined_flat_grid<TypeParam>(mesh);
   const auto& sp = t.correspondence();
   const std::vector<Point_3> pts = points_of(mesh);
-  const IT::Input_tangent_spaces<IT::Filtered_intrinsic_traits> ts(sp, [&](Vertex_index w) { return pts[w.idx()]; });
+  const IT::Input_tangent_spaces<TypeParam> ts(sp, [&](Vertex_index w) { return pts[w.idx()]; });
   for (const Edge_index e : t.edges())
     for (const Halfedge_index h : {t.halfedge(e), t.opposite(t.halfedge(e))}) {
       const auto d = position_3(sp.input(), pts, sp.vertex_location(t.target(h))) -

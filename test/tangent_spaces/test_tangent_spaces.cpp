@@ -25,6 +25,8 @@
 //   edges and faces of a sphere is the identity within 1e-12; each input edge
 //   leaving a vertex has its input angle;
 // - the smoothest field's eigenvalue is Eigen's dense smallest eigenvalue;
+// - the vector heat method's transport is the parallel field on a flat
+//   cylinder, and near the edge transport next to the source on a sphere;
 // - the comparison of the input's cotan connection Laplacian with the
 //   intrinsic Delaunay one on a torus with slivers (see the test).
 
@@ -320,6 +322,52 @@ TEST(TangentSpacesCylinder, SmoothestFieldIsParallel) {
     EXPECT_LT(std::abs(ac.transport(h, z[t.source(h).idx()]) - z[t.target(h).idx()]), 1e-6 * rms);
   }
   EXPECT_LT(IT::vector_Dirichlet_energy(t, ac, z), 1e-10);
+}
+
+// The vector heat method on the flat cylinder (no holonomy): the transport of a vector from one vertex is the
+// parallel field through it, which the transport along the edges of a breadth-first tree gives.
+TEST(TangentSpacesCylinder, VectorHeatTransportIsTheParallelField) {
+  const Mesh mesh = intrinsic_test::open_cylinder<Mesh>(1.0, 2.0, 16, 7);
+  Signpost_tri t(mesh);
+  t.flip_to_Delaunay();
+  const IT::Angle_coordinates ac = IT::angle_coordinates(t);
+  const Vertex_index source(5);
+  const Z z0 = std::polar(1.5, 2.0);
+  const Eigen::VectorXcd x = IT::vector_heat_transport(t, ac, source, z0);
+  std::vector<Z> expected(t.complex().vertex_capacity());
+  std::vector<bool> seen(expected.size(), false);
+  std::vector<Vertex_index> queue{source};
+  expected[source.idx()] = z0;
+  seen[source.idx()] = true;
+  for (std::size_t k = 0; k < queue.size(); ++k)
+    for (const Halfedge_index in : t.halfedges_around_target(queue[k])) {
+      const Halfedge_index h = t.opposite(in);  // from queue[k]
+      const Vertex_index w = t.target(h);
+      if (seen[w.idx()]) continue;
+      seen[w.idx()] = true;
+      expected[w.idx()] = ac.transport(h, expected[queue[k].idx()]);
+      queue.push_back(w);
+    }
+  ASSERT_EQ(queue.size(), t.number_of_vertices());
+  for (const Vertex_index v : t.vertices()) EXPECT_LT(std::abs(x[v.idx()] - expected[v.idx()]), 1e-9);
+}
+
+// On a sphere the vector heat method's transport to a neighbour of the source is near the transport along the edge.
+TEST(TangentSpacesSphere, VectorHeatTransportToANeighbourIsNearTheEdgeTransport) {
+  const Mesh mesh = intrinsic_test::twisted_sphere<Mesh>(16, 14);
+  Signpost_tri t(mesh);
+  t.flip_to_Delaunay();
+  const IT::Angle_coordinates ac = IT::angle_coordinates(t);
+  const Vertex_index source(100);
+  const Z z0 = std::polar(1.0, 0.3);
+  const Eigen::VectorXcd x = IT::vector_heat_transport(t, ac, source, z0, IT::parameters::time_step_factor(1.0));
+  double worst = 0;
+  for (const Halfedge_index in : t.halfedges_around_target(source)) {
+    const Halfedge_index h = t.opposite(in);
+    EXPECT_NEAR(std::abs(x[t.target(h).idx()]), 1.0, 1e-12);
+    worst = (std::max)(worst, std::abs(std::arg(std::conj(x[t.target(h).idx()]) * ac.transport(h, z0))));
+  }
+  EXPECT_LT(worst, 2 * pi / 180) << "largest difference (radians)";
 }
 
 // ---------------------------------------------------------------------------------------------------------------

@@ -6,7 +6,7 @@
 /// \file Tangent_spaces/Connection_Laplacian.h
 /// Tangent vectors at the vertices of an intrinsic triangulation: the angle
 /// coordinates of each vertex, parallel transport along edges, the connection
-/// Laplacian and the smoothest vector field.
+/// Laplacian, the smoothest vector field and the vector heat method.
 
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
 #include <CGAL/Intrinsic_triangulations/Laplacian.h>
@@ -316,6 +316,60 @@ template <class T, class C, class NamedParameters = CGAL::parameters::Default_na
 Eigen::VectorXcd smoothest_vector_field(const Intrinsic_triangulation<T, C>& t,
                                         const NamedParameters& np = CGAL::parameters::default_values()) {
   return smoothest_vector_field(t, angle_coordinates(t), np);
+}
+
+/// \ingroup PkgIntrinsicTriangulationsAlgorithms
+///
+/// Parallel transport of the tangent vector `z0` at vertex `source` to every
+/// vertex by the vector heat method (Sharp, Soliman and Crane 2019): one
+/// backward Euler step of the vector heat flow, `(M + tau A) Y = M z0 e_source`
+/// (`A` the connection Laplacian in `ac`, `M` the lumped mass matrix), then
+/// `X_i = |z0| Y_i / |Y_i|` (0 where `Y_i` is 0 and at removed vertices). With a
+/// single source of one vector the scalar heat solves of the method, which set
+/// the lengths, give `|z0|` everywhere and are not made. The result
+/// approximates the transport along the shortest geodesics from the source; on
+/// a flat surface without holonomy it is the parallel field.
+///
+/// \param np optional named parameters: `time_step_factor` (`tau` is it times
+/// the squared mean edge length; default 1).
+/// \throws Invalid_argument if `source` is not a vertex of `t`, or `z0` is 0 or not finite.
+/// \throws Invalid_geometry if the factorization fails.
+template <class T, class C, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Eigen::VectorXcd vector_heat_transport(const Intrinsic_triangulation<T, C>& t, const Angle_coordinates& ac,
+                                       Vertex_index source, const std::complex<double>& z0,
+                                       const NamedParameters& np = CGAL::parameters::default_values()) {
+  using Z = std::complex<double>;
+  const double factor = double(parameters::get_parameter_or(np, internal_np::time_step_factor, 1.0));
+  if (source.idx() >= t.complex().vertex_capacity() || t.complex().is_removed(source))
+    throw Invalid_argument("vector_heat_transport: the source is not a vertex of the triangulation");
+  if (!(std::abs(z0) > 0) || !std::isfinite(std::abs(z0)))
+    throw Invalid_argument("vector_heat_transport: the vector must be finite and not 0");
+  if (!(factor > 0)) throw Invalid_argument("vector_heat_transport: time_step_factor must be positive");
+  double mean = 0;
+  for (const Edge_index e : t.edges()) mean += T::to_double(t.length(t.halfedge(e)));
+  mean /= double(t.number_of_edges());
+  const double tau = factor * mean * mean;
+  const Eigen::SparseMatrix<double> M = lumped_mass_matrix(t);
+  const Eigen::Index n = M.rows();
+  const Eigen::VectorXd m = M.diagonal();
+  std::vector<Eigen::Triplet<Z>> trip;
+  trip.reserve(std::size_t(n));
+  for (Eigen::Index i = 0; i < n; ++i) trip.emplace_back(i, i, Z(m[i] > 0 ? m[i] : 1.0));
+  Eigen::SparseMatrix<Z> S(n, n);
+  S.setFromTriplets(trip.begin(), trip.end());
+  S += tau * connection_Laplacian(t, ac);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<Z>> solver(S);
+  if (solver.info() != Eigen::Success)
+    throw Invalid_geometry("vector_heat_transport: the factorization of M + tau A failed");
+  Eigen::VectorXcd b = Eigen::VectorXcd::Zero(n);
+  b[source.idx()] = m[source.idx()] * z0;
+  Eigen::VectorXcd y = solver.solve(b);
+  const double r = std::abs(z0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double a = std::abs(y[i]);
+    y[i] = m[i] > 0 && a > 0 ? y[i] * (r / a) : Z(0);
+  }
+  return y;
 }
 
 } // namespace Intrinsic_triangulations

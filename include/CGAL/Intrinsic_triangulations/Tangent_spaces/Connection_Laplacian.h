@@ -229,8 +229,8 @@ std::size_t count_flipped_edges(const Intrinsic_triangulation<T, C>& t, const An
 /// `-1e-8 s` on the signs of the factorization (a dozen or two more
 /// factorizations).
 ///
-/// \param np optional named parameters: `number_of_iterations` (CGAL's; the
-///        number of inverse iterations, default 50).
+/// Named parameters `np` (optional): `number_of_iterations` (CGAL's; the
+/// number of inverse iterations, default 50).
 /// \throws Invalid_argument if the triangulation has no face.
 /// \throws Invalid_geometry if the factorization fails.
 template <class T, class C, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -330,7 +330,7 @@ Eigen::VectorXcd smoothest_vector_field(const Intrinsic_triangulation<T, C>& t,
 /// approximates the transport along the shortest geodesics from the source; on
 /// a flat surface without holonomy it is the parallel field.
 ///
-/// \param np optional named parameters: `time_step_factor` (`tau` is it times
+/// Named parameters `np` (optional): `time_step_factor` (`tau` is it times
 /// the squared mean edge length; default 1).
 /// \throws Invalid_argument if `source` is not a vertex of `t`, or `z0` is 0 or not finite.
 /// \throws Invalid_geometry if the factorization fails.

@@ -17,12 +17,19 @@ the syntax.
 - `double total_area() const`: the area of the surface;
 - `const Tri& triangulation() const`: the triangulation being simplified;
 - `void for_each_neighbor(Vertex_index v, Fn fn) const`: calls `fn(double l)`
-  with the length of each edge end at `v` (a loop twice).
+  with the length of each edge end at `v` (a loop twice);
+- `double curvature_transport_cost(Vertex_index v) const`: the paper's
+  curvature-transport cost of `v`, available when the cost type has
+  `static constexpr bool uses_curvature_transport = true` (as
+  `Simplification::Curvature_transport_cost` and the costs derived from it),
+  which makes the simplifier keep the transport states; else it throws
+  `Invalid_argument`.
 
 \cgalHasModelsBegin
 \cgalHasModels{CGAL::Intrinsic_triangulations::Simplification::Curvature_cost}
 \cgalHasModels{CGAL::Intrinsic_triangulations::Simplification::Area_cost}
 \cgalHasModels{CGAL::Intrinsic_triangulations::Simplification::Mixed_cost}
+\cgalHasModels{CGAL::Intrinsic_triangulations::Simplification::Curvature_transport_cost}
 \cgalHasModelsEnd
 */
 class SimplificationCost {

@@ -129,6 +129,41 @@ struct Mixed_cost {
 };
 
 /// \ingroup PkgIntrinsicTriangulationsSimplification
+///
+/// The error metric of the paper (Liu et al. 2023, section 4), *curvature
+/// transport*: each vertex carries, in three channels (positive curvature,
+/// magnitude of negative curvature, area), a mass and a tangent vector, the
+/// centre of the mass it absorbed, in its angle coordinates. Flattening `v`
+/// changes the angle defects of its neighbours; neighbour `j` receives the
+/// share `a_j = |dK_j| / sum_k |dK_k|` of each of v's masses, with v's vector
+/// turned into j's angle coordinates (parallel transport across the edge) and
+/// moved by the position of `v` seen from `j`; j's new vector is the
+/// mass-weighted mean of that and its own. The cost of removing `v` is the
+/// sum over its neighbours and the channels of the new mass times the length
+/// of the new vector. The channels are mixed by the initial masses: the
+/// curvature channels start with the angle defect times `1 - area_weight`,
+/// the area channel with the vertex's area over the total area times
+/// `area_weight` (0: pure curvature, the authors' default). The simplifier
+/// keeps these states (and the angle coordinates) only when the cost is this
+/// one or derives from it; it cannot be nested in `Mixed_cost`. See
+/// \ref simplification.
+struct Curvature_transport_cost {
+  /// Tells `simplify()` to keep the transport states.
+  static constexpr bool uses_curvature_transport = true;
+  /// The mixture weight of the area channel, in [0, 1].
+  double area_weight = 0;
+  /// \throws Invalid_argument unless `0 <= w <= 1`.
+  explicit Curvature_transport_cost(double w = 0) : area_weight(w) {
+    if (!(w >= 0 && w <= 1)) throw Invalid_argument("Curvature_transport_cost: the area weight must be in [0, 1]");
+  }
+  /// The cost of removing `v` (infinite if `v` cannot be flattened).
+  template <class Context>
+  double operator()(const Context& ctx, Vertex_index v) const {
+    return ctx.curvature_transport_cost(v);
+  }
+};
+
+/// \ingroup PkgIntrinsicTriangulationsSimplification
 /// Stops when at most `count` vertices are left.
 struct Stop_at_vertex_count {
   /// The target number of vertices (at least 1).

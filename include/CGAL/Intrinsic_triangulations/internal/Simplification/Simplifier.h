@@ -13,6 +13,7 @@
 #include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Core/Lawson_flips.h>
 #include <CGAL/Intrinsic_triangulations/internal/Core/reduce_vertex_degree.h>
+#include <CGAL/Intrinsic_triangulations/internal/Simplification/Curvature_transport.h>
 #include <CGAL/Intrinsic_triangulations/internal/Simplification/Indexed_heap.h>
 #include <CGAL/Intrinsic_triangulations/internal/Traits/length_formulas.h>
 
@@ -33,6 +34,11 @@ namespace Intrinsic_triangulations {
 
 namespace internal {
 
+// Whether a cost needs the curvature-transport states (Curvature_transport_cost
+// and costs derived from it): the simplifier keeps them only then.
+template <class Cost>
+inline constexpr bool uses_curvature_transport_v = requires { requires Cost::uses_curvature_transport; };
+
 // The state of one simplification: measures, queue, scratch buffers. All
 // buffers are sized once, so the loop does not allocate; the queue holds each
 // candidate once and its keys are updated in place.
@@ -52,6 +58,21 @@ public:
   void for_each_neighbor(Vertex_index v, Fn&& fn) const {
     for (const Halfedge_index h : t_.halfedges_around_target(v)) fn(len(h));
   }
+  // The curvature-transport cost of v (Simplification::Curvature_transport_cost):
+  // v flattened on a copy of its fan, its masses moved as the removal would.
+  double curvature_transport_cost(Vertex_index v) const {
+    if (!transport_.enabled())
+      throw Invalid_argument("simplify: Curvature_transport_cost is only supported as the cost itself");
+    constexpr double infinite = std::numeric_limits<double>::infinity();
+    if (!gather_fan(v, cost_fan_)) return infinite;
+    const bool boundary = t_.is_boundary(v);
+    if (!boundary && cost_fan_.size() < 3) return infinite;
+    const double factor = flattening_factor(cost_fan_, boundary, newton_iterations_, tolerance_);
+    if (!(factor > 0) || !transport_.gather(t_, v, factor)) return infinite;
+    return transport_.cost(v);
+  }
+  // The curvature-transport states (empty unless the cost uses them).
+  const Curvature_transport<Tri>& curvature_transport() const { return transport_; }
 
   template <class Stop, class Params>
   Simplification_result run(const Stop& stop, Params& params) {
@@ -82,6 +103,8 @@ public:
       const double k = t_.angle_defect(v);
       (k >= 0 ? state_[v.idx()].measures.positive_curvature : state_[v.idx()].measures.negative_curvature) += std::abs(k);
     }
+    newton_iterations_ = params.max_newton_iterations;
+    tolerance_ = params.flattening_tolerance;
     epoch_ = 0;
     queued_.assign(dc.edge_capacity(), 0);
     heap_.reset(nv);
@@ -90,6 +113,11 @@ public:
     res.initial_vertices = t_.number_of_vertices();
     // Removals keep the Delaunay property locally: start from a Delaunay triangulation.
     if (params.restore_Delaunay) res.Delaunay_flips += t_.flip_to_Delaunay();
+    using Cost = std::remove_cvref_t<decltype(params.cost)>;
+    constexpr bool transport = uses_curvature_transport_v<Cost>;
+    if constexpr (transport)
+      transport_.initialize(t_, double(params.cost.area_weight), total_area_,
+                            [this](Vertex_index u) -> const Vertex_measures& { return state_[u.idx()].measures; });
     for (const Vertex_index v : t_.vertices())
       if (!state_[v.idx()].constrained) heap_.push_unordered(v.idx(), params.cost(*this, v));
     heap_.make_heap();
@@ -122,7 +150,7 @@ public:
       params.visitor.on_selected(t_, v, cost);
       dirty_.clear();
       last_flips_ = 0;
-      const int reason = try_remove(v, params);
+      const int reason = try_remove<transport>(v, params);
       res.Delaunay_flips += last_flips_;
       if (reason >= 0) {
         state_[v.idx()].failed = 1;
@@ -163,10 +191,10 @@ private:
   }
 
   // The sum of the corner angles at the vertex with its incident lengths scaled by exp(u).
-  double angle_sum(double u, double* derivative) const {
+  static double angle_sum(const std::vector<Corner>& fan, double u, double* derivative) {
     const double s = std::exp(u);
     double sum = 0, d = 0;
-    for (const Corner& k : fan_) {
+    for (const Corner& k : fan) {
       const double a = s * k.a, b = s * k.b;
       const double area = triangle_area(a, b, k.c);
       sum += corner_angle(k.c, a, b);
@@ -180,21 +208,21 @@ private:
   // boundary): Newton's method on log(factor), kept inside the bracket where
   // every face is valid and the sign of the residual is known, bisecting when
   // a step leaves it. Returns 0 when it fails.
-  template <class Params>
-  double flattening_factor(Vertex_index v, bool boundary, const Params& params) {
+  static double flattening_factor(const std::vector<Corner>& fan, bool boundary, int max_newton_iterations,
+                                  double flattening_tolerance) {
     const double target = boundary ? std::numbers::pi : 2 * std::numbers::pi;
     double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
-    for (const Corner& k : fan_) {
+    for (const Corner& k : fan) {
       lo = (std::max)(lo, std::log(k.c / (k.a + k.b)));
       if (k.a != k.b) hi = (std::min)(hi, std::log(k.c / std::abs(k.a - k.b)));
     }
     if (!(lo < 0 && 0 < hi)) return 0;  // the current lengths are not a valid fan
     double u = 0;
-    for (int it = 0; it < params.max_newton_iterations; ++it) {
+    for (int it = 0; it < max_newton_iterations; ++it) {
       double d = 0;
-      const double r = angle_sum(u, &d) - target;
+      const double r = angle_sum(fan, u, &d) - target;
       if (!std::isfinite(r)) return 0;
-      if (std::abs(r) <= params.flattening_tolerance) return std::exp(u);
+      if (std::abs(r) <= flattening_tolerance) return std::exp(u);
       // The angle sum decreases with u.
       if (r > 0) lo = u; else hi = u;
       double next = (d < 0 && std::isfinite(d)) ? u - r / d : std::numeric_limits<double>::quiet_NaN();
@@ -206,12 +234,24 @@ private:
       if (next == u) break;
       u = next;
     }
-    (void)v;
     return 0;
   }
 
+  // The corners of v's faces (the cost's copy of the fan); false if v has a loop.
+  bool gather_fan(Vertex_index v, std::vector<Corner>& fan) const {
+    fan.clear();
+    for (const Halfedge_index h : t_.halfedges_around_target(v)) {
+      if (t_.source(h) == v) return false;
+      if (!t_.complex().is_border(h)) {
+        const Halfedge_index n = t_.next(h);
+        fan.push_back({len(h), len(n), len(t_.next(n))});
+      }
+    }
+    return true;
+  }
+
   // Tries to remove v; returns -1 on success, else the skip reason.
-  template <class Params>
+  template <bool Transport, class Params>
   int try_remove(Vertex_index v, Params& params) {
     using Simplification::Skip_reason;
     const Delta_complex& dc = t_.complex();
@@ -235,9 +275,17 @@ private:
       const Halfedge_index across = t_.opposite(t_.next(t_.opposite(h0)));
       if (dc.is_border(across)) return int(Skip_reason::last_face);
     }
-    const double factor = flattening_factor(v, boundary, params);
-    if (!(factor > 0) || !t_.scale_vertex(v, FT(Traits::from_double(factor))))
-      return int(Skip_reason::flattening_failed);
+    const double factor = flattening_factor(fan_, boundary, params.max_newton_iterations, params.flattening_tolerance);
+    if (!(factor > 0)) return int(Skip_reason::flattening_failed);
+    // The transport's shares and v's directions are those of the fan before the scaling.
+    if constexpr (Transport)
+      if (!transport_.gather(t_, v, factor)) return int(Skip_reason::loop);
+    if (!t_.scale_vertex(v, FT(Traits::from_double(factor)))) return int(Skip_reason::flattening_failed);
+    if constexpr (Transport) {
+      transport_.refresh_after_scaling(t_);
+      transport_.stage(v);
+      transport_.protect_references(t_, v);
+    }
     // Neighbour weights from the flattened lengths (inverse distances).
     double inv_sum = 0;
     {
@@ -250,7 +298,7 @@ private:
     }
     ++epoch_;
     dirty_.clear();
-    reduce_degree(v, boundary);
+    reduce_degree<Transport>(v, boundary);
     // Inside, remove_vertex() must find degree three (its own greedy flips would
     // not be seen by the Delaunay restoration); on the boundary it may still
     // flip the last interior edge into an ear's side, which becomes a border edge.
@@ -261,9 +309,10 @@ private:
       for (const auto& entry : ring_) mark_dirty(Vertex_index(entry.first));
       if (!dc.is_removed(v))
         for (const Halfedge_index g : t_.halfedges_around_target(v)) sides_.push_back(t_.edge(g));
-      last_flips_ = params.restore_Delaunay ? restore_Delaunay_around_ring() : 0;
+      last_flips_ = params.restore_Delaunay ? restore_Delaunay_around_ring<Transport>() : 0;
       return int(Skip_reason::not_removable);
     }
+    if constexpr (Transport) transport_.commit(v);
     // Hand the measures on to the neighbours.
     const Simplification::Vertex_measures m = state_[v.idx()].measures;
     for (const auto& [u, w] : ring_) {
@@ -274,7 +323,7 @@ private:
       mu.area += f * m.area;
       mark_dirty(Vertex_index(u));
     }
-    last_flips_ = params.restore_Delaunay ? restore_Delaunay_around_ring() : 0;
+    last_flips_ = params.restore_Delaunay ? restore_Delaunay_around_ring<Transport>() : 0;
     return -1;
   }
 
@@ -283,6 +332,7 @@ private:
   // smallest angle, which keeps the new triangles away from slivers (a
   // greedy order makes needles whose lengths carry errors of the order of
   // the square root of the machine epsilon). remove_vertex() finishes.
+  template <bool Transport>
   void reduce_degree(Vertex_index v, bool boundary) {
     const auto best_ear = [this](Halfedge_index h, size_type) -> std::optional<double> {
       const Edge_index e = t_.edge(h);
@@ -291,14 +341,17 @@ private:
       if (!(a < std::numeric_limits<double>::infinity())) return std::nullopt;
       return -a;
     };
-    reduce_vertex_degree(t_, v, boundary ? 2 : 3, 4 * fan_.size() + 8, best_ear,
-                         [this](Edge_index e) { sides_.push_back(e); });  // now a diagonal of the link polygon
+    reduce_vertex_degree(t_, v, boundary ? 2 : 3, 4 * fan_.size() + 8, best_ear, [this](Edge_index e) {
+      sides_.push_back(e);  // now a diagonal of the link polygon
+      if constexpr (Transport) transport_.after_flip(t_, e);
+    });
   }
 
   // Lawson flips seeded with the edges whose faces changed: the sides of the
   // link polygon of the removed vertex and the diagonals flipped inside it
   // (edges farther away kept both their faces, hence their Delaunay status).
   // The bound, reachable only with inexact predicates, leaves the rest as it is.
+  template <bool Transport>
   std::size_t restore_Delaunay_around_ring() {
     const Delta_complex& dc = t_.complex();
     stack_.clear();
@@ -307,8 +360,9 @@ private:
       if (!dc.is_removed(e)) queue.push(e);
     const Flip_bound bound = Flip_bound::for_candidates(stack_.size());
     return run_Lawson_flips(t_, queue, [this](Edge_index e) { return t_.is_constrained(e); }, bound,
-                            [this](Halfedge_index, Halfedge_index, const std::array<Halfedge_index, 4>& side) {
+                            [this](Halfedge_index h, Halfedge_index, const std::array<Halfedge_index, 4>& side) {
                               for (const Halfedge_index g : side) mark_dirty(t_.target(g));
+                              if constexpr (Transport) transport_.after_flip(t_, t_.edge(h));
                             })
         .flips;
   }
@@ -327,6 +381,11 @@ private:
   size_type epoch_ = 0;
   Indexed_heap heap_;
   std::vector<Corner> fan_;
+  // Only with a curvature-transport cost: its states, and the cost's scratch fan.
+  mutable Curvature_transport<Tri> transport_;
+  mutable std::vector<Corner> cost_fan_;
+  int newton_iterations_ = 100;
+  double tolerance_ = 1e-12;
   std::vector<std::pair<size_type, double>> ring_;
   std::vector<Edge_index> stack_, sides_;
   std::size_t last_flips_ = 0;

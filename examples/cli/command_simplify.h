@@ -28,7 +28,8 @@
 namespace {
 
 constexpr const char* simplify_usage_text =
-    "usage: intrinsic simplify IN --target-vertices N [--cost curvature|area|mixed:W]\n"
+    "usage: intrinsic simplify IN --target-vertices N\n"
+    "                          [--cost curvature|area|mixed:W|transport[:W]]\n"
     "                          [--kernel filtered|double|exact] [--out OUT.itri]\n"
     "                          [--prolongation P.mtx] [--write-input OUT.off]\n"
     "                          [--no-correspondence] [options]\n"
@@ -40,9 +41,11 @@ constexpr const char* simplify_usage_text =
     "its location in the coarse triangulation.\n"
     "\n"
     "  --target-vertices N        the number of vertices to keep (required, N >= 1)\n"
-    "  --cost curvature|area|mixed:W\n"
+    "  --cost curvature|area|mixed:W|transport[:W]\n"
     "                             the removal cost (default curvature; mixed:W is\n"
-    "                             (1-W) curvature + W area, 0 <= W <= 1)\n"
+    "                             (1-W) curvature + W area, 0 <= W <= 1; transport:W\n"
+    "                             the paper's curvature-transport metric with area\n"
+    "                             weight W, default 0)\n"
     "  --kernel K                 number traits: 'filtered' (default), 'double' or\n"
     "                             'exact' (slow; see below)\n"
     "  --out OUT.itri, -o OUT     write the coarse triangulation (.itri)\n"
@@ -109,16 +112,21 @@ inline bool parse_simplify(int argc, char** argv, Simplify_options& opt) {
           const std::string v = option_value(a, "--cost", i, argc, argv);
           if (v == "curvature" || v == "area") {
             opt.cost = v;
-          } else if (v.rfind("mixed:", 0) == 0) {
-            const std::string w = v.substr(6);
+          } else if (v == "transport") {
+            opt.cost = "transport";
+            opt.mixed_weight = 0;
+          } else if (v.rfind("mixed:", 0) == 0 || v.rfind("transport:", 0) == 0) {
+            const bool mixed = v[0] == 'm';
+            const std::string w = v.substr(mixed ? 6 : 10);
             double x = -1;
             const auto r = std::from_chars(w.data(), w.data() + w.size(), x);
             if (w.empty() || r.ec != std::errc() || r.ptr != w.data() + w.size() || !(x >= 0 && x <= 1))
-              throw Usage_error("bad value '" + v + "' for '--cost' (mixed:W needs 0 <= W <= 1)");
-            opt.cost = "mixed";
+              throw Usage_error("bad value '" + v + "' for '--cost' (" + (mixed ? "mixed" : "transport") +
+                                ":W needs 0 <= W <= 1)");
+            opt.cost = mixed ? "mixed" : "transport";
             opt.mixed_weight = x;
           } else {
-            throw Usage_error("unknown cost '" + v + "' (expected curvature, area or mixed:W)");
+            throw Usage_error("unknown cost '" + v + "' (expected curvature, area, mixed:W or transport[:W])");
           }
         } else if (matches_option(a, "--prolongation")) {
           opt.prolongation = option_value(a, "--prolongation", i, argc, argv);
@@ -177,6 +185,8 @@ std::string run_simplify(const Simplify_options& opt, const Output_files& output
   IT::Simplification_result res;
   if (opt.cost == "curvature") res = run_simplification(tr, opt.target, IT::Simplification::Curvature_cost{});
   else if (opt.cost == "area") res = run_simplification(tr, opt.target, IT::Simplification::Area_cost{});
+  else if (opt.cost == "transport")
+    res = run_simplification(tr, opt.target, IT::Simplification::Curvature_transport_cost(opt.mixed_weight));
   else res = run_simplification(tr, opt.target, IT::Simplification::Mixed_cost<>(opt.mixed_weight));
   time.add("simplify", t0);
 
@@ -201,7 +211,8 @@ std::string run_simplify(const Simplify_options& opt, const Output_files& output
   Json_object j;
   add_input_keys(j, "simplify", b, Traits::name(), in, prepared);
   j.num("target_vertices", opt.target)
-      .str("cost", opt.cost == "mixed" ? "mixed:" + json_number(opt.mixed_weight) : opt.cost);
+      .str("cost", opt.cost == "mixed" || opt.cost == "transport" ? opt.cost + ":" + json_number(opt.mixed_weight)
+                                                                   : opt.cost);
   add_result_counts(j, tr, after, prepared);
   j.num("flips", res.Delaunay_flips)
       .num("non_delaunay_edges", after.non_delaunay)

@@ -122,7 +122,7 @@ TEST(CliSimplify, ReportsTheResultAndWritesItriAndProlongation) {
 }
 
 TEST(CliSimplify, CostOptionsAreAccepted) {
-  for (const char* cost : {"curvature", "area", "mixed:0.25"}) {
+  for (const char* cost : {"curvature", "area", "mixed:0.25", "transport", "transport:0.3"}) {
     const Cli_run r = run_cli({"simplify", mesh, "--target-vertices", "30", "--cost", cost});
     EXPECT_EQ(r.status, 0) << cost << ": " << r.err;
     if (r.status == 0) {
@@ -138,6 +138,7 @@ TEST(CliSimplify, BadArgumentsAreUsageErrorsOnOneLine) {
       {"simplify", mesh, "--target-vertices", "ten"},
       {"simplify", mesh, "--target-vertices", "10", "--cost", "volume"},
       {"simplify", mesh, "--target-vertices", "10", "--cost", "mixed:1.5"},
+      {"simplify", mesh, "--target-vertices", "10", "--cost", "transport:-1"},
       {"simplify", mesh, "--target-vertices", "10", "--bogus"},
       {"simplify", "--target-vertices", "10"}};
   for (const auto& args : bad) {

@@ -37,11 +37,11 @@ struct Transport_channel {
 inline constexpr std::size_t transport_channels = 3;  // K+, |K-|, area
 using Transport_channels = std::array<Transport_channel, transport_channels>;
 
-// Moves the share `m` of v's channel `tv`, rotated by theta into j's plane and
-// offset by log_j(v) = (lx, ly), onto j's channel `tj` (the mass-weighted mean).
-inline Transport_channel combine_transported(const Transport_channel& tv, double m, double theta, double lx,
+// Moves the share `m` of v's channel `tv`, rotated by the angle of cosine c and
+// sine s into j's plane and offset by log_j(v) = (lx, ly), onto j's channel
+// `tj` (the mass-weighted mean).
+inline Transport_channel combine_transported(const Transport_channel& tv, double m, double c, double s, double lx,
                                              double ly, const Transport_channel& tj) {
-  const double c = std::cos(theta), s = std::sin(theta);
   const double px = c * tv.x - s * tv.y + lx, py = s * tv.x + c * tv.y + ly;
   const double total = m + tj.mass;
   return {total, (m * px + tj.mass * tj.x) / total, (m * py + tj.mass * tj.y) / total};
@@ -61,6 +61,18 @@ public:
     double length = 0;    // |vj| after the flattening
     double share = 0;     // the fraction of v's masses that goes to j
     bool border = false;  // v -> j has no face on its left (the last spoke on the boundary)
+    // The rotation into j's coordinates and log_j(v), from the above (set_transport()).
+    double cos_theta = 1, sin_theta = 0, log_x = 0, log_y = 0;
+
+    // Parallel transport across the edge: the direction of v -> j at v turned
+    // into that of j -> v at j, plus a half turn.
+    void set_transport() {
+      const double theta = phi_j - phi_v + std::numbers::pi;
+      cos_theta = std::cos(theta);
+      sin_theta = std::sin(theta);
+      log_x = length * std::cos(phi_j);
+      log_y = length * std::sin(phi_j);
+    }
   };
 
   bool enabled() const { return !state_.empty(); }
@@ -145,7 +157,10 @@ public:
       total += spokes_[i].share;
     }
     for (Spoke& sp : spokes_) sp.share = total > 0 ? sp.share / total : 1.0 / double(n);
-    for (Spoke& sp : spokes_) sp.phi_j = direction(t, t.opposite(sp.out));
+    for (Spoke& sp : spokes_) {
+      sp.phi_j = direction(t, t.opposite(sp.out));
+      sp.set_transport();
+    }
     return true;
   }
 
@@ -155,6 +170,7 @@ public:
     for (Spoke& sp : spokes_) {
       sp.phi_j = direction(t, t.opposite(sp.out));
       sp.length = len(t, sp.out);
+      sp.set_transport();
     }
   }
 
@@ -263,10 +279,7 @@ private:
   }
   static Transport_channel transported(const Transport_channel& tv, double m, const Spoke& sp,
                                        const Transport_channel& tj) {
-    // Parallel transport across the edge: the direction of v -> j at v turned
-    // into that of j -> v at j, plus a half turn.
-    const double theta = sp.phi_j - sp.phi_v + std::numbers::pi;
-    return combine_transported(tv, m, theta, sp.length * std::cos(sp.phi_j), sp.length * std::sin(sp.phi_j), tj);
+    return combine_transported(tv, m, sp.cos_theta, sp.sin_theta, sp.log_x, sp.log_y, tj);
   }
 
   // Visits the outgoing halfedges of j counterclockwise with the sum of the

@@ -155,7 +155,10 @@ long long first_unreachable(const Tri& t, const std::vector<long long>& ends) {
 
 inline std::string list_of(const std::vector<long long>& vertices) {
   std::string list;
-  for (const long long v : vertices) list += (list.empty() ? "" : ",") + std::to_string(v);
+  for (const long long v : vertices) {
+    if (!list.empty()) list += ',';
+    list += std::to_string(v);
+  }
   return list;
 }
 

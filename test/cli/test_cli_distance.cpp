@@ -9,6 +9,7 @@
 // for bad endpoints and control vertices.
 
 #include "cli_test_helpers.h"
+#include "support/plane_Bezier.h"
 
 #include <gtest/gtest.h>
 
@@ -208,46 +209,31 @@ TEST(CliPath, ABezierCurveOnAFlatGridIsThePlaneControlPolygonSubdivided) {
   const double step = 250;
   const fs::path in = write_flat_grid(n, step), out = scratch_file("bezier", ".obj");
   const auto at = [&](int i, int j) { return std::size_t(j * (n + 1) + i); };
-  const std::vector<std::array<int, 2>> control{{1, 1}, {2, 11}, {10, 1}, {11, 10}};
+  // Rows at multiples of 3 are exact in the file (its y coordinates are j * step / 3 at 6 digits).
+  const std::vector<std::array<int, 2>> control{{1, 3}, {2, 12}, {10, 0}, {11, 9}};
   std::string list;
-  for (const auto& c : control) list += (list.empty() ? "" : ",") + std::to_string(at(c[0], c[1]));
+  for (const auto& c : control) {
+    if (!list.empty()) list += ',';
+    list += std::to_string(at(c[0], c[1]));
+  }
   const unsigned rounds = 3;
+  // The exact kernel: with double lengths a flip beside a midpoint split into an edge of this grid (whose rows
+  // are collinear) can need a face of zero area, and the curve is then reported not converged (doc/geodesics.md).
   const Cli_run r = run_cli({"path", in.string(), "--bezier", list, "--rounds", std::to_string(rounds), "--out",
-                             out.string()});
+                             out.string(), "--kernel", "exact"});
   ASSERT_EQ(r.status, 0) << describe(r);
   const Json j = r.json();
   EXPECT_EQ(j["bezier"].str, list);
   EXPECT_EQ(j["rounds"].count(), rounds);
-  EXPECT_EQ(j["from"].count(), at(1, 1));
-  EXPECT_EQ(j["to"].count(), at(11, 10));
+  EXPECT_EQ(j["from"].count(), at(1, 3));
+  EXPECT_EQ(j["to"].count(), at(11, 9));
   EXPECT_EQ(j["polygon_vertices"].count(), 3u * (1u << rounds) + 1);
   EXPECT_GT(j["inserted_vertices"].count(), 0u);
   EXPECT_TRUE(j["converged"].b);
   // The plane's de Casteljau subdivision, in the file's unit (the grid's cells are step by step / 3).
-  std::vector<std::vector<std::array<double, 2>>> pieces(1);
-  for (const auto& c : control) pieces[0].push_back({c[0] * step, c[1] * step / 3});
-  for (unsigned k = 0; k < rounds; ++k) {
-    std::vector<std::vector<std::array<double, 2>>> next;
-    for (const auto& q : pieces) {
-      std::vector<std::array<double, 2>> level = q, left{q.front()}, right{q.back()};
-      while (level.size() > 1) {
-        std::vector<std::array<double, 2>> m;
-        for (std::size_t i = 0; i + 1 < level.size(); ++i)
-          m.push_back({(level[i][0] + level[i + 1][0]) / 2, (level[i][1] + level[i + 1][1]) / 2});
-        left.push_back(m.front());
-        right.push_back(m.back());
-        level = m;
-      }
-      std::reverse(right.begin(), right.end());
-      next.push_back(left);
-      next.push_back(right);
-    }
-    pieces = next;
-  }
-  std::vector<std::array<double, 2>> polygon;
-  for (const auto& q : pieces)
-    for (const auto& p : q)
-      if (polygon.empty() || polygon.back() != p) polygon.push_back(p);
+  std::vector<std::array<double, 2>> plane_control;
+  for (const auto& c : control) plane_control.push_back({c[0] * step, c[1] * step / 3});
+  const auto polygon = intrinsic_test::plane_Bezier_polygon(plane_control, rounds);
   double expected_length = 0;
   for (std::size_t i = 1; i < polygon.size(); ++i)
     expected_length += std::hypot(polygon[i][0] - polygon[i - 1][0], polygon[i][1] - polygon[i - 1][1]);

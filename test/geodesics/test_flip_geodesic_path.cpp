@@ -21,6 +21,7 @@
 #include <gtest/gtest.h>
 
 #include "support/generated_meshes.h"
+#include "support/plane_Bezier.h"
 
 #include <algorithm>
 #include <array>
@@ -366,38 +367,6 @@ TEST(FlipGeodesicNetworkErrors, BadPathsAreTypedErrors) {
   EXPECT_NO_THROW(IT::flip_geodesic_network(t, Pairs{}));
 }
 
-// de Casteljau's subdivision at one half in the plane, `rounds` times: the
-// refined control polygon (each joint once).
-std::vector<std::array<double, 2>> plane_Bezier_polygon(const std::vector<std::array<double, 2>>& control,
-                                                        unsigned rounds) {
-  std::vector<std::vector<std::array<double, 2>>> pieces{control};
-  const auto mid = [](const std::array<double, 2>& a, const std::array<double, 2>& b) {
-    return std::array<double, 2>{(a[0] + b[0]) / 2, (a[1] + b[1]) / 2};
-  };
-  for (unsigned r = 0; r < rounds; ++r) {
-    std::vector<std::vector<std::array<double, 2>>> next;
-    for (const auto& q : pieces) {
-      std::vector<std::array<double, 2>> level = q, left{q.front()}, right{q.back()};
-      while (level.size() > 1) {
-        std::vector<std::array<double, 2>> m;
-        for (std::size_t i = 0; i + 1 < level.size(); ++i) m.push_back(mid(level[i], level[i + 1]));
-        left.push_back(m.front());
-        right.push_back(m.back());
-        level = m;
-      }
-      std::reverse(right.begin(), right.end());
-      next.push_back(left);
-      next.push_back(right);
-    }
-    pieces = next;
-  }
-  std::vector<std::array<double, 2>> out;
-  for (const auto& q : pieces)
-    for (const auto& p : q)
-      if (out.empty() || out.back() != p) out.push_back(p);
-  return out;
-}
-
 // Checks the curve against the plane's subdivided polygon, given each vertex's
 // 2D coordinates on a developable surface (`unroll`).
 template <class Unroll>
@@ -405,7 +374,7 @@ void expect_plane_Bezier(const Mesh& m, const Tri& t, const IT::Geodesic_Bezier_
                          const std::vector<IT::Vertex_index>& control, unsigned rounds, const Unroll& unroll) {
   std::vector<std::array<double, 2>> plane_control;
   for (const IT::Vertex_index v : control) plane_control.push_back(unroll(point_of_vertex(m, t, v)));
-  const auto expected = plane_Bezier_polygon(plane_control, rounds);
+  const auto expected = intrinsic_test::plane_Bezier_polygon(plane_control, rounds);
   ASSERT_EQ(c.polygon.size(), expected.size());
   double polygon_length = 0;
   for (std::size_t i = 0; i < expected.size(); ++i) {

@@ -37,7 +37,8 @@ struct Geodesic_Bezier_curve {
   std::size_t flips = 0;
   /// The vertices inserted (at midpoints of geodesics).
   std::size_t inserted_vertices = 0;
-  /// Whether every final segment is a geodesic (see `Geodesic_path::converged`).
+  /// Whether every geodesic made (those of the midpoints and the final
+  /// segments) converged (see `Geodesic_path::converged`).
   bool converged = false;
 };
 
@@ -54,6 +55,7 @@ Vertex_index geodesic_midpoint(Tri& t, Vertex_index a, Vertex_index b, const Fli
   if (a == b) return a;
   const auto g = geodesic_between(t, a, b, settings);
   out.flips += g.flips;
+  if (!g.converged) out.converged = false;  // the midpoint is then not the geodesic's
   double half = 0;
   for (const Halfedge_index h : g.halfedges) half += Traits::to_double(t.length(h));
   half /= 2;
@@ -86,9 +88,10 @@ Vertex_index geodesic_midpoint(Tri& t, Vertex_index a, Vertex_index b, const Fli
 /// vertices are midpoints of geodesics (`flip_geodesic_path()` between
 /// consecutive points, the edge holding the midpoint split there, so the new
 /// vertex is a vertex of `t`); after `subdivision_rounds` rounds the curve is
-/// the network of geodesics joining consecutive vertices of the refined
-/// polygon (`flip_geodesic_network()`), which converges to the Bezier curve
-/// of the surface as the rounds increase. On a flat region it is the plane's
+/// made of the geodesics joining consecutive vertices of the refined polygon
+/// (`flip_geodesic_path()`, one after the other, each constrained while the
+/// next is made), which converges to the Bezier curve of the surface as the
+/// rounds increase. On a flat region it is the plane's
 /// Bezier curve's control polygon after as many subdivisions, which lies
 /// within `O(4^-rounds)` of the curve. A midpoint within a millionth of an
 /// edge's length of a path vertex is taken to be that vertex.
@@ -118,6 +121,7 @@ flip_geodesic_Bezier_curve(Intrinsic_triangulation<Traits, Correspondence>& t, c
   midpoint_settings.keep_constrained = false;  // a midpoint's geodesic is not kept
 
   Geodesic_Bezier_curve<typename Traits::FT> curve;
+  curve.converged = true;  // until a midpoint's geodesic or a final segment is not
   std::vector<std::vector<Vertex_index>> pieces{control};
   for (unsigned r = 0; r < rounds; ++r) {
     std::vector<std::vector<Vertex_index>> next;
@@ -144,28 +148,51 @@ flip_geodesic_Bezier_curve(Intrinsic_triangulation<Traits, Correspondence>& t, c
     for (const Vertex_index v : q)
       if (curve.polygon.empty() || curve.polygon.back() != v) curve.polygon.push_back(v);
 
-  std::vector<std::pair<Vertex_index, Vertex_index>> segments;
-  for (std::size_t i = 0; i + 1 < curve.polygon.size(); ++i) segments.emplace_back(curve.polygon[i], curve.polygon[i + 1]);
-  curve.converged = true;
-  if (!segments.empty()) {
-    internal::Flipout_settings final_settings = midpoint_settings;
-    final_settings.keep_constrained = keep;
-    std::vector<internal::Flipout_path> network(segments.size());
-    for (std::size_t p = 0; p < segments.size(); ++p) {
-      network[p].halfedges =
-          internal::steiner_start_path(t, segments[p].first, segments[p].second, final_settings.steiner_points);
-      if (network[p].halfedges.empty())
-        throw Invalid_argument("flip_geodesic_Bezier_curve: vertex " + std::to_string(segments[p].second.idx()) +
-                               " cannot be reached from vertex " + std::to_string(segments[p].first.idx()));
-    }
-    const auto n = internal::shorten_network(t, std::move(network), final_settings);
-    curve.flips += n.flips;
-    curve.converged = n.converged;
-    for (const auto& p : n.paths) {
-      curve.halfedges.insert(curve.halfedges.end(), p.halfedges.begin(), p.halfedges.end());
-      curve.length = curve.length + p.length;
-    }
+  // The final segments one after the other, each from its own starts, which
+  // pass through no vertex of the polygon or of the segments made before
+  // (where they can): a start that touches another segment is blocked by it
+  // (its edges are constrained) and cannot be straightened there.
+  std::vector<char> avoid(t.complex().vertex_capacity(), 0);
+  for (const Vertex_index v : curve.polygon) avoid[v.idx()] = 1;
+  std::vector<unsigned char> was_constrained;
+  was_constrained.reserve(t.complex().edge_capacity());
+  for (size_type e = 0; e < t.complex().edge_capacity(); ++e) {
+    const Edge_index edge{e};
+    was_constrained.push_back(!t.complex().is_removed(edge) && t.is_constrained(edge) ? 1 : 0);
   }
+  internal::Flipout_settings final_settings = midpoint_settings;
+  final_settings.keep_constrained = true;
+  const std::size_t n = curve.polygon.size() > 0 ? curve.polygon.size() - 1 : 0;
+  std::vector<Geodesic_path<typename Traits::FT>> segment(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    segment[i] = internal::geodesic_between(t, curve.polygon[i], curve.polygon[i + 1], final_settings, &avoid);
+    for (const Halfedge_index h : segment[i].halfedges) avoid[t.target(h).idx()] = 1;
+  }
+  // A segment left bent (with double lengths, a flip next to a midpoint split
+  // into an edge can need a face of zero area) is made again from the
+  // triangulation the later segments' flips left, once.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (segment[i].converged) continue;
+    for (const Halfedge_index h : segment[i].halfedges) {
+      if (Delta_complex::edge(h).idx() >= was_constrained.size() || !was_constrained[Delta_complex::edge(h).idx()])
+        t.set_constrained(Delta_complex::edge(h), false);
+      if (t.target(h) != curve.polygon[i + 1]) avoid[t.target(h).idx()] = 0;
+    }
+    auto again = internal::geodesic_between(t, curve.polygon[i], curve.polygon[i + 1], final_settings, &avoid);
+    for (const Halfedge_index h : again.halfedges) avoid[t.target(h).idx()] = 1;
+    curve.flips += segment[i].flips;
+    segment[i] = std::move(again);
+  }
+  for (const auto& g : segment) {
+    curve.flips += g.flips;
+    curve.converged = curve.converged && g.converged;
+    curve.halfedges.insert(curve.halfedges.end(), g.halfedges.begin(), g.halfedges.end());
+    curve.length = curve.length + g.length;
+  }
+  if (!keep)
+    for (const Halfedge_index h : curve.halfedges)
+      if (Delta_complex::edge(h).idx() >= was_constrained.size() || !was_constrained[Delta_complex::edge(h).idx()])
+        t.set_constrained(Delta_complex::edge(h), false);
   return curve;
 }
 

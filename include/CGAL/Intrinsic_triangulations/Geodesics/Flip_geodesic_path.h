@@ -123,12 +123,15 @@ Geodesic_path<typename Tri::FT> shorten_edge_path(Tri& t, std::vector<Halfedge_i
   return std::move(shorten_edge_paths(t, std::move(one), settings, o).front());
 }
 
-// FlipOut from the Steiner starts between two live vertices (see flip_geodesic_path()).
+// FlipOut from the Steiner starts between two live vertices (see
+// flip_geodesic_path()); the starts avoid the flagged vertices of `avoid`
+// where they can (see steiner_start_path()).
 template <class Tri>
 Geodesic_path<typename Tri::FT> geodesic_between(Tri& t, Vertex_index from, Vertex_index to,
-                                                 const Flipout_settings& settings) {
+                                                 const Flipout_settings& settings,
+                                                 const std::vector<char>* avoid = nullptr) {
   const unsigned k = settings.steiner_points, starts = settings.start_paths;
-  std::vector<Halfedge_index> path = steiner_start_path(t, from, to, k);
+  std::vector<Halfedge_index> path = steiner_start_path(t, from, to, k, avoid);
   if (path.empty())
     throw Invalid_argument("flip_geodesic_path: vertex " + std::to_string(to.idx()) +
                            " cannot be reached from vertex " + std::to_string(from.idx()));
@@ -138,7 +141,7 @@ Geodesic_path<typename Tri::FT> geodesic_between(Tri& t, Vertex_index from, Vert
   auto best = shorten_edge_path(best_t, std::move(path), false, settings);
   for (unsigned i = 1; i < starts && i <= k; ++i) {
     Tri c = t;
-    auto r = shorten_edge_path(c, steiner_start_path(t, from, to, k - i), false, settings);
+    auto r = shorten_edge_path(c, steiner_start_path(t, from, to, k - i, avoid), false, settings);
     if (Tri::Traits_type::to_double(r.length) < Tri::Traits_type::to_double(best.length)) {
       best = std::move(r);
       best_t = std::move(c);

@@ -11,6 +11,7 @@
 // in the shortest geodesic's corridor of faces, not the edge graph's; the
 // start path is then the shortest edge path inside that corridor.
 
+#include <CGAL/Intrinsic_triangulations/Delta_complex.h>
 #include <CGAL/Intrinsic_triangulations/Index_types.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geodesics/shortest_edge_path.h>
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/Vector_2.h>
@@ -171,9 +172,32 @@ struct Steiner_search {
 // when k is 0. Empty when `to` cannot be reached. The graph's path comes from
 // a bidirectional search (the graph is symmetric): two disks of half the
 // radius instead of one.
+//
+// With `avoid` (a flag per vertex), the path passes through no flagged vertex
+// but its ends (the edges of other paths it must not touch), unless that
+// leaves `to` unreachable.
 template <class Tri>
-std::vector<Halfedge_index> steiner_start_path(const Tri& t, Vertex_index from, Vertex_index to, unsigned k) {
-  if (k == 0) return shortest_edge_path(t, from, to);
+std::vector<Halfedge_index> steiner_start_path(const Tri& t, Vertex_index from, Vertex_index to, unsigned k,
+                                               const std::vector<char>* avoid = nullptr) {
+  const auto avoided = [&](std::size_t v) {
+    return avoid != nullptr && v < avoid->size() && (*avoid)[v] != 0 && v != from.idx() && v != to.idx();
+  };
+  const auto avoiding_mask = [&] {
+    std::vector<char> allowed(t.complex().edge_capacity(), 1);
+    for (const Edge_index e : t.complex().edges()) {
+      const Halfedge_index h = Delta_complex::halfedge(e);
+      if (avoided(t.source(h).idx()) || avoided(t.target(h).idx())) allowed[e.idx()] = 0;
+    }
+    return allowed;
+  };
+  if (k == 0) {
+    if (avoid != nullptr) {
+      const std::vector<char> allowed = avoiding_mask();
+      std::vector<Halfedge_index> path = shortest_edge_path(t, from, to, &allowed);
+      if (!path.empty()) return path;
+    }
+    return shortest_edge_path(t, from, to);
+  }
   const Steiner_graph<Tri> g(t, k);
   const std::size_t n = g.number_of_nodes();
   std::array<Steiner_search, 2> side{Steiner_search(n, from.idx()), Steiner_search(n, to.idx())};
@@ -190,6 +214,7 @@ std::vector<Halfedge_index> steiner_start_path(const Tri& t, Vertex_index from, 
     here.queue.pop();
     g.for_each_incidence(u, [&](Halfedge_index h0, const Vector_2<double>& p, const auto& at) {
       g.relax_face(h0, p, at, [&](std::size_t w, double length, Face_index f) {
+        if (w < t.complex().vertex_capacity() && avoided(w)) return;
         const double dw = d + length;
         if (dw < here.dist[w]) {
           here.dist[w] = dw;
@@ -204,14 +229,22 @@ std::vector<Halfedge_index> steiner_start_path(const Tri& t, Vertex_index from, 
       });
     });
   }
-  if (meet == std::size_t(-1)) return {};
+  if (meet == std::size_t(-1)) return avoid != nullptr ? steiner_start_path(t, from, to, k) : std::vector<Halfedge_index>{};
   std::vector<char> allowed(t.complex().edge_capacity(), 0);
   for (int s = 0; s < 2; ++s)
     for (std::size_t v = meet; v != std::size_t(s == 0 ? from.idx() : to.idx()); v = side[s].previous[v]) {
       const Halfedge_index h0 = t.complex().halfedge(side[s].through[v]);
       for (const Halfedge_index h : {h0, t.next(h0), t.next(t.next(h0))}) allowed[h.idx() / 2] = 1;
     }
+  if (avoid != nullptr) {
+    const std::vector<char> keep = avoiding_mask();
+    for (std::size_t e = 0; e < allowed.size(); ++e) allowed[e] = allowed[e] && keep[e];
+  }
   std::vector<Halfedge_index> path = shortest_edge_path(t, from, to, &allowed);
+  if (path.empty() && avoid != nullptr) {
+    const std::vector<char> keep = avoiding_mask();
+    path = shortest_edge_path(t, from, to, &keep);
+  }
   return path.empty() ? shortest_edge_path(t, from, to) : path;
 }
 

@@ -34,6 +34,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/generated_meshes.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -387,27 +389,7 @@ struct Checking_cost : S::Curvature_transport_cost {
   }
 };
 
-Mesh jittered_grid(int n, double bump) {
-  Mesh m;
-  std::vector<Mesh::Vertex_index> v;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      double x = i, y = j;
-      if (i > 0 && j > 0 && i < n - 1 && j < n - 1) {
-        x += 0.23 * std::sin(1.7 * i + 3.1 * j);
-        y += 0.21 * std::cos(2.3 * i - 1.3 * j);
-      }
-      const double z = bump * std::exp(-((x - n / 2.0) * (x - n / 2.0) + (y - n / 2.0) * (y - n / 2.0)) / 4);
-      v.push_back(m.add_vertex(Point(x, y, z)));
-    }
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const auto a = v[j * n + i], b = v[j * n + i + 1], c = v[(j + 1) * n + i + 1], d = v[(j + 1) * n + i];
-      if ((i + j) % 2 == 0) { m.add_face(a, b, c); m.add_face(a, c, d); }
-      else { m.add_face(a, b, d); m.add_face(b, c, d); }
-    }
-  return m;
-}
+Mesh jittered_grid(int n, double bump) { return intrinsic_test::sine_jittered_grid<Mesh>(n, bump); }
 
 } // namespace
 

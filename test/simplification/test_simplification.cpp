@@ -28,6 +28,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/generated_meshes.h"
 #include "support/prolongation_rows.h"
 
 #include <algorithm>
@@ -55,26 +56,7 @@ namespace {
 
 // A planar n x n grid in z = 0 with diagonals alternating, slightly jittered
 // inside (deterministically) so that the Delaunay triangulation is unique.
-Mesh planar_grid(int n) {
-  Mesh m;
-  std::vector<Mesh::Vertex_index> v;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      double x = i, y = j;
-      if (i > 0 && j > 0 && i < n - 1 && j < n - 1) {
-        x += 0.23 * std::sin(1.7 * i + 3.1 * j);
-        y += 0.21 * std::cos(2.3 * i - 1.3 * j);
-      }
-      v.push_back(m.add_vertex(Kernel::Point_3(x, y, 0)));
-    }
-  for (int j = 0; j + 1 < n; ++j)
-    for (int i = 0; i + 1 < n; ++i) {
-      const auto a = v[j * n + i], b = v[j * n + i + 1], c = v[(j + 1) * n + i + 1], d = v[(j + 1) * n + i];
-      if ((i + j) % 2 == 0) { m.add_face(a, b, c); m.add_face(a, c, d); }
-      else { m.add_face(a, b, d); m.add_face(b, c, d); }
-    }
-  return m;
-}
+Mesh planar_grid(int n) { return intrinsic_test::sine_jittered_grid<Mesh>(n, 0.0); }
 
 // A sphere-like closed mesh: an icosahedron subdivided and projected.
 Mesh bumpy_sphere(int level) {

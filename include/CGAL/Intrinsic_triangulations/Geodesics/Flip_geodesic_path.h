@@ -158,12 +158,15 @@ void require_live_halfedge(const Tri& t, Halfedge_index h, const char* what) {
     throw Invalid_argument(std::string(what) + ": a halfedge is not a halfedge of the triangulation");
 }
 
+// Throws unless each halfedge of `path` starts where the previous one ends (and
+// for a closed path the first where the last ends); `of` names the path.
 template <class Tri>
-void require_connected_path(const Tri& t, const std::vector<Halfedge_index>& path, bool closed, const char* what) {
+void require_connected_path(const Tri& t, const std::vector<Halfedge_index>& path, bool closed, const char* function,
+                            const std::string& of) {
   for (std::size_t i = 0; i + (closed ? 0 : 1) < path.size(); ++i)
     if (t.target(path[i]) != t.source(path[(i + 1) % path.size()]))
-      throw Invalid_argument(std::string(what) + ": halfedge " + std::to_string((i + 1) % path.size()) +
-                             " does not start where the previous one ends");
+      throw Invalid_argument(std::string(function) + ": halfedge " + std::to_string((i + 1) % path.size()) + " of " +
+                             of + " does not start where the previous one ends");
 }
 
 } // namespace internal
@@ -242,10 +245,7 @@ Geodesic_path<typename Traits::FT> flip_geodesic_path(Intrinsic_triangulation<Tr
                                                       std::vector<Halfedge_index> path,
                                                       const NamedParameters& np = parameters::default_values()) {
   if (path.empty()) throw Invalid_argument("flip_geodesic_path: the edge path is empty");
-  for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    if (t.target(path[i]) != t.source(path[i + 1]))
-      throw Invalid_argument("flip_geodesic_path: halfedge " + std::to_string(i + 1) +
-                             " of the edge path does not start where the previous one ends");
+  internal::require_connected_path(t, path, false, "flip_geodesic_path", "the edge path");
   return internal::shorten_edge_path(t, std::move(path), false, internal::Flipout_settings(t, np));
 }
 
@@ -262,10 +262,7 @@ Geodesic_path<typename Traits::FT> flip_geodesic_loop(Intrinsic_triangulation<Tr
                                                       std::vector<Halfedge_index> loop,
                                                       const NamedParameters& np = parameters::default_values()) {
   if (loop.empty()) throw Invalid_argument("flip_geodesic_loop: the loop is empty");
-  for (std::size_t i = 0; i < loop.size(); ++i)
-    if (t.target(loop[i]) != t.source(loop[(i + 1) % loop.size()]))
-      throw Invalid_argument("flip_geodesic_loop: halfedge " + std::to_string((i + 1) % loop.size()) +
-                             " of the loop does not start where the previous one ends");
+  internal::require_connected_path(t, loop, true, "flip_geodesic_loop", "the loop");
   return internal::shorten_edge_path(t, std::move(loop), true, internal::Flipout_settings(t, np));
 }
 
@@ -328,7 +325,7 @@ Geodesic_network<typename Traits::FT> flip_geodesic_network(Intrinsic_triangulat
     const std::string what = "flip_geodesic_network: path " + std::to_string(p);
     if (paths[p].empty()) throw Invalid_argument(what + " is empty");
     for (const Halfedge_index h : paths[p]) internal::require_live_halfedge(t, h, what.c_str());
-    internal::require_connected_path(t, paths[p], false, what.c_str());
+    internal::require_connected_path(t, paths[p], false, "flip_geodesic_network", "path " + std::to_string(p));
     network[p].halfedges = std::move(paths[p]);
   }
   return internal::shorten_network(t, std::move(network), internal::Flipout_settings(t, np));

@@ -236,15 +236,13 @@ std::vector<Halfedge_index> steiner_start_path(const Tri& t, Vertex_index from, 
       const Halfedge_index h0 = t.complex().halfedge(side[s].through[v]);
       for (const Halfedge_index h : {h0, t.next(h0), t.next(t.next(h0))}) allowed[h.idx() / 2] = 1;
     }
+  std::vector<char> keep;
   if (avoid != nullptr) {
-    const std::vector<char> keep = avoiding_mask();
+    keep = avoiding_mask();
     for (std::size_t e = 0; e < allowed.size(); ++e) allowed[e] = allowed[e] && keep[e];
   }
   std::vector<Halfedge_index> path = shortest_edge_path(t, from, to, &allowed);
-  if (path.empty() && avoid != nullptr) {
-    const std::vector<char> keep = avoiding_mask();
-    path = shortest_edge_path(t, from, to, &keep);
-  }
+  if (path.empty() && avoid != nullptr) path = shortest_edge_path(t, from, to, &keep);
   return path.empty() ? shortest_edge_path(t, from, to) : path;
 }
 

@@ -52,6 +52,7 @@ Layer layer_of(const std::string& rel) {
   if (under("Tangent_spaces/")) return {3, "tangent spaces"};
   if (under("Refinement/") || under("internal/Refinement/")) return {4, "refinement"};
   if (under("Simplification/") || under("internal/Simplification/")) return {4, "simplification"};
+  if (under("Conformal/") || under("internal/Conformal/")) return {4, "conformal maps"};
   if (under("IO/")) return {5, "IO"};
   if (under("Geodesics/") || under("internal/Geodesics/")) return {5, "geodesics"};
   return {-1, "unknown"};

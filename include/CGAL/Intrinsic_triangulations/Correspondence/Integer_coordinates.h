@@ -21,6 +21,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -118,16 +119,18 @@ public:
   /// Records the input: a copy of the connectivity and lengths of `t`, every
   /// edge shared with itself, every vertex at its input vertex.
   template <class Tri> void on_build(const Tri& t) {
-    input_ = t.complex();
-    input_length_.assign(t.lengths().begin(), t.lengths().end());
-    this->record_input_directions();
-    const size_type nv = input_.vertex_capacity();
-    const size_type ne = input_.edge_capacity();
+    auto record = std::make_shared<typename State::Input_record>();
+    record->complex = t.complex();
+    record->length.assign(t.lengths().begin(), t.lengths().end());
+    record->record_directions();
+    this->input_record_ = std::move(record);
+    const size_type nv = in().complex.vertex_capacity();
+    const size_type ne = in().complex.edge_capacity();
     n_.assign(ne, -1);
     shared_.assign(ne, null_index);
     for (size_type e = 0; e < ne; ++e) shared_[e] = 2 * e;
     r_.assign(2 * std::size_t(ne), 0);
-    for (size_type h = 0; h < 2 * ne; ++h) r_[h] = dir_index_[h] < 0 ? 0 : dir_index_[h];
+    for (size_type h = 0; h < 2 * ne; ++h) r_[h] = in().dir_index[h] < 0 ? 0 : in().dir_index[h];
     loc_.resize(nv);
     for (size_type v = 0; v < nv; ++v) loc_[v] = Location::at_vertex(Vertex_index(v));
     refresh_direction_counts();
@@ -146,12 +149,14 @@ public:
   /// the input is the mollified surface; otherwise nothing changes (the input
   /// keeps its lengths).
   template <class Tri> void after_mollify(const Tri& t) {
-    if (t.complex().edge_capacity() != input_.edge_capacity()) return;
+    if (t.complex().edge_capacity() != in().complex.edge_capacity()) return;
     for (const std::int64_t x : n_)
       if (x != -1) return;
-    for (size_type e = 0; e < input_.edge_capacity(); ++e)
+    for (size_type e = 0; e < in().complex.edge_capacity(); ++e)
       if (shared_[e] != 2 * e) return;
-    input_length_.assign(t.lengths().begin(), t.lengths().end());
+    auto record = std::make_shared<typename State::Input_record>(in());
+    record->length.assign(t.lengths().begin(), t.lengths().end());
+    this->input_record_ = std::move(record);
   }
 
   /// Locates the point to insert and computes the coordinates of the new edges.
@@ -194,11 +199,11 @@ public:
   /// @{
 
   /// The input's connectivity (the triangulation when it was built).
-  const Delta_complex& input() const { return input_; }
+  const Delta_complex& input() const { return in().complex; }
   /// The length of input edge `e`.
-  const FT& input_length(Edge_index e) const { return input_length_[e.idx()]; }
+  const FT& input_length(Edge_index e) const { return in().length[e.idx()]; }
   /// The length of the input edge of halfedge `h`.
-  const FT& input_length(Halfedge_index h) const { return input_length_[h.idx() / 2]; }
+  const FT& input_length(Halfedge_index h) const { return in().length[h.idx() / 2]; }
 
   /// @}
 
@@ -228,7 +233,7 @@ public:
   Halfedge_index input_direction(Vertex_index v, std::int64_t m) const { return State::input_direction(v, m); }
   /// The index of input halfedge `g` among the input directions at its source
   /// (an input vertex).
-  std::int64_t input_direction_index(Halfedge_index g) const { return dir_index_[g.idx()]; }
+  std::int64_t input_direction_index(Halfedge_index g) const { return in().dir_index[g.idx()]; }
 
   /// @}
 
@@ -264,7 +269,7 @@ public:
     if (n_[e.idx()] < 0) {
       const Location &a = loc_[t.complex().source(h).idx()], &b = loc_[t.complex().target(h).idx()];
       if (!a.is_vertex() || !b.is_vertex()) return std::nullopt;
-      return input_length_[shared_[e.idx()] / 2];
+      return in().length[shared_[e.idx()] / 2];
     }
     Intrinsic_edge_trace tr;
     internal::Trace_geometry<FT> g;
@@ -330,9 +335,9 @@ public:
     fresh.shared_ = std::move(shared_along);
     fresh.loc_ = std::move(locations);
     for (const Location& l : fresh.loc_) {
-      const bool ok = l.is_vertex()   ? l.vertex.idx() < fresh.input_.vertex_capacity()
-                      : l.is_edge() ? l.halfedge.idx() < fresh.input_.halfedge_capacity()
-                                    : l.face.idx() < fresh.input_.face_capacity();
+      const bool ok = l.is_vertex()   ? l.vertex.idx() < fresh.in().complex.vertex_capacity()
+                      : l.is_edge() ? l.halfedge.idx() < fresh.in().complex.halfedge_capacity()
+                                    : l.face.idx() < fresh.in().complex.face_capacity();
       if (!ok) throw Invalid_argument("Integer_coordinates::set_state: a vertex location is out of the input's range");
     }
     fresh.refresh_direction_counts();
@@ -357,7 +362,7 @@ private:
   using Counts = internal::Face_counts;
   using Region = internal::Face_region;
   using Face_point_data = internal::Face_point_data<FT>;
-  using State::input_, State::input_length_, State::dir_index_, State::n_, State::r_, State::shared_, State::loc_,
+  using State::in, State::n_, State::r_, State::shared_, State::loc_,
       State::ndir_, State::crossing_total_;
   using State::nd, State::wrap, State::counts, State::shared01, State::refresh_direction_counts, State::grow;
 

@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -137,14 +138,18 @@ Geodesic_path<typename Tri::FT> geodesic_between(Tri& t, Vertex_index from, Vert
                            " cannot be reached from vertex " + std::to_string(from.idx()));
   if (starts == 1 || k == 0) return shorten_edge_path(t, std::move(path), false, settings);
   // Each start is shortened on a copy; the shortest geodesic's copy becomes t.
+  // The later starts reuse one scratch copy by assignment, which keeps its
+  // arrays (a fresh copy's first writes fault in new pages: most of its cost).
   Tri best_t = t;
   auto best = shorten_edge_path(best_t, std::move(path), false, settings);
+  std::optional<Tri> scratch;
   for (unsigned i = 1; i < starts && i <= k; ++i) {
-    Tri c = t;
-    auto r = shorten_edge_path(c, steiner_start_path(t, from, to, k - i, avoid), false, settings);
+    if (scratch) *scratch = t;
+    else scratch.emplace(t);
+    auto r = shorten_edge_path(*scratch, steiner_start_path(t, from, to, k - i, avoid), false, settings);
     if (Tri::Traits_type::to_double(r.length) < Tri::Traits_type::to_double(best.length)) {
       best = std::move(r);
-      best_t = std::move(c);
+      std::swap(best_t, *scratch);
     }
   }
   t = std::move(best_t);

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 // What `Integer_coordinates` stores (the input and its directions, the normal
@@ -26,29 +27,41 @@ struct Integer_coordinates_state {
   using Location = Input_location<FT>;
   using Counts = Face_counts;
 
-  // The input directions of every input vertex: its outgoing input halfedges
-  // counterclockwise from the opposite of the input's halfedge(v), in dir_ from
-  // dir_offset_[v], and the index of each input halfedge among them (dir_index_).
-  void record_input_directions() {
-    const size_type nv = input_.vertex_capacity();
-    dir_offset_.assign(nv + 1, 0);
-    dir_.clear();
-    dir_.reserve(input_.halfedge_capacity());
-    dir_index_.assign(input_.halfedge_capacity(), -1);
-    for (size_type v = 0; v < nv; ++v) {
-      dir_offset_[v] = static_cast<size_type>(dir_.size());
-      if (input_.is_removed(Vertex_index(v))) continue;
-      const Halfedge_index first = Delta_complex::opposite(input_.halfedge(Vertex_index(v)));
-      Halfedge_index g = first;
-      do {
-        dir_index_[g] = static_cast<std::int32_t>(dir_.size() - dir_offset_[v]);
-        dir_.push_back(g);
-        if (input_.is_border(g)) break;
-        g = Delta_complex::opposite(input_.prev(g));
-      } while (g != first);
+  // What the state keeps of the input: its connectivity and lengths, and the
+  // input directions of every input vertex (its outgoing input halfedges
+  // counterclockwise from the opposite of the input's halfedge(v), in `dir` from
+  // `dir_offset[v]`, and the index of each input halfedge among them,
+  // `dir_index`). It never changes after the build, so that copies of a
+  // triangulation share it (a copy is then mostly the intrinsic arrays).
+  struct Input_record {
+    Delta_complex complex;
+    std::vector<FT> length;
+    std::vector<size_type> dir_offset;
+    std::vector<Halfedge_index> dir;
+    std::vector<std::int32_t> dir_index;
+
+    void record_directions() {
+      const size_type nv = complex.vertex_capacity();
+      dir_offset.assign(nv + 1, 0);
+      dir.clear();
+      dir.reserve(complex.halfedge_capacity());
+      dir_index.assign(complex.halfedge_capacity(), -1);
+      for (size_type v = 0; v < nv; ++v) {
+        dir_offset[v] = static_cast<size_type>(dir.size());
+        if (complex.is_removed(Vertex_index(v))) continue;
+        const Halfedge_index first = Delta_complex::opposite(complex.halfedge(Vertex_index(v)));
+        Halfedge_index g = first;
+        do {
+          dir_index[g] = static_cast<std::int32_t>(dir.size() - dir_offset[v]);
+          dir.push_back(g);
+          if (complex.is_border(g)) break;
+          g = Delta_complex::opposite(complex.prev(g));
+        } while (g != first);
+      }
+      dir_offset[nv] = static_cast<size_type>(dir.size());
     }
-    dir_offset_[nv] = static_cast<size_type>(dir_.size());
-  }
+  };
+  const Input_record& in() const { return *input_record_; }
 
   // See `Integer_coordinates::shared_input_halfedge()`.
   Halfedge_index shared_input_halfedge(Halfedge_index h) const {
@@ -59,13 +72,13 @@ struct Integer_coordinates_state {
   // See `Integer_coordinates::number_of_input_directions()`.
   std::int64_t number_of_input_directions(Vertex_index v) const {
     const Location& l = loc_[v.idx()];
-    if (l.is_vertex()) return std::int64_t(dir_offset_[l.vertex.idx() + 1] - dir_offset_[l.vertex.idx()]);
+    if (l.is_vertex()) return std::int64_t(in().dir_offset[l.vertex.idx() + 1] - in().dir_offset[l.vertex.idx()]);
     return l.is_edge() ? 2 : 0;
   }
   // See `Integer_coordinates::input_direction()`.
   Halfedge_index input_direction(Vertex_index v, std::int64_t m) const {
     const Location& l = loc_[v.idx()];
-    if (l.is_vertex()) return dir_[dir_offset_[l.vertex.idx()] + static_cast<size_type>(m)];
+    if (l.is_vertex()) return in().dir[in().dir_offset[l.vertex.idx()] + static_cast<size_type>(m)];
     return m == 0 ? l.halfedge : Delta_complex::opposite(l.halfedge);
   }
 
@@ -106,13 +119,9 @@ struct Integer_coordinates_state {
     loc_.resize(dc.vertex_capacity());
   }
 
-  Delta_complex input_;
-  std::vector<FT> input_length_;
-  std::vector<size_type> dir_offset_;
-  std::vector<Halfedge_index> dir_;
+  std::shared_ptr<const Input_record> input_record_ = std::make_shared<const Input_record>();
   // Stored in 32 bits (values are computed in 64): half the memory traffic of
   // building and flipping; update_flip() refuses a normal coordinate beyond 2^31 - 1.
-  std::vector<std::int32_t> dir_index_;
   std::vector<std::int32_t> n_;
   std::vector<std::int32_t> r_;
   std::vector<size_type> shared_;

@@ -42,8 +42,8 @@ void Integer_coordinates<Traits>::prepare_insert_on_arc(const Tri& t, const std:
     return;
   // The input halfedge of the located input face opposite corner j: the
   // region of the point is on its left.
-  const Halfedge_index g0 = input_.halfedge(l.face);
-  const std::array<Halfedge_index, 3> sides{g0, input_.next(g0), input_.next(input_.next(g0))};
+  const Halfedge_index g0 = in().complex.halfedge(l.face);
+  const std::array<Halfedge_index, 3> sides{g0, in().complex.next(g0), in().complex.next(in().complex.next(g0))};
   const Halfedge_index near = sides[(j + 1) % 3];
   const Counts& F = d.counts;
   const Region& r = d.region;
@@ -145,7 +145,7 @@ void Integer_coordinates<Traits>::prepare_split(const Tri& t, Halfedge_index h, 
     const FT tv = t0 + param * (t1 - t0);
     Halfedge_index gv = g;
     FT tl = tv;
-    if (input_.is_border(gv)) { gv = Delta_complex::opposite(g); tl = FT(1) - tv; }
+    if (in().complex.is_border(gv)) { gv = Delta_complex::opposite(g); tl = FT(1) - tv; }
     pending_.location = Location::on_edge(gv, tl);
     pending_.shared_along = g;
     pending_.dir_to_target = (gv == g) ? 0 : 1;

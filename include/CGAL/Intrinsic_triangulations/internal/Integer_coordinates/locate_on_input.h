@@ -47,7 +47,7 @@ Input_location<FT> locate_near_side(const Integer_coordinates_state<FT>& st, con
   Face_layout L;
   if (tr.shared_input_halfedge.is_valid()) {
     const Halfedge_index g = tr.shared_input_halfedge;
-    L = internal::lay_out_face<FT>(st.input_, st.input_length_, st.input_.face(g));
+    L = internal::lay_out_face<FT>(st.in().complex, st.in().length, st.in().complex.face(g));
     const int k = L.index_of(g);
     const FT t0 = param_along(st, t.complex().source(side), g, true);
     const FT t1 = param_along(st, t.complex().target(side), g, false);

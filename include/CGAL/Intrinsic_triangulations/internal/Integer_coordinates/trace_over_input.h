@@ -60,7 +60,7 @@ Face_index start_face(const Integer_coordinates_state<FT>& s, const Delta_comple
   const Vertex_index v = dc.source(h);
   const Location& l = s.loc_[v.idx()];
   if (l.is_face()) return l.face;
-  return s.input_.face(wedge_halfedge(s, dc, h));
+  return s.in().complex.face(wedge_halfedge(s, dc, h));
 }
 
 template <class FT> FT clamp01(const FT& x) { return x < FT(0) ? FT(0) : (x > FT(1) ? FT(1) : x); }
@@ -85,8 +85,8 @@ void trace_with_layout(const Integer_coordinates_state<FT>& s, const Tri& t, Hal
   }
   tr.crossings.resize(std::size_t(n));
   for (std::int64_t p = 0; p < n; ++p) tr.crossings[p].input_halfedge = follow_arc(s, dc, h, p);
-  Face_layout L = internal::lay_out_face<FT>(s.input_, s.input_length_, start_face(s, dc, h));
-  if (n > 0 && s.input_.face(tr.crossings[0].input_halfedge) != L.face)
+  Face_layout L = internal::lay_out_face<FT>(s.in().complex, s.in().length, start_face(s, dc, h));
+  if (n > 0 && s.in().complex.face(tr.crossings[0].input_halfedge) != L.face)
     throw Intrinsic_error("Integer_coordinates: the first crossing is not on the start face");
   geo.S = vertex_position(s, dc, h, true, L);
   geo.faces.push_back(L);
@@ -94,7 +94,7 @@ void trace_with_layout(const Integer_coordinates_state<FT>& s, const Tri& t, Hal
     const Halfedge_index g = tr.crossings[p].input_halfedge;
     const int k = geo.faces.back().index_of(g);
     if (k < 0) throw Intrinsic_error("Integer_coordinates: consecutive crossings do not share an input face");
-    geo.faces.push_back(internal::unfold_across<FT>(s.input_, s.input_length_, geo.faces.back(), g, k));
+    geo.faces.push_back(internal::unfold_across<FT>(s.in().complex, s.in().length, geo.faces.back(), g, k));
   }
   geo.T = vertex_position(s, dc, h, false, geo.faces.back());
   const Vec d = geo.T - geo.S;
@@ -127,8 +127,8 @@ FT param_along(const Integer_coordinates_state<FT>& s, Vertex_index v, Halfedge_
   using Location = typename Integer_coordinates_state<FT>::Location;
   const Location& l = s.loc_[v.idx()];
   if (l.is_edge()) return l.halfedge == g ? l.t : FT(1) - l.t;
-  if (s.input_.source(g) == s.input_.target(g)) return at_source ? FT(0) : FT(1);
-  return l.vertex == s.input_.source(g) ? FT(0) : FT(1);
+  if (s.in().complex.source(g) == s.in().complex.target(g)) return at_source ? FT(0) : FT(1);
+  return l.vertex == s.in().complex.source(g) ? FT(0) : FT(1);
 }
 
 } // namespace internal

@@ -65,17 +65,18 @@ struct Signpost_input {
     angle_sum.assign(nv, 0.0);
     first_out.assign(nv + 1, 0);
     out.clear();
+    out.reserve(mesh.halfedge_capacity());
     std::vector<double> cumulative;
     for (size_type vi = 0; vi < nv; ++vi) {
       first_out[vi] = size_type(out.size());
       const Vertex_index v(vi);
       if (mesh.is_removed(v)) continue;
       const Halfedge_index first = Delta_complex::opposite(mesh.halfedge(v));
-      const size_type degree = mesh.degree(v);
       Halfedge_index h = first;
       double sum = 0;
       cumulative.clear();
-      for (size_type k = 0; k < degree; ++k) {
+      // One walk around v (the mesh is valid: it ends at first or at the border).
+      for (;;) {
         out.push_back(h);
         cumulative.push_back(sum);
         if (mesh.is_border(h)) break;  // the outgoing border halfedge ends a boundary vertex's fan

@@ -34,6 +34,8 @@ intrinsic_example_test(simplify_and_prolong
   PASS "simplified to 60 [^\n]*\nprolongation 264 x 60: rows nonnegative: yes[^\n]*\nchecks passed")
 intrinsic_example_test(function_transfer
   PASS "linear function reproduced by both transfers: yes\nchecks passed")
+intrinsic_example_test(multigrid_poisson
+  PASS "ellipsoid [^\n]*: 10242 vertices, levels 2560 640\n[^\n]*\nmultigrid: [0-9]+ cycles [^\n]*\n[^\n]*\nchecks passed")
 intrinsic_example_test(exact_kernel
   PASS "exact : 0 flips, 48 ties found, 0 Delaunay tests disagreeing with the oracle\n[^\n]*\nchecks passed")
 

@@ -400,8 +400,8 @@ private:
       if (const std::optional<FT> m = internal::length_from_input(*this, corr_, e)) length_[e.idx()] = *m;
     return {ca, ad, db, bc};
   }
-  // flip_unchecked(e) then make_flipped_edge_Delaunay(e), the side lengths
-  // read once (for the Lawson engine, through internal::Core_access).
+  // flip_unchecked(e) then make_flipped_edge_Delaunay(e), sides read once (the Lawson engine's).
+  // internal::Core_access also flips with a given length (conformal maps: the metric is then not the input's).
   std::array<FT, 4> flip_for_Delaunay(Edge_index e) {
     const std::array<FT, 4> side = flip_reading_sides(e);
     settle_flipped_length(e, side);

@@ -32,6 +32,12 @@ struct Common_subdivision_counts {
   bool operator==(const Common_subdivision_counts&) const = default;
 };
 
+template <class Tri> class Common_subdivision;
+namespace internal {
+template <class Tri, class NamedParameters, class EdgeCrossings>
+Common_subdivision<Tri> build_common_subdivision(const Tri&, const NamedParameters&, const EdgeCrossings&);
+} // namespace internal
+
 /// \ingroup PkgIntrinsicTriangulationsRef
 ///
 /// The common subdivision of the input surface and of an intrinsic
@@ -171,7 +177,8 @@ public:
 
 private:
   using access_type = internal::Correspondence_access<Tri>;
-  template <class T, class NP> friend Common_subdivision<T> make_common_subdivision(const T&, const NP&);
+  template <class T, class NP, class C>
+  friend Common_subdivision<T> internal::build_common_subdivision(const T&, const NP&, const C&);
 
   std::size_t crossing(std::size_t i) const { return i - intrinsic_vertex_of_.size(); }
 

@@ -132,6 +132,19 @@ struct Common_subdivision_progress {
 ///         edges, crossings out of order along an input edge).
 template <class Tri, class NamedParameters>
 Common_subdivision<Tri> make_common_subdivision(const Tri& tri, const NamedParameters& np) {
+  using Access = internal::Correspondence_access<Tri>;
+  return internal::build_common_subdivision(tri, np, [&tri](Edge_index e) { return Access::edge_crossings(tri, e); });
+}
+
+namespace internal {
+
+// make_common_subdivision() with the crossings of each intrinsic edge from
+// `edge_crossings(e)` (an Edge_crossings<FT> along halfedge 2e): the policy's
+// traces, or another geometry on the same combinatorics (the conformal
+// correspondence measures its crossings in the hyperbolic metric).
+template <class Tri, class NamedParameters, class EdgeCrossings>
+Common_subdivision<Tri> build_common_subdivision(const Tri& tri, const NamedParameters& np,
+                                                 const EdgeCrossings& edge_crossings) {
   using FT = typename Tri::FT;
   using Sub = Common_subdivision<Tri>;
   using Access = internal::Correspondence_access<Tri>;
@@ -172,7 +185,7 @@ Common_subdivision<Tri> make_common_subdivision(const Tri& tri, const NamedParam
     const Edge_index e(ei);
     if (dc.is_removed(e)) continue;
     report(done.edges_traced);
-    const auto traced = Access::edge_crossings(tri, e);
+    const auto traced = edge_crossings(e);
     s.shared_[ei] = traced.shared;
     const auto& crossings = traced.crossings;
     for (const auto& x : crossings) {
@@ -352,6 +365,8 @@ Common_subdivision<Tri> make_common_subdivision(const Tri& tri, const NamedParam
   if constexpr (internal::reports_progress_v<decltype(progress)>) progress(std::as_const(done));
   return s;
 }
+
+} // namespace internal
 
 /// \ingroup PkgIntrinsicTriangulationsRef
 /// Builds the common subdivision of `tri` with every default (no progress).

@@ -37,10 +37,33 @@ namespace internal {
 // with the four side lengths read once and handed back). A friend of the
 // core rather than a public member, so that the public API stays as it is and
 // nothing but the engine can write a length without the guard.
+//
+// And, for the conformal maps' correspondence (Conformal/), a flip whose new
+// length is given (a Ptolemy flip of a decorated metric, computed elsewhere)
+// and the assignment of final lengths. After them the metric is not the
+// input's: the policy's Euclidean trace() and length_on_input() measure the
+// input's geometry and do not apply; only the combinatorial updates
+// (before_flip / after_flip) are meaningful. No convexity check, no guard.
 struct Core_access {
   template <class Tri>
   static std::array<typename Tri::FT, 4> flip_for_Delaunay(Tri& t, Edge_index e) {
     return t.flip_for_Delaunay(e);
+  }
+  // The policy's hooks around the combinatorial flip, l stored as the new length.
+  template <class Tri>
+  static void flip_with_length(Tri& t, Edge_index e, const typename Tri::FT& l) {
+    t.corr_.before_flip(t, e);
+    t.dc_.flip(e);
+    t.length_[e.idx()] = l;
+    t.corr_.after_flip(t, e);
+  }
+  // Every edge's length replaced (per edge index; no check of the triangle inequality).
+  template <class Tri>
+  static void assign_lengths(Tri& t, const std::vector<typename Tri::FT>& l) {
+    if (l.size() != t.length_.size())
+      throw Invalid_argument("assign_lengths: " + std::to_string(l.size()) + " lengths for " +
+                             std::to_string(t.length_.size()) + " edges");
+    t.length_ = l;
   }
 };
 

@@ -22,6 +22,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <boost/multiprecision/cpp_bin_float.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -48,7 +49,11 @@ using Traits = IT::Filtered_intrinsic_traits;
 using Tri = IT::Intrinsic_triangulation<Traits, IT::Integer_coordinates<Traits>>;
 using Penner = IT::internal::Penner_triangulation<double>;
 using Mesh3 = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
-using LD = long double;
+// The half-plane oracle's number type: 50 digits, since its ideal points
+// cluster exponentially along a strip (in long double it lost 0.38 on a strip
+// of 60 faces where this one and the library agree to 1e-16).
+using LD = boost::multiprecision::cpp_bin_float_50;
+using std::abs, std::exp, std::isfinite, std::sqrt;
 
 std::vector<std::array<double, 3>> points_of(const Mesh3& m) {
   std::vector<std::array<double, 3>> p;
@@ -115,8 +120,8 @@ struct Ideal_point {
   LD x, D;
 };
 Ideal_point across(const Ideal_point& x, const Ideal_point& y, const Ideal_point& apex, LD lwx, LD lwy) {
-  const LD rho = lwx * std::sqrt(x.D) / (lwy * std::sqrt(y.D));
-  const bool apex_under = apex.x > std::min(x.x, y.x) && apex.x < std::max(x.x, y.x);
+  const LD rho = lwx * sqrt(x.D) / (lwy * sqrt(y.D));
+  const bool apex_under = (apex.x > x.x) != (apex.x > y.x);
   const LD w = apex_under ? (x.x - rho * y.x) / (1 - rho) : (x.x + rho * y.x) / (1 + rho);
   return {w, (w - x.x) * (w - x.x) / (lwx * lwx * x.D)};
 }
@@ -124,9 +129,10 @@ Ideal_point across(const Ideal_point& x, const Ideal_point& y, const Ideal_point
 LD horo_exp(const Ideal_point& p, LD X, LD Y) { return ((X - p.x) * (X - p.x) + Y * Y) / (p.D * Y); }
 // The point where geodesics (a, b) and (c, d) cross.
 std::array<LD, 2> crossing_point(LD a, LD b, LD c, LD d) {
-  const LD m1 = (a + b) / 2, r1 = std::fabs(a - b) / 2, m2 = (c + d) / 2, r2 = std::fabs(c - d) / 2;
+  const LD m1 = (a + b) / 2, r1 = abs(a - b) / 2, m2 = (c + d) / 2, r2 = abs(c - d) / 2;
   const LD X = (r1 * r1 - r2 * r2 + m2 * m2 - m1 * m1) / (2 * (m2 - m1));
-  return {X, std::sqrt(std::max(LD(0), r1 * r1 - (X - m1) * (X - m1)))};
+  const LD h2 = r1 * r1 - (X - m1) * (X - m1);
+  return {X, h2 > 0 ? LD(sqrt(h2)) : LD(0)};
 }
 struct Oracle_crossing {
   LD t_input, t_arc;
@@ -163,15 +169,15 @@ std::vector<Oracle_crossing> half_plane_crossings(const IT::Delta_complex& in, c
   const auto sq = [](LD x) { return x * x; };
   const Halfedge_index gm = g[m];
   const LD ab = 1 / sq(L(gm)), as = sq(apex) / sq(L(in.prev(gm))), bs = sq(1 - apex) / sq(L(in.next(gm)));
-  const LD Da = std::sqrt(ab * as / bs);
+  const LD Da = sqrt(ab * as / bs);
   std::vector<Developed_face> F(n + 1);
   F[m] = {gm, {Ideal_point{0, Da}, Ideal_point{1, ab / Da}, Ideal_point{apex, as / Da}}};
   for (std::size_t k = m; k < n; ++k) F[k + 1] = develop_across(in, F[k], g[k], L);
   for (std::size_t k = m; k > 0; --k) F[k - 1] = develop_across(in, F[k], IT::Delta_complex::opposite(g[k - 1]), L);
   Ideal_point S = at_source<Length>(in, F[0], in.prev(g[0]));
   Ideal_point E = at_source<Length>(in, F[n], in.prev(IT::Delta_complex::opposite(g[n - 1])));
-  S.D *= std::exp(-us);
-  E.D *= std::exp(-ue);
+  S.D *= exp(-us);
+  E.D *= exp(-ue);
   std::vector<Oracle_crossing> out;
   for (std::size_t k = 0; k < n; ++k) {
     const Ideal_point &A = at_source<Length>(in, F[k], g[k]), &B = at_source<Length>(in, F[k], in.next(g[k]));
@@ -187,10 +193,10 @@ template <class Length>
 std::vector<Oracle_crossing> half_plane_crossings(const IT::Delta_complex& in, const std::vector<Halfedge_index>& g,
                                                   const Length& L, LD us, LD ue) {
   std::vector<Oracle_crossing> out;
-  for (const LD apex : {LD(3), LD(-2), LD(0.4), LD(7.5)}) {
+  for (const LD& apex : {LD(3), LD(-2), LD(0.4), LD(7.5)}) {
     out = half_plane_crossings(in, g, L, us, ue, apex);
     if (std::all_of(out.begin(), out.end(),
-                    [](const Oracle_crossing& x) { return std::isfinite(x.t_input) && std::isfinite(x.t_arc); }))
+                    [](const Oracle_crossing& x) { return isfinite(x.t_input) && isfinite(x.t_arc); }))
       break;
   }
   return out;
@@ -210,24 +216,27 @@ Tri replayed(const Tri& input, const Map_data& d) {
 }
 
 // (a) Light-cone crossings against the half-plane development, with and without scale factors.
-void compare_with_half_plane(const Tri& input, const Map_data& d, double tol, std::size_t& longest, double& worst) {
+// Strips shorter than min_crossings are skipped (the multiprecision oracle costs).
+void compare_with_half_plane(const Tri& input, const Map_data& d, double tol, std::size_t& longest, double& worst,
+                             std::size_t min_crossings = 1) {
   const Tri t = replayed(input, d);
   const auto& corr = t.correspondence();
   const auto L = [&](Halfedge_index h) { return corr.input_length(h); };
   for (const Edge_index e : t.edges()) {
     const Halfedge_index h = t.halfedge(e);
     const auto g = crossed_input_halfedges(t, h);
-    if (g.empty() || g.size() > 40) continue;  // the oracle's positions cluster on longer strips
+    if (g.size() < min_crossings) continue;
     long double lf = 0, lb = 0;
     const auto mine = IT::internal::projective_crossings(corr.input(), std::span<const Halfedge_index>(g), L, lf, lb);
-    const LD us = d.final.scale_factor(t.source(h)), ue = d.final.scale_factor(t.target(h));
-    const auto ref0 = half_plane_crossings(corr.input(), g, L, 0, 0);
+    const LD us(d.final.scale_factor(t.source(h))), ue(d.final.scale_factor(t.target(h)));
+    const auto ref0 = half_plane_crossings(corr.input(), g, L, LD(0), LD(0));
     const auto refu = half_plane_crossings(corr.input(), g, L, us, ue);
     longest = std::max(longest, g.size());
     for (std::size_t k = 0; k < g.size(); ++k) {
       const double e1 = std::fabs(mine[k].t_input - double(ref0[k].t_input));
       const double e2 = std::fabs(IT::internal::arc_parameter(mine[k], 0, 0) - double(ref0[k].t_arc));
-      const double e3 = std::fabs(IT::internal::arc_parameter(mine[k], us, ue) - double(refu[k].t_arc));
+      const double e3 =
+          std::fabs(IT::internal::arc_parameter(mine[k], (long double)(us), (long double)(ue)) - double(refu[k].t_arc));
       worst = std::max({worst, e1, e2, e3});
       ASSERT_LT(e1, tol) << "edge " << e.idx() << " crossing " << k << " of " << g.size();
       ASSERT_LT(e2, tol) << "edge " << e.idx() << " crossing " << k << " of " << g.size();
@@ -250,20 +259,48 @@ TEST(ConformalCorrespondence, LightConeCrossingsMatchTheHalfPlaneDevelopment) {
   }
 }
 
+using LC = long double;  // the light-cone tests' own number type
+// Long strips: a steep smooth conformal factor on a finer box.
+TEST(ConformalCorrespondence, LongStripsMatchTheHalfPlaneDevelopment) {
+  const Mesh3 m = closed_box(intrinsic_test::jittered_flat_grid<Mesh3>(20, 1.0, 5u, 0.3), 0.05);
+  const Tri input(m);
+  const auto pts = points_of(m);
+  Map_data d{penner_of(input), {}};
+  for (const Vertex_index v : input.vertices()) {
+    const auto& p = pts[v.idx()];
+    d.final.set_scale_factor(v, 40 * p[0] + 20 * p[1] * p[1]);
+  }
+  d.final.make_Delaunay([&](Edge_index e) { d.flips.push_back(e); });
+  std::size_t longest = 0;
+  double worst = 0;
+  compare_with_half_plane(input, d, 1e-9, longest, worst, 30);
+  Tri t = replayed(input, d);
+  IT::Conformal_crossing_report report;
+  const auto start = std::chrono::steady_clock::now();
+  const auto s = IT::make_conformal_common_subdivision(t, d.final, &report);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "[ measured ] u = 40 x + 20 y^2: " << d.flips.size() << " flips, " << report.crossings
+            << " crossings, longest strip " << longest << ", max |t - t_half_plane| " << worst
+            << ", strip length error (log) " << report.max_strip_log_length_error << ", subdivision " << ms
+            << " ms for " << s.number_of_faces() << " faces\n";
+  EXPECT_GE(longest, 50u);
+  EXPECT_LT(report.max_strip_log_length_error, 1e-9);
+}
+
 // Light-cone vectors of a face of Penner lengths lab, lbc, lca laid out in coordinates (the test's own layout).
-using V3 = std::array<LD, 3>;
-LD lorentz(const V3& x, const V3& y) { return x[0] * y[0] + x[1] * y[1] - x[2] * y[2]; }
-std::array<V3, 3> light_cone_face(LD lab, LD lbc, LD lca) {
-  const LD r = lab / std::sqrt(LD(2));
+using V3 = std::array<LC, 3>;
+LC lorentz(const V3& x, const V3& y) { return x[0] * y[0] + x[1] * y[1] - x[2] * y[2]; }
+std::array<V3, 3> light_cone_face(LC lab, LC lbc, LC lca) {
+  const LC r = lab / std::sqrt(LC(2));
   return {V3{-r, 0, r}, V3{r, 0, r},
           V3{(lca * lca - lbc * lbc) / (2 * r), lca * lbc / r, (lca * lca + lbc * lbc) / (2 * r)}};
 }
 // -<X, p_j> / sqrt(-<X, X>) for X = sum b_i p_i: Lorentz invariants of the point and the decoration.
-std::array<LD, 3> invariants(const std::array<V3, 3>& p, const std::array<LD, 3>& b) {
+std::array<LC, 3> invariants(const std::array<V3, 3>& p, const std::array<LC, 3>& b) {
   V3 X{0, 0, 0};
   for (int i = 0; i < 3; ++i)
     for (int c = 0; c < 3; ++c) X[c] += b[i] * p[i][c];
-  const LD n = std::sqrt(-lorentz(X, X));
+  const LC n = std::sqrt(-lorentz(X, X));
   return {-lorentz(X, p[0]) / n, -lorentz(X, p[1]) / n, -lorentz(X, p[2]) / n};
 }
 
@@ -274,27 +311,27 @@ TEST(ConformalCorrespondence, ProjectiveInterpolationUnderScaleFactors) {
   std::normal_distribution<double> un(0, 2);
   double worst = 0, wrong_sign = 1e300;
   for (int trial = 0; trial < 200; ++trial) {
-    const LD lab = len(rng), lbc = len(rng), lca = len(rng);
-    const std::array<LD, 3> u{un(rng), un(rng), un(rng)};
-    const std::array<LD, 3> b{bar(rng), bar(rng), bar(rng)};
+    const LC lab = len(rng), lbc = len(rng), lca = len(rng);
+    const std::array<LC, 3> u{un(rng), un(rng), un(rng)};
+    const std::array<LC, 3> b{bar(rng), bar(rng), bar(rng)};
     const auto p = light_cone_face(lab, lbc, lca);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(double(lorentz(p[i], p[i])), 0, 1e-12);
     EXPECT_NEAR(double(-lorentz(p[0], p[1])), double(lab * lab), 1e-12 * double(lab * lab));
     const auto pu = light_cone_face(lab * std::exp((u[0] + u[1]) / 2), lbc * std::exp((u[1] + u[2]) / 2),
                                     lca * std::exp((u[2] + u[0]) / 2));
     const auto q = invariants(p, b);
-    const std::array<LD, 3> bm{b[0] * std::exp(-u[0]), b[1] * std::exp(-u[1]), b[2] * std::exp(-u[2])};
-    const std::array<LD, 3> bp{b[0] * std::exp(u[0]), b[1] * std::exp(u[1]), b[2] * std::exp(u[2])};
+    const std::array<LC, 3> bm{b[0] * std::exp(-u[0]), b[1] * std::exp(-u[1]), b[2] * std::exp(-u[2])};
+    const std::array<LC, 3> bp{b[0] * std::exp(u[0]), b[1] * std::exp(u[1]), b[2] * std::exp(u[2])};
     const auto qm = invariants(pu, bm), qp = invariants(pu, bp);
-    LD wrong = 0;
+    LC wrong = 0;
     for (int j = 0; j < 3; ++j) {
-      const LD expected = q[j] * std::exp(u[j]);
+      const LC expected = q[j] * std::exp(u[j]);
       worst = std::max(worst, double(std::fabs(qm[j] / expected - 1)));
       wrong = std::max(wrong, std::fabs(qp[j] / expected - 1));
     }
     if (std::fabs(u[0] - u[1]) + std::fabs(u[1] - u[2]) > 0.5) wrong_sign = std::min(wrong_sign, double(wrong));
     // Across edge ab: the face abd (d on the other side) gives the same point of the edge.
-    const LD lbd = len(rng), lda = len(rng), t = bar(rng);
+    const LC lbd = len(rng), lda = len(rng), t = bar(rng);
     const auto p2 = light_cone_face(lab, lda, lbd);  // halfedge b -> a: corners b, a, d
     const auto q1 = invariants(p, {1 - t, t, 0}), q2 = invariants(p2, {t, 1 - t, 0});
     EXPECT_NEAR(double(q1[0] / q2[1]), 1, 1e-12);
@@ -326,7 +363,7 @@ TEST(ConformalCorrespondence, CrossingsFromEitherEndAgree) {
     const auto x = IT::internal::projective_crossings(corr.input(), std::span<const Halfedge_index>(g), L, a, b);
     const auto y = IT::internal::projective_crossings(corr.input(), std::span<const Halfedge_index>(r), L, a, b);
     const std::size_t n = g.size();
-    const LD us = d.final.scale_factor(t.source(h)), ue = d.final.scale_factor(t.target(h));
+    const long double us = d.final.scale_factor(t.source(h)), ue = d.final.scale_factor(t.target(h));
     for (std::size_t k = 0; k < n; ++k) {
       ASSERT_EQ(r[n - 1 - k], t.opposite(g[k]));
       worst = std::max(worst, std::fabs(x[k].t_input - (1 - y[n - 1 - k].t_input)));

@@ -471,9 +471,8 @@ TEST(ConformalCorrespondence, WithoutScaleFactorsOrFlipsTheSubdivisionIsTheInput
     const auto& p = pts[input.source(h).idx()];
     uv[h.idx()] = {p[0], p[1]};
   }
-  const auto map = IT::conformal_common_subdivision(input, std::span<const std::array<double, 3>>(pts),
-                                                    std::span<const Edge_index>(), P,
-                                                    std::span<const std::array<double, 2>>(uv));
+  const std::vector<Edge_index> no_flips;
+  const auto map = IT::conformal_common_subdivision(input, pts, no_flips, P, uv);  // the documented call
   EXPECT_EQ(map.points.size(), std::size_t(input.number_of_vertices()));
   EXPECT_EQ(map.number_of_faces(), std::size_t(input.number_of_faces()));
   for (std::size_t f = 0; f < map.number_of_faces(); ++f) {

@@ -83,8 +83,8 @@ Common_subdivision<Intrinsic_triangulation<Traits, Integer_coordinates<Traits>>>
     long double log_fwd = 0, log_back = 0;
     const auto x = internal::projective_crossings(in, std::span<const Halfedge_index>(g), input_length, log_fwd,
                                                   log_back);
-    const long double us = final_triangulation.scale_factor(replayed.source(h));
-    const long double ue = final_triangulation.scale_factor(replayed.target(h));
+    const auto us = static_cast<long double>(final_triangulation.scale_factor(replayed.source(h)));
+    const auto ue = static_cast<long double>(final_triangulation.scale_factor(replayed.target(h)));
     const long double log_final = 2 * static_cast<long double>(final_triangulation.log_lengths()[e.idx()]);
     measured.max_strip_log_length_error =
         std::max({measured.max_strip_log_length_error, double(std::fabs(log_fwd - log_final) / 2),
@@ -118,6 +118,7 @@ struct Conformal_map_polygons {
   std::vector<std::size_t> corner_vertex;         ///< per corner: the subdivision vertex
   std::vector<std::array<double, 2>> corner_uv;   ///< per corner: its uv in the layout of the face's final face
   std::vector<Face_index> input_face, final_face; ///< per face: the input face and the final face holding it
+  /// The number of faces.
   std::size_t number_of_faces() const { return face_offsets.size() - 1; }
 };
 

@@ -117,7 +117,8 @@ struct Conformal_map_polygons {
   std::vector<std::size_t> face_offsets{0};       ///< face f has the corners [face_offsets[f], face_offsets[f+1])
   std::vector<std::size_t> corner_vertex;         ///< per corner: the subdivision vertex
   std::vector<std::array<double, 2>> corner_uv;   ///< per corner: its uv in the layout of the face's final face
-  std::vector<Face_index> input_face, final_face; ///< per face: the input face and the final face holding it
+  std::vector<Face_index> input_face;             ///< per face: the input face holding it
+  std::vector<Face_index> final_face;             ///< per face: the final face holding it
   /// The number of faces.
   std::size_t number_of_faces() const { return face_offsets.size() - 1; }
 };

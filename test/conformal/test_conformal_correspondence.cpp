@@ -577,6 +577,10 @@ void check_map(const Tri& input, const std::vector<std::array<double, 3>>& pts, 
                                               std::span<const std::array<double, 2>>(uv));
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(replay.max_log_length_deviation, 0.0);
+  // The closed-form counts of the normal coordinates, and the input's Euler characteristic.
+  EXPECT_EQ(s.counts(), IT::common_subdivision_counts(t)) << name;
+  const long chi = long(input.number_of_vertices()) - long(input.number_of_edges()) + long(input.number_of_faces());
+  EXPECT_EQ(long(s.number_of_vertices()) - long(s.number_of_edges()) + long(s.number_of_faces()), chi) << name;
   using Sub = IT::Common_subdivision<Tri>;
   // Parameters in (0, 1), monotone along both edges.
   for (std::size_t i = s.number_of_intrinsic_vertices(); i < s.number_of_vertices(); ++i) {

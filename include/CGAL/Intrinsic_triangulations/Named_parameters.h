@@ -45,6 +45,8 @@ enum constrain_path_t { constrain_path };
 enum steiner_points_per_edge_t { steiner_points_per_edge };
 enum start_paths_t { start_paths };
 enum subdivision_rounds_t { subdivision_rounds };
+// Discrete conformal maps.
+enum angle_tolerance_t { angle_tolerance };
 } // namespace internal_np
 /// \endcond
 
@@ -153,6 +155,15 @@ public:
 
   /// @}
 
+  /// \name Options of conformal_equivalence()
+  /// @{
+
+  /// Newton's method stops when every prescribed angle sum is met within this many radians (default `1e-12`).
+  /// `conformal_equivalence()` also reads `max_newton_iterations()` (default 200) and `progress()`.
+  template <class K> auto angle_tolerance(const K& x) const { return add<internal_np::angle_tolerance_t>(x); }
+
+  /// @}
+
   /// \name Progress of long work
   /// @{
 
@@ -237,6 +248,8 @@ template <class K> auto subdivision_rounds(const K& r) { return Named_parameters
 template <class K> auto steiner_points_per_edge(const K& k) {
   return Named_parameters<>().steiner_points_per_edge(k);
 }
+/// See `Named_parameters::angle_tolerance()`.
+template <class K> auto angle_tolerance(const K& k) { return Named_parameters<>().angle_tolerance(k); }
 /// See `Named_parameters::progress()`.
 template <class K> auto progress(const K& k) { return Named_parameters<>().progress(k); }
 /// See `Named_parameters::edge_is_constrained_map()`.

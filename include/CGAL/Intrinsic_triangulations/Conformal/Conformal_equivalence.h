@@ -90,9 +90,22 @@ Conformal_problem<Real> conformal_problem(const Penner_triangulation<Real>& P, c
       pb.target[v.idx()] = Real(2) * pi;
     }
     if (circle) {
+      // The solutions form a three-dimensional family (scaling and the Moebius
+      // maps of the disk change u and keep the circle): u = 0 at three
+      // boundary vertices, a third of the boundary's length apart, picks one.
+      // Their angle sums are met at convergence and measured like the others.
       pb.circle_loop = topo.border_loops.front();
-      // The scale is free: one boundary vertex keeps u = 0.
-      pb.is_free[dc.target(pb.circle_loop.front()).idx()] = 0;
+      std::vector<double> arc;
+      double total = 0;
+      for (const Halfedge_index h : pb.circle_loop) {
+        arc.push_back(total);
+        total += std::exp(static_cast<double>(P.current_log_length(h) - P.current_log_length(pb.circle_loop[0])));
+      }
+      std::size_t k = 0;
+      for (int third = 0; third < 3; ++third) {
+        while (k + 1 < arc.size() && arc[k] < total * third / 3) ++k;
+        pb.is_free[dc.target(pb.circle_loop[k]).idx()] = 0;
+      }
     }
     return pb;
   }
@@ -190,6 +203,12 @@ Conformal_equivalence_result<Real> conformal_equivalence(const Intrinsic_triangu
         else
           (void)s;
       });
+  const Face_index bad = internal::first_face_failing_triangle_inequality(result.triangulation);
+  if (bad != Face_index())
+    throw Invalid_geometry("conformal_equivalence: face " + std::to_string(bad.idx()) +
+                           " of the final decorated Delaunay triangulation fails the triangle inequality in the "
+                           "number type of the solver; solve with Real = long double or a multiprecision type, or "
+                           "check that the targets admit a flat metric");
   result.newton_iterations = r.iterations;
   result.ptolemy_flips = result.flips.size();
   result.max_angle_error = r.max_angle_error;

@@ -120,7 +120,7 @@ Conformal_Newton_report conformal_Newton(Penner_triangulation<Real>& P, Conforma
   const auto update_targets = [&] {
     if (!pb.circle_loop.empty()) inscribed_polygon_targets(P, pb.circle_loop, pb.target);
   };
-  const auto gradient_norm = [&](const std::vector<Real>& sums) {
+  const auto gradient_norm = [&](const std::vector<Real>& sums) -> Real {
     Real s(0);
     for (const Vertex_index v : variable) s += (pb.target[v.idx()] - sums[v.idx()]) * (pb.target[v.idx()] - sums[v.idx()]);
     return s;

@@ -101,7 +101,9 @@ public:
     while (!stack.empty()) {
       const Edge_index e = stack.back();
       stack.pop_back();
-      queued[e.idx()] = 0;
+      const std::size_t i = e.idx();
+      if (i >= queued.size()) continue;  // never: only live edges are queued (tells GCC the index is in range)
+      queued[i] = 0;
       if (!dc_.is_flippable(e) || is_Delaunay(e)) continue;
       const Halfedge_index h = dc_.halfedge(e), t = dc_.opposite(h);
       const std::array<Halfedge_index, 4> side{dc_.next(h), dc_.prev(h), dc_.next(t), dc_.prev(t)};
@@ -109,9 +111,10 @@ public:
       ++flips;
       on_flip(e);
       for (const Halfedge_index s : side) {
-        const Edge_index f = dc_.edge(s);
-        if (!queued[f.idx()]) {
-          queued[f.idx()] = 1;
+        const std::size_t j = dc_.edge(s).idx();
+        const Edge_index f(static_cast<size_type>(j));
+        if (j < queued.size() && !queued[j]) {
+          queued[j] = 1;
           stack.push_back(f);
         }
       }

@@ -106,7 +106,7 @@ void inscribed_polygon_targets(const Penner_triangulation<Real>& P, const std::v
   Real all_at_one(0);
   for (std::size_t i = 0; i < n; ++i) all_at_one += Real(2) * asin(r[i]);
   const bool centre_inside = !(all_at_one < Real(2) * pi);
-  const auto excess = [&](const Real& rho) {  // increasing in rho in either case, root in (0, 1]
+  const auto excess = [&](const Real& rho) -> Real {  // increasing in rho in either case, root in (0, 1]
     Real s(0);
     if (centre_inside) {
       for (std::size_t i = 0; i < n; ++i) s += Real(2) * asin(rho * r[i]);

@@ -9,7 +9,6 @@
 // Gillespie, Springborn & Crane 2021), whose gradient is the target minus the
 // angle sums and whose Hessian is the cotan Laplacian of the current metric.
 
-#include <CGAL/Intrinsic_triangulations/exceptions.h>
 #include <CGAL/Intrinsic_triangulations/internal/Conformal/Lobachevsky.h>
 #include <CGAL/Intrinsic_triangulations/internal/Conformal/Penner_coordinates.h>
 
@@ -18,7 +17,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <string>
 #include <vector>
 
 namespace CGAL::Intrinsic_triangulations::internal {
@@ -63,20 +61,40 @@ bool triangle_corners_from_logs(const std::array<Real, 3>& L, Triangle_corners<R
 }
 
 // The corners of face f (sides halfedge(f), next, prev) at the current scale
-// factors; throws when the face fails the triangle inequality, which a decorated
-// Delaunay triangulation satisfies in exact arithmetic.
+// factors. A face failing the triangle inequality gets the angles of its
+// degenerate limit, pi opposite the longest side and 0 at the others, and zero
+// cotangent weights: Bobenko, Pinkall & Springborn's extension, with which the
+// energy stays convex and C^1 (a decorated Delaunay face may fail the triangle
+// inequality far from the solution; the facade checks the final faces).
 template <class Real>
 Triangle_corners<Real> face_corners(const Penner_triangulation<Real>& P, Face_index f) {
   const Delta_complex& dc = P.complex();
   const Halfedge_index h0 = dc.halfedge(f), h1 = dc.next(h0), h2 = dc.next(h1);
   const std::array<Real, 3> L{P.current_log_length(h0), P.current_log_length(h1), P.current_log_length(h2)};
   Triangle_corners<Real> c;
-  if (!triangle_corners_from_logs(L, c))
-    throw Invalid_geometry("conformal_equivalence: face " + std::to_string(f.idx()) +
-                           " of the decorated Delaunay triangulation fails the triangle inequality in the number "
-                           "type of the solver (rounding of extreme scale factors); solve with Real = long double "
-                           "or a multiprecision type");
+  if (!triangle_corners_from_logs(L, c)) {
+    const int longest = L[0] >= L[1] && L[0] >= L[2] ? 0 : (L[1] >= L[2] ? 1 : 2);
+    for (int k = 0; k < 3; ++k) {
+      c.angle[k] = k == longest ? boost::math::constants::pi<Real>() : Real(0);
+      c.cot[k] = Real(0);
+    }
+  }
   return c;
+}
+
+// The first face of P failing the strict triangle inequality at the current
+// scale factors, or a null face.
+template <class Real>
+Face_index first_face_failing_triangle_inequality(const Penner_triangulation<Real>& P) {
+  const Delta_complex& dc = P.complex();
+  for (const Face_index f : dc.faces()) {
+    const Halfedge_index h0 = dc.halfedge(f), h1 = dc.next(h0), h2 = dc.next(h1);
+    Triangle_corners<Real> c;
+    if (!triangle_corners_from_logs(
+            std::array<Real, 3>{P.current_log_length(h0), P.current_log_length(h1), P.current_log_length(h2)}, c))
+      return f;
+  }
+  return Face_index();
 }
 
 // The angle sum at every vertex (indexed by vertex index) at the current

@@ -204,11 +204,21 @@ Conformal_equivalence_result<Real> conformal_equivalence(const Intrinsic_triangu
           (void)s;
       });
   const Face_index bad = internal::first_face_failing_triangle_inequality(result.triangulation);
-  if (bad != Face_index())
-    throw Invalid_geometry("conformal_equivalence: face " + std::to_string(bad.idx()) +
-                           " of the final decorated Delaunay triangulation fails the triangle inequality in the "
-                           "number type of the solver; solve with Real = long double or a multiprecision type, or "
-                           "check that the targets admit a flat metric");
+  if (bad != Face_index()) {
+    const Delta_complex& fc = result.triangulation.complex();
+    const Halfedge_index h = fc.halfedge(bad);
+    const bool at_border = fc.is_border(fc.opposite(h)) || fc.is_border(fc.opposite(fc.next(h))) ||
+                           fc.is_border(fc.opposite(fc.prev(h)));
+    throw Invalid_geometry(
+        "conformal_equivalence: face " + std::to_string(bad.idx()) +
+        " of the final triangulation fails the triangle inequality" +
+        (at_border ? std::string(": its corner opposite a boundary edge reached pi (the decorated Delaunay "
+                                 "triangulation of a surface with boundary needs flips across the boundary, in its "
+                                 "double, which this solver does not do); split the boundary edges of obtuse "
+                                 "boundary corners of the input, or refine it, and solve again")
+                   : std::string(" in the number type of the solver; solve with Real = long double or a "
+                                 "multiprecision type")));
+  }
   result.newton_iterations = r.iterations;
   result.ptolemy_flips = result.flips.size();
   result.max_angle_error = r.max_angle_error;

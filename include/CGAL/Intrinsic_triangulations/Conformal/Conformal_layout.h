@@ -150,9 +150,19 @@ Conformal_layout conformal_layout(const internal::Penner_triangulation<Real>& T)
     if (o == CGAL::COLLINEAR) ++out.degenerate_triangles;
   }
   for (const std::vector<Halfedge_index>& loop : internal::surface_topology(dc).border_loops) {
-    CGAL::Polygon_2<CGAL::Epick> polygon;
-    for (const Halfedge_index h : loop) polygon.push_back(point(h));
+    std::vector<Point> corners;
+    for (const Halfedge_index h : loop) corners.push_back(point(h));
+    // The traits object of Polygon_2 is empty: GCC 12 at -O3 takes the
+    // reference to it for a read of uninitialized memory.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+    const CGAL::Polygon_2<CGAL::Epick> polygon(corners.begin(), corners.end());
     if (!polygon.is_simple()) out.boundary_is_simple = false;
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
   }
   return out;
 }

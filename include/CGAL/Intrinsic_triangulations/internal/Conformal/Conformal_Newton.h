@@ -130,6 +130,8 @@ Conformal_Newton_report conformal_Newton(Penner_triangulation<Real>& P, Conforma
   update_targets();
   std::vector<Real> sums = angle_sums(P);
   double step = 1;
+  double best_error = std::numeric_limits<double>::infinity();
+  int stalled = 0;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   for (;;) {
     report.max_angle_error = max_angle_error(pb, sums);
@@ -143,9 +145,12 @@ Conformal_Newton_report conformal_Newton(Penner_triangulation<Real>& P, Conforma
 
     // The Newton direction d solves H d = -(target - sums) in double.
     std::vector<Eigen::Triplet<double>> entries;
-    conformal_Hessian(P, column, [&](long i, long j, const Real& w) {
-      entries.emplace_back(Eigen::Index(i), Eigen::Index(j), static_cast<double>(w));
-    });
+    conformal_Hessian(
+        P, column,
+        [&](long i, long j, const Real& w) {
+          entries.emplace_back(Eigen::Index(i), Eigen::Index(j), static_cast<double>(w));
+        },
+        true);
     Eigen::SparseMatrix<double> H(n, n);
     H.setFromTriplets(entries.begin(), entries.end());
     Eigen::VectorXd g(n);
@@ -159,64 +164,82 @@ Conformal_Newton_report conformal_Newton(Penner_triangulation<Real>& P, Conforma
     const Eigen::VectorXd d = ldlt.solve(-g);
     std::vector<Real> u0(n);
     for (Eigen::Index i = 0; i < n; ++i) u0[std::size_t(i)] = P.scale_factor(variable[std::size_t(i)]);
+    const std::vector<Real> target0 = pb.target;
     const Real g0 = gradient_norm(sums);
     const auto set_u = [&](const Real& t, const Eigen::VectorXd& dir) {
       for (Eigen::Index i = 0; i < n; ++i)
         P.set_scale_factor(variable[std::size_t(i)], u0[std::size_t(i)] + t * Real(dir[i]));
       report.flips += P.make_Delaunay(on_flip);
     };
+    // The targets and angle sums at a trial point; false where the circle
+    // targets do not exist (a boundary edge longer than the rest of the
+    // boundary): such a point is rejected like one that does not descend.
+    const auto trial_state = [&](std::vector<Real>& trial) {
+      try {
+        update_targets();
+      } catch (const Intrinsic_error&) {
+        pb.target = target0;
+        return false;
+      }
+      trial = angle_sums(P);
+      return true;
+    };
+    std::vector<Real> trial;
+    bool accepted = false;
 
-    // With the circle boundary the targets move with u, and the step above
+    // With the circle boundary the targets move with u, and the step of d
     // (targets held fixed) converges only linearly. The step of the whole
     // Jacobian is tried first, taken if it reduces the residual.
     if (!pb.circle_loop.empty()) {
       const std::optional<Eigen::VectorXd> full = circle_Newton_step(P, pb, column, entries, g);
       if (full) {
         set_u(Real(1), *full);
-        update_targets();
-        std::vector<Real> trial = angle_sums(P);
-        if (gradient_norm(trial) < g0) {
-          sums = std::move(trial);
-          step = 1;
-          continue;
-        }
-        set_u(Real(0), *full);
-        update_targets();
+        accepted = trial_state(trial) && gradient_norm(trial) < g0;
+        if (accepted) step = 1;
+        else pb.target = target0;
       }
     }
 
-    // Backtracking on the energy (targets fixed during the search). Near the
+    // Backtracking on the energy of the targets at u0 (Armijo's rule; slope =
+    // g.d = -g.H^-1.g is its change to first order per unit step). Near the
     // minimum the energy's change drowns in its rounding; a step is then taken
-    // when it reduces the gradient instead.
-    Real magnitude(0);
-    const Real E0 = conformal_energy(P, pb.target, pb.is_free, &magnitude);
-    Real slope(0);
-    for (Eigen::Index i = 0; i < n; ++i) slope += Real(g[i]) * Real(d[i]);
-    Real t(1);
-    bool accepted = false;
-    for (int halvings = 0; halvings < 60 && !accepted; ++halvings, t /= Real(2)) {
-      set_u(t, d);
-      const Real E1 = conformal_energy(P, pb.target, pb.is_free);
-      // slope = g.d = -g.H^-1.g: the energy's change to first order per unit step (Armijo's rule).
-      if (E1 <= E0 + Real(1e-4) * t * slope) {
-        accepted = true;
-      } else if (abs(E1 - E0) <= Real(64) * std::numeric_limits<Real>::epsilon() * magnitude) {
-        const std::vector<Real> trial = angle_sums(P);
-        accepted = gradient_norm(trial) < g0;
+    // when it reduces the residual instead.
+    if (!accepted) {
+      Real magnitude(0);
+      const Real E0 = conformal_energy(P, target0, pb.is_free, &magnitude);
+      Real slope(0);
+      for (Eigen::Index i = 0; i < n; ++i) slope += Real(g[i]) * Real(d[i]);
+      Real t(1);
+      for (int halvings = 0; halvings < 60 && !accepted; ++halvings, t /= Real(2)) {
+        set_u(t, d);
+        const Real E1 = conformal_energy(P, target0, pb.is_free);
+        const bool decrease = E1 <= E0 + Real(1e-4) * t * slope;
+        const bool within_rounding = abs(E1 - E0) <= Real(64) * std::numeric_limits<Real>::epsilon() * magnitude;
+        if (decrease || within_rounding) {
+          accepted = trial_state(trial) && (decrease || gradient_norm(trial) < g0);
+          if (!accepted) pb.target = target0;
+        }
+        if (accepted) step = static_cast<double>(t);
       }
-      if (accepted) step = static_cast<double>(t);
     }
     if (!accepted) {
-      // No decrease along the direction: rounding floor. Keep the start point.
+      // No decrease along the direction: the rounding floor. Back to u0.
       set_u(Real(0), d);
-      update_targets();
-      sums = angle_sums(P);
-      report.max_angle_error = max_angle_error(pb, sums);
+      pb.target = target0;
       report.converged = report.max_angle_error <= tolerance;
       break;
     }
-    update_targets();
-    sums = angle_sums(P);
+    sums = std::move(trial);
+    // Stagnation: ten iterations without halving the best error so far.
+    const double e = max_angle_error(pb, sums);
+    if (e < best_error / 2) {
+      best_error = e;
+      stalled = 0;
+    } else if (++stalled >= 10) {
+      report.max_angle_error = e;
+      report.converged = e <= tolerance;
+      break;
+    }
   }
   return report;
 }

@@ -149,15 +149,20 @@ Real conformal_energy(const Penner_triangulation<Real>& P, const std::vector<Rea
 
 // The entries of the energy's Hessian among the free vertices (column[v] their
 // numbers, -1 for the others): the cotan Laplacian, weight cot(alpha) / 2 per
-// corner opposite an edge, written as (row, column, value) by `add`.
+// corner opposite an edge, written as (row, column, value) by `add`. With
+// `clamp_border`, a border edge's weight is at least 0: its one cotangent is
+// negative when the angle opposite is obtuse, and the matrix then indefinite
+// (the disk is not its own double, whose flips would remove such corners).
 template <class Real, class Add>
-void conformal_Hessian(const Penner_triangulation<Real>& P, const std::vector<long>& column, Add&& add) {
+void conformal_Hessian(const Penner_triangulation<Real>& P, const std::vector<long>& column, Add&& add,
+                       bool clamp_border = false) {
   const Delta_complex& dc = P.complex();
   for (const Face_index f : dc.faces()) {
     const Triangle_corners<Real> c = face_corners(P, f);
     Halfedge_index h = dc.halfedge(f);
     for (int k = 0; k < 3; ++k, h = dc.next(h)) {
-      const Real w = c.cot[k] / Real(2);
+      Real w = c.cot[k] / Real(2);
+      if (clamp_border && w < Real(0) && dc.is_border(Delta_complex::opposite(h))) w = Real(0);
       const long i = column[dc.source(h).idx()], j = column[dc.target(h).idx()];
       if (i >= 0) add(i, i, w);
       if (j >= 0) add(j, j, w);

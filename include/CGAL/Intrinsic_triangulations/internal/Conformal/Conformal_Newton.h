@@ -143,25 +143,37 @@ Conformal_Newton_report conformal_Newton(Penner_triangulation<Real>& P, Conforma
     if (report.iterations >= max_iterations || n == 0) break;
     ++report.iterations;
 
-    // The Newton direction d solves H d = -(target - sums) in double.
-    std::vector<Eigen::Triplet<double>> entries;
-    conformal_Hessian(
-        P, column,
-        [&](long i, long j, const Real& w) {
-          entries.emplace_back(Eigen::Index(i), Eigen::Index(j), static_cast<double>(w));
-        },
-        true);
-    Eigen::SparseMatrix<double> H(n, n);
-    H.setFromTriplets(entries.begin(), entries.end());
+    // The Newton direction d solves H d = -(target - sums) in double, H the
+    // exact Hessian; where it is not a descent direction (H indefinite: an
+    // obtuse corner opposite a boundary edge), H with those weights clamped.
     Eigen::VectorXd g(n);
     for (Eigen::Index i = 0; i < n; ++i)
       g[i] = static_cast<double>(pb.target[variable[std::size_t(i)].idx()] - sums[variable[std::size_t(i)].idx()]);
-    ldlt.compute(H);  // the pattern changes with the flips
-    if (ldlt.info() != Eigen::Success)
+    const auto Hessian_entries = [&](bool clamp) {
+      std::vector<Eigen::Triplet<double>> out;
+      conformal_Hessian(
+          P, column,
+          [&](long i, long j, const Real& w) { out.emplace_back(Eigen::Index(i), Eigen::Index(j), static_cast<double>(w)); },
+          clamp);
+      return out;
+    };
+    const auto Newton_direction = [&](const std::vector<Eigen::Triplet<double>>& e) -> std::optional<Eigen::VectorXd> {
+      Eigen::SparseMatrix<double> H(n, n);
+      H.setFromTriplets(e.begin(), e.end());
+      ldlt.compute(H);  // the pattern changes with the flips
+      if (ldlt.info() != Eigen::Success) return std::nullopt;
+      Eigen::VectorXd x = ldlt.solve(-g);
+      if (!x.allFinite() || !(x.dot(g) < 0)) return std::nullopt;
+      return x;
+    };
+    const std::vector<Eigen::Triplet<double>> entries = Hessian_entries(false);
+    std::optional<Eigen::VectorXd> direction = Newton_direction(entries);
+    if (!direction) direction = Newton_direction(Hessian_entries(true));
+    if (!direction)
       throw Non_termination("conformal_equivalence: the cotan Laplacian of the current metric could not be "
-                            "factorized (a vertex without a fixed neighbour path?); fix a scale factor in each "
-                            "component");
-    const Eigen::VectorXd d = ldlt.solve(-g);
+                            "factorized (degenerate faces cut the surface apart?); solve with a wider Real, or "
+                            "refine the input first");
+    const Eigen::VectorXd& d = *direction;
     std::vector<Real> u0(n);
     for (Eigen::Index i = 0; i < n; ++i) u0[std::size_t(i)] = P.scale_factor(variable[std::size_t(i)]);
     const std::vector<Real> target0 = pb.target;

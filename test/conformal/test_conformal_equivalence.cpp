@@ -453,7 +453,7 @@ TEST(ConformalCorpusSlow, GenusZeroDisksWithTheCircleBoundary) {
   const std::string dir = INTRINSIC_CGAL_MESHES_DIR;
   const std::vector<std::string> files = intrinsic_test::corpus_files(dir);
   if (files.empty()) GTEST_SKIP() << "no corpus at " << dir;
-  std::size_t disks = 0, solved = 0, not_converged = 0, refused = 0;
+  std::size_t disks = 0, solved = 0, not_converged = 0, refused = 0, fixed_solved = 0, fixed_refused = 0;
   for (const std::string& name : files) {
     Mesh m;
     try {
@@ -486,6 +486,21 @@ TEST(ConformalCorpusSlow, GenusZeroDisksWithTheCircleBoundary) {
     const auto& r = *result;
     const IT::Conformal_layout lay = IT::conformal_layout(r);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    // The fixed boundary lengths on the same mesh, the same rules.
+    try {
+      const auto f = IT::conformal_equivalence(*t, IT::Conformal_target::disk(IT::Disk_boundary::fixed_lengths),
+                                               IT::parameters::angle_tolerance(1e-10));
+      const IT::Conformal_layout fl = IT::conformal_layout(f);
+      fixed_solved += f.converged;
+      if (f.converged) {
+        EXPECT_LE(f.max_angle_error, 1e-9);
+        EXPECT_EQ(fl.flipped_triangles, 0u);
+        EXPECT_EQ(fl.degenerate_triangles, 0u);
+        EXPECT_TRUE(fl.boundary_is_simple);
+      }
+    } catch (const IT::Intrinsic_error&) {
+      ++fixed_refused;
+    }
     std::cout << "[ corpus  ] " << name << ": " << t->number_of_vertices() << " vertices, converged " << r.converged
               << ", " << r.newton_iterations << " Newton iterations, " << r.ptolemy_flips << " flips, angle error "
               << r.max_angle_error << ", flipped " << lay.flipped_triangles << ", degenerate "
@@ -506,7 +521,8 @@ TEST(ConformalCorpusSlow, GenusZeroDisksWithTheCircleBoundary) {
     EXPECT_LT(circle_deviation(r.triangulation.complex(), lay), 1e-9);
   }
   std::cout << "[ corpus  ] " << disks << " genus-0 one-boundary meshes: " << solved << " solved, " << not_converged
-            << " not converged, " << refused << " refused\n";
+            << " not converged, " << refused << " refused with the circle boundary; with fixed boundary lengths "
+            << fixed_solved << " solved, " << fixed_refused << " refused (of those the circle did not refuse)\n";
   EXPECT_GT(solved, 0u);
 }
 

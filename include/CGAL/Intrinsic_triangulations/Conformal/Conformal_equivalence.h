@@ -195,14 +195,28 @@ Conformal_equivalence_result<Real> conformal_equivalence(const Intrinsic_triangu
   internal::Conformal_problem<Real> pb = internal::conformal_problem(result.triangulation, target);
   for (const auto& [v, u] : target.fixed_scale_factors) result.triangulation.set_scale_factor(v, Real(u));
 
-  const internal::Conformal_Newton_report r = internal::conformal_Newton(
-      result.triangulation, pb, tolerance, max_iterations, [&](Edge_index e) { result.flips.push_back(e); },
-      [&](const internal::Conformal_Newton_state& s) {
-        if constexpr (internal::reports_progress_v<decltype(progress)>)
-          progress(Conformal_progress{s.iteration, s.max_angle_error, s.ptolemy_flips, s.step});
-        else
-          (void)s;
-      });
+  std::size_t iterations = 0, flips_before = 0;
+  const auto solve = [&](internal::Conformal_problem<Real>& problem) {
+    return internal::conformal_Newton(
+        result.triangulation, problem, tolerance, max_iterations, [&](Edge_index e) { result.flips.push_back(e); },
+        [&](const internal::Conformal_Newton_state& s) {
+          if constexpr (internal::reports_progress_v<decltype(progress)>)
+            progress(Conformal_progress{iterations + s.iteration, s.max_angle_error, flips_before + s.ptolemy_flips,
+                                        s.step});
+          else
+            (void)s;
+        });
+  };
+  if (!pb.circle_loop.empty()) {
+    // The circle's targets move with the boundary lengths, and from u = 0
+    // Newton often stalls; from the flat disk with the boundary lengths kept
+    // (a convex problem) it converges more often: that disk first.
+    internal::Conformal_problem<Real> fixed =
+        internal::conformal_problem(result.triangulation, Conformal_target::disk(Disk_boundary::fixed_lengths));
+    iterations = solve(fixed).iterations;
+    flips_before = result.flips.size();
+  }
+  const internal::Conformal_Newton_report r = solve(pb);
   const Face_index bad = internal::first_face_failing_triangle_inequality(result.triangulation);
   if (bad != Face_index()) {
     const Delta_complex& fc = result.triangulation.complex();
@@ -219,7 +233,7 @@ Conformal_equivalence_result<Real> conformal_equivalence(const Intrinsic_triangu
                    : std::string(" in the number type of the solver; solve with Real = long double or a "
                                  "multiprecision type")));
   }
-  result.newton_iterations = r.iterations;
+  result.newton_iterations = iterations + r.iterations;
   result.ptolemy_flips = result.flips.size();
   result.max_angle_error = r.max_angle_error;
   result.converged = r.converged;

@@ -20,6 +20,7 @@
 #include "command_path.h"
 #include "command_refine.h"
 #include "command_simplify.h"
+#include "command_parameterize.h"
 #include "command_view.h"
 #include "error_hints.h"
 
@@ -52,6 +53,7 @@ constexpr const char* usage_text =
     "  distance IN --source V[,V...] [--refine DEG] [--out DIST.csv]  heat-method geodesic distances\n"
     "  batch MANIFEST --command \"SUBCOMMAND [OPTIONS]\" --out RESULTS.jsonl  a subcommand on every mesh of a list\n"
     "  path IN --from A --to B [--out PATH.obj]  a geodesic path by FlipOut\n"
+    "  parameterize IN --target disk [--boundary circle|fixed]  a discrete conformal map of a disk\n"
     "  help [COMMAND]          print this help (or the help of COMMAND)\n"
     "\n"
     "  --help, -h              print this help\n"
@@ -105,6 +107,10 @@ int run(int argc, char** argv) {
         std::cout << view_usage_text;
         return 0;
       }
+      if (topic == "parameterize") {
+        std::cout << parameterize_usage_text;
+        return 0;
+      }
       if (topic == "batch") {
         std::cout << batch_usage_text;
         return 0;
@@ -126,6 +132,7 @@ int run(int argc, char** argv) {
   if (cmd == "distance") return command_distance(argc, argv);
   if (cmd == "batch") return command_batch(argc, argv);
   if (cmd == "path") return command_path(argc, argv);
+  if (cmd == "parameterize") return command_parameterize(argc, argv);
   if (cmd.size() > 1 && cmd[0] == '-') throw Usage_error("unknown option '" + std::string(cmd) + "' (try 'intrinsic --help')");
   throw Usage_error("unknown command '" + std::string(cmd) + "' (expected delaunay, refine, simplify, view or help)");
 }

@@ -168,8 +168,12 @@ Conformal_problem<Real> conformal_problem(const Penner_triangulation<Real>& P, c
 ///   `1e-12`), `max_newton_iterations()` (default 200), `progress()` (a callback
 ///   `void(const Conformal_progress&)`).
 /// \throws Invalid_argument when the target does not fit the surface (topology, Gauss-Bonnet, sizes, signs).
-/// \throws Invalid_geometry when a face of the decorated Delaunay triangulation fails the triangle
-///   inequality in `Real` (extreme scale factors: use a wider `Real`).
+/// With `Disk_boundary::circle` the solve starts from the solution with the boundary lengths kept.
+/// `flips` also holds the flips of rejected trial steps of the line search (they are part of the
+/// connectivity's history). A boundary edge is never flipped (the solver does not work on the disk's double).
+/// \throws Invalid_geometry when a face of the final triangulation fails the triangle inequality: a corner
+///   opposite a boundary edge that reached pi, or rounding of extreme scale factors (use a wider `Real`).
+/// \throws Non_termination when no Newton matrix can be factorized.
 template <class Real = double, class Traits, class Correspondence,
           class NamedParameters = parameters::Default_named_parameters>
 Conformal_equivalence_result<Real> conformal_equivalence(const Intrinsic_triangulation<Traits, Correspondence>& t,

@@ -120,9 +120,13 @@ Conformal_Newton_report conformal_Newton(Penner_triangulation<Real>& P, Conforma
   const auto update_targets = [&] {
     if (!pb.circle_loop.empty()) inscribed_polygon_targets(P, pb.circle_loop, pb.target);
   };
+  // The squared residual over every vertex with a target, pinned ones included:
+  // with the circle, the equations of the free vertices alone have solutions
+  // that are none of the whole system.
   const auto gradient_norm = [&](const std::vector<Real>& sums) -> Real {
     Real s(0);
-    for (const Vertex_index v : variable) s += (pb.target[v.idx()] - sums[v.idx()]) * (pb.target[v.idx()] - sums[v.idx()]);
+    for (const Vertex_index v : dc.vertices())
+      if (pb.has_target[v.idx()]) s += (pb.target[v.idx()] - sums[v.idx()]) * (pb.target[v.idx()] - sums[v.idx()]);
     return s;
   };
 

@@ -1,118 +1,251 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// The `parameterize` subcommand of the `intrinsic` CLI (what it shares with
-// the other commands is in cli_common.h):
+// The `parameterize` subcommand of the `intrinsic` tool:
 //
-//   intrinsic parameterize IN --target disk [--boundary circle|fixed]
-//                             [--kernel filtered|double|exact] [--mollify]
-//                             [--no-repair] [--allow-non-manifold] [--time-limit S]
+//   intrinsic parameterize IN --target disk|sphere|cones [--boundary circle|fixed]
+//                          [--cones N | --cone-vertices V:ANGLE,...]
+//                          [--out OUT.obj] [--common-subdivision CS.ply] [--kernel K] [--mollify]
 //
-// Reads IN, builds its intrinsic triangulation, computes the discrete
-// conformal map of the disk (conformal_equivalence, doc/conformal.md), lays
-// it out (conformal_layout) and prints one JSON line.
+// The discrete conformal map (Conformal/Conformal_equivalence.h: Newton on the
+// scale factors, Ptolemy flips), its flat layout, and its common subdivision
+// with the input with the map's points on both (Conformal/
+// Conformal_common_subdivision.h: projective interpolation).
+
 #ifndef INTRINSIC_CLI_COMMAND_PARAMETERIZE_H
 #define INTRINSIC_CLI_COMMAND_PARAMETERIZE_H
 
 #include "cli_common.h"
 
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/copy_common_subdivision.h>
+#include <CGAL/Intrinsic_triangulations/Conformal/Conformal_common_subdivision.h>
 #include <CGAL/Intrinsic_triangulations/Conformal/Conformal_equivalence.h>
 #include <CGAL/Intrinsic_triangulations/Conformal/Conformal_layout.h>
+#include <CGAL/Intrinsic_triangulations/Conformal/write_conformal_OBJ.h>
+#include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
 
 namespace {
 
 constexpr const char* parameterize_usage_text =
-    "usage: intrinsic parameterize IN --target disk [--boundary circle|fixed]\n"
-    "                              [--kernel filtered|double|exact] [options]\n"
+    "usage: intrinsic parameterize IN --target disk|sphere|cones [--boundary circle|fixed]\n"
+    "                              [--cones N | --cone-vertices V:ANGLE,...]\n"
+    "                              [--out OUT.obj] [--common-subdivision CS.ply]\n"
+    "                              [--kernel filtered|double|exact]\n"
     "\n"
-    "Discrete conformal map (Gillespie, Springborn & Crane 2021) of the disk IN\n"
-    "(connected, one boundary loop, genus 0): log scale factors by Newton's method\n"
-    "on Springborn's energy, the triangulation kept decorated Delaunay by Ptolemy\n"
-    "flips, then the flat metric laid out in the plane.\n"
+    "Reads the surface mesh IN and computes its discrete conformal map to the\n"
+    "target (Gillespie, Springborn & Crane 2021): log scale factors by Newton's\n"
+    "method, the triangulation kept Delaunay by Ptolemy flips, the correspondence\n"
+    "with the input through integer coordinates; prints one JSON line on stdout.\n"
     "\n"
-    "  --target disk              the target (required); sphere and cones are not\n"
-    "                             available yet\n"
-    "  --boundary circle|fixed    the boundary vertices on a circle (default), or\n"
-    "                             the boundary lengths kept\n"
-    "  --kernel K                 number traits of the input lengths: 'filtered'\n"
-    "                             (default), 'double' or 'exact'\n"
-    "  --mollify, --no-repair, --allow-non-manifold, --time-limit S\n"
-    "                             as for 'intrinsic delaunay'\n"
-    "  --help, -h                 print this help\n"
+    "options:\n"
+    "  --target T              'disk' (a mesh with one boundary loop, genus 0, laid\n"
+    "                          out flat in the plane); 'sphere' and 'cones' are not\n"
+    "                          available yet\n"
+    "  --boundary B            for 'disk': 'circle' (default: the boundary vertices on\n"
+    "                          a circle) or 'fixed' (the boundary edges keep their\n"
+    "                          lengths)\n"
+    "  --out FILE, -o FILE     write the map on the common subdivision of the input\n"
+    "                          and the final triangulation as OBJ: 'v' the points on\n"
+    "                          the input, 'vt' the texture coordinates (the layout\n"
+    "                          scaled into the unit square, its aspect kept), faces\n"
+    "                          'f v/vt ...' (the subdivision's polygons)\n"
+    "  --common-subdivision FILE  write the common subdivision on the input (OFF, OBJ,\n"
+    "                          PLY or STL by its extension)\n"
+    "  --kernel K              'filtered' (default), 'double' or 'exact': the traits\n"
+    "                          of the input's triangulation (the solve is in double)\n"
+    "  --mollify, --no-repair, --allow-non-manifold, --time-limit S, --progress\n"
+    "                          as for 'intrinsic delaunay'\n"
+    "  --help, -h              print this help\n"
     "\n"
-    "Output: one JSON object on stdout with the keys command, input, vertices,\n"
-    "cone_vertices (0: a disk has no cones), boundary, converged, ptolemy_flips,\n"
-    "newton_iterations, max_angle_error (radians), flipped_triangles,\n"
-    "degenerate_triangles, simple_boundary, time_ms (load, build, solve, layout,\n"
-    "total). The map itself is not written (no --out yet).\n";
+    "JSON keys: command, input, format, kernel, target, boundary, vertices,\n"
+    "cone_vertices (0: a disk has none), converged, ptolemy_flips,\n"
+    "newton_iterations, max_angle_error (radians), flipped_triangles and\n"
+    "degenerate_triangles (final faces clockwise or flat in the layout),\n"
+    "simple_boundary, common_subdivision_faces and flipped_polygons (with --out or\n"
+    "--common-subdivision: the subdivision's polygons with a clockwise corner in\n"
+    "uv), out, common_subdivision, time_ms {load, build, mollify, solve, layout,\n"
+    "common_subdivision, write, total}. A map that did not converge is not written.\n";
 
 struct Parameterize_options {
   Common_options base;
   std::string target;
-  std::string boundary = "circle";
+  IT::Disk_boundary boundary = IT::Disk_boundary::circle;
+  std::string common_subdivision;
 };
 
 // Parses the arguments of `parameterize`; returns false if help was asked for.
 inline bool parse_parameterize(int argc, char** argv, Parameterize_options& opt) {
+  Common_options& b = opt.base;
+  bool have_boundary = false, have_cones = false;
   const bool parsed = parse_arguments(
-      argc, argv, "parameterize", "intrinsic parameterize IN --target disk", opt.base.input,
+      argc, argv, "parameterize", "intrinsic parameterize IN --target disk|sphere|cones [options]", b.input,
       [&](std::string_view a, int& i) {
         if (matches_option(a, "--target")) {
           opt.target = option_value(a, "--target", i, argc, argv);
-          if (opt.target == "sphere" || opt.target == "cones")
-            throw Usage_error("'--target " + opt.target + "' is not available yet (only '--target disk')");
-          if (opt.target != "disk")
-            throw Usage_error("unknown target '" + opt.target + "' (expected disk)");
+          if (opt.target != "disk" && opt.target != "sphere" && opt.target != "cones")
+            throw Usage_error("bad value '" + opt.target + "' for '--target' (expected disk, sphere or cones)");
         } else if (matches_option(a, "--boundary")) {
-          opt.boundary = option_value(a, "--boundary", i, argc, argv);
-          if (opt.boundary != "circle" && opt.boundary != "fixed")
-            throw Usage_error("unknown boundary '" + opt.boundary + "' (expected circle or fixed)");
-        } else if (matches_option(a, "--out") || a == "-o") {
-          throw Usage_error("'parameterize' writes no map yet (no '--out')");
+          const std::string v = option_value(a, "--boundary", i, argc, argv);
+          if (v == "circle") opt.boundary = IT::Disk_boundary::circle;
+          else if (v == "fixed") opt.boundary = IT::Disk_boundary::fixed_lengths;
+          else throw Usage_error("bad value '" + v + "' for '--boundary' (expected circle or fixed)");
+          have_boundary = true;
+        } else if (matches_option(a, "--cones") || matches_option(a, "--cone-vertices")) {
+          option_value(a, matches_option(a, "--cones") ? "--cones" : "--cone-vertices", i, argc, argv);
+          have_cones = true;
+        } else if (matches_option(a, "--common-subdivision")) {
+          opt.common_subdivision = option_value(a, "--common-subdivision", i, argc, argv);
         } else {
-          return parse_common_option(a, i, argc, argv, opt.base, Kernel_options::kernel_only);
+          return parse_common_option(a, i, argc, argv, b, Kernel_options::kernel_only);
         }
         return true;
       });
-  if (parsed && opt.target.empty()) throw Usage_error("missing '--target disk' for 'parameterize'");
-  return parsed;
+  if (!parsed) return false;
+  if (opt.target.empty())
+    throw Usage_error("missing '--target disk|sphere|cones' for 'parameterize' (use '--target disk' for a mesh "
+                      "with one boundary loop)");
+  if (opt.target != "disk")
+    throw Usage_error("'--target " + opt.target + "' is not available yet; use '--target disk' (a mesh with one "
+                      "boundary loop)");
+  if (have_cones) throw Usage_error("'--cones' and '--cone-vertices' go with '--target cones', not available yet");
+  (void)have_boundary;
+  return true;
+}
+
+// The layout's uv scaled into the unit square (aspect kept), per halfedge.
+inline std::vector<std::array<double, 2>> unit_square_uv(const std::vector<std::array<double, 2>>& uv) {
+  double lo[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  double hi[2] = {-lo[0], -lo[1]};
+  for (const auto& p : uv)
+    for (int k = 0; k < 2; ++k)
+      if (std::isfinite(p[k])) {
+        lo[k] = (std::min)(lo[k], p[k]);
+        hi[k] = (std::max)(hi[k], p[k]);
+      }
+  const double extent = (std::max)(hi[0] - lo[0], hi[1] - lo[1]);
+  const double s = extent > 0 ? 1.0 / extent : 1.0;
+  std::vector<std::array<double, 2>> out(uv.size());
+  for (std::size_t h = 0; h < uv.size(); ++h) out[h] = {(uv[h][0] - lo[0]) * s, (uv[h][1] - lo[1]) * s};
+  return out;
+}
+
+// Polygons of the map with a corner that does not turn left in uv (exact orientation).
+inline std::size_t count_flipped_polygons(const IT::Conformal_map_polygons& m) {
+  using P = CGAL::Epick::Point_2;
+  std::size_t flipped = 0;
+  for (std::size_t f = 0; f < m.number_of_faces(); ++f) {
+    const std::size_t b = m.face_offsets[f], n = m.face_offsets[f + 1] - b;
+    bool ok = n >= 3;
+    for (std::size_t k = 0; k < n && ok; ++k) {
+      const auto& p = m.corner_uv[b + k];
+      const auto& q = m.corner_uv[b + (k + 1) % n];
+      const auto& r = m.corner_uv[b + (k + 2) % n];
+      // A crossing on a straight side is collinear with its neighbours: only a right turn is a fold.
+      ok = CGAL::orientation(P(p[0], p[1]), P(q[0], q[1]), P(r[0], r[1])) != CGAL::RIGHT_TURN;
+    }
+    flipped += !ok;
+  }
+  return flipped;
 }
 
 template <class Traits>
-std::string run_parameterize(const Parameterize_options& opt, const Loaded_input& in) {
-  using Tri = IT::Intrinsic_triangulation<Traits>;
+std::string run_parameterize(const Parameterize_options& opt, const Output_files& outputs, const Loaded_input& in) {
+  using Tri = IT::Intrinsic_triangulation<Traits, IT::Integer_coordinates<Traits>>;
   const Common_options& b = opt.base;
   Step_times time(in.load_ms);
 
+  Time_limit::set_phase("building the triangulation");
   auto t0 = Clock::now();
-  Tri tr(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
-  prepare_input(tr, b, in.scale, t0, time, After_mollify::require_nondegenerate);
+  Tri t(in.mesh, CGAL::parameters::default_values(), IT::Geometry_check::allow_degenerate_faces);
+  prepare_input(t, b, in.scale, t0, time, After_mollify::require_nondegenerate);
 
-  Time_limit::set_phase("computing the conformal map");
+  Time_limit::set_phase("solving for the scale factors");
   t0 = Clock::now();
-  const auto r = IT::conformal_equivalence(
-      tr, IT::Conformal_target::disk(opt.boundary == "circle" ? IT::Disk_boundary::circle
-                                                               : IT::Disk_boundary::fixed_lengths));
+  const IT::Conformal_equivalence_result<double> r =
+      IT::conformal_equivalence(t, IT::Conformal_target::disk(opt.boundary));
   time.add("solve", t0);
+  const bool subdivide = !b.out.empty() || !opt.common_subdivision.empty();
+  // A map that did not converge is not written (the JSON line alone says converged: false).
+  if (!r.converged && subdivide)
+    throw IT::Intrinsic_error("the conformal map did not converge (largest angle error " +
+                              std::to_string(r.max_angle_error) + " rad after " +
+                              std::to_string(r.newton_iterations) + " Newton iterations), nothing written" +
+                              (opt.boundary == IT::Disk_boundary::circle ? "; try '--boundary fixed'" : ""));
+
+  Time_limit::set_phase("laying out the map");
   t0 = Clock::now();
-  const IT::Conformal_layout lay = IT::conformal_layout(r);
+  const IT::Conformal_layout layout = IT::conformal_layout(r);
   time.add("layout", t0);
+
+  std::size_t subdivision_faces = 0, flipped_polygons = 0;
+  if (subdivide) {
+    Time_limit::set_phase("building the common subdivision");
+    t0 = Clock::now();
+    Tri replayed = t;
+    IT::replay_conformal_flips(replayed, std::span<const IT::Edge_index>(r.flips), r.triangulation);
+    const auto sub = IT::make_conformal_common_subdivision(replayed, r.triangulation);
+    std::vector<std::array<double, 3>> points;
+    points.reserve(in.mesh.number_of_vertices());
+    for (const Mesh::Vertex_index v : in.mesh.vertices()) {
+      const auto& p = in.mesh.point(v);
+      points.push_back({in.scale.to_file(p.x()), in.scale.to_file(p.y()), in.scale.to_file(p.z())});
+    }
+    const std::vector<std::array<double, 2>> uv = unit_square_uv(layout.halfedge_uv);
+    const IT::Conformal_map_polygons map = IT::conformal_map_polygons(sub, replayed, points, uv);
+    subdivision_faces = map.number_of_faces();
+    flipped_polygons = count_flipped_polygons(map);
+    time.add("common_subdivision", t0);
+
+    t0 = Clock::now();
+    if (!b.out.empty())
+      outputs.write(b.out, [&](const std::string& path) {
+        std::ofstream f(path, std::ios::binary);
+        IT::write_conformal_OBJ(f, map);
+        if (!f.flush()) throw IT::Intrinsic_error("cannot write '" + b.out + "'");
+      });
+    if (!opt.common_subdivision.empty()) {
+      const auto sub_points = IT::common_subdivision_points(sub, in.mesh);
+      Mesh out;
+      IT::copy_common_subdivision(sub, sub_points, out);
+      scale_to_file(out, in.scale);
+      outputs.write(opt.common_subdivision, [&](const std::string& path) {
+        if (!CGAL::IO::write_polygon_mesh(path, out, CGAL::parameters::stream_precision(17)))
+          throw IT::Intrinsic_error("cannot write the common subdivision");
+      });
+    }
+    time.add("write", t0);
+  }
 
   Json_object j;
   j.str("command", "parameterize")
       .str("input", b.input)
+      .str("format", in.report.format)
       .str("kernel", Traits::name())
       .str("target", opt.target)
-      .str("boundary", opt.boundary)
-      .num("vertices", tr.number_of_vertices())
+      .str("boundary", opt.boundary == IT::Disk_boundary::circle ? "circle" : "fixed")
+      .num("vertices", t.number_of_vertices())
       .num("cone_vertices", std::size_t(0))
       .boolean("converged", r.converged)
       .num("ptolemy_flips", r.ptolemy_flips)
       .num("newton_iterations", r.newton_iterations)
       .real("max_angle_error", r.max_angle_error)
-      .num("flipped_triangles", lay.flipped_triangles)
-      .num("degenerate_triangles", lay.degenerate_triangles)
-      .boolean("simple_boundary", lay.boundary_is_simple);
+      .num("flipped_triangles", layout.flipped_triangles)
+      .num("degenerate_triangles", layout.degenerate_triangles)
+      .boolean("simple_boundary", layout.boundary_is_simple);
+  if (subdivide) j.num("common_subdivision_faces", subdivision_faces).num("flipped_polygons", flipped_polygons);
+  if (!b.out.empty()) j.str("out", b.out);
+  if (!opt.common_subdivision.empty()) j.str("common_subdivision", opt.common_subdivision);
   return finish_json(j, in, time);
 }
 
@@ -122,8 +255,10 @@ inline int command_parameterize(int argc, char** argv) {
     std::cout << parameterize_usage_text;
     return 0;
   }
+  Output_files outputs(opt.base.input, {{"--out", opt.base.out}, {"--common-subdivision", opt.common_subdivision}});
   return run_on_input(opt.base, [&](const Loaded_input& in) {
-    return dispatch_traits(opt.base, [&]<class Traits>() { return run_parameterize<Traits>(opt, in); });
+    return outputs.commit(
+        dispatch_traits(opt.base, [&]<class Traits>() { return run_parameterize<Traits>(opt, outputs, in); }));
   });
 }
 

@@ -33,7 +33,7 @@
 namespace CGAL {
 namespace Intrinsic_triangulations {
 
-/// \ingroup PkgIntrinsicTriangulationsRef
+/// \ingroup PkgIntrinsicTriangulationsConformal
 /// What the hyperbolic crossings measured (`make_conformal_common_subdivision()`).
 struct Conformal_crossing_report {
   std::size_t arcs = 0;              ///< final edges crossing the input (strips laid out, each from both ends)
@@ -44,7 +44,7 @@ struct Conformal_crossing_report {
   double max_strip_log_length_error = 0;
 };
 
-/// \ingroup PkgIntrinsicTriangulationsRef
+/// \ingroup PkgIntrinsicTriangulationsConformal
 ///
 /// The common subdivision of the input and the final triangulation of a
 /// conformal map, `replayed` being the input with integer coordinates after
@@ -107,7 +107,7 @@ Common_subdivision<Intrinsic_triangulation<Traits, Integer_coordinates<Traits>>>
   return s;
 }
 
-/// \ingroup PkgIntrinsicTriangulationsRef
+/// \ingroup PkgIntrinsicTriangulationsConformal
 ///
 /// A conformal map on its common subdivision: polygons (the subdivision's
 /// faces, counterclockwise), each corner with its subdivision vertex, its
@@ -123,7 +123,7 @@ struct Conformal_map_polygons {
   std::size_t number_of_faces() const { return face_offsets.size() - 1; }
 };
 
-/// \ingroup PkgIntrinsicTriangulationsRef
+/// \ingroup PkgIntrinsicTriangulationsConformal
 ///
 /// The map on the common subdivision `s` (from
 /// `make_conformal_common_subdivision()`): each vertex's point on the input
@@ -198,7 +198,7 @@ Conformal_map_polygons conformal_map_polygons(const Common_subdivision<Tri>& s, 
   return m;
 }
 
-/// \ingroup PkgIntrinsicTriangulationsRef
+/// \ingroup PkgIntrinsicTriangulationsConformal
 ///
 /// The whole correspondence in one call: `input` (the conformal map's input
 /// with integer coordinates, unchanged since built) copied,

@@ -24,14 +24,14 @@
 namespace CGAL {
 namespace Intrinsic_triangulations {
 
-/// \ingroup PkgIntrinsicTriangulationsRef
+/// \ingroup PkgIntrinsicTriangulationsConformal
 /// What `replay_conformal_flips()` measured.
 struct Conformal_replay_report {
   std::size_t flips = 0;               ///< flips replayed
   double max_log_length_deviation = 0; ///< max |replayed - final| of the per-edge log lengths without scale factors
 };
 
-/// \ingroup PkgIntrinsicTriangulationsRef
+/// \ingroup PkgIntrinsicTriangulationsConformal
 ///
 /// Replays the Ptolemy flips `flips` of a conformal map (in order, as the
 /// solver made them on its input) on `t`, an intrinsic triangulation with

@@ -20,7 +20,7 @@
 namespace CGAL {
 namespace Intrinsic_triangulations {
 
-/// \ingroup PkgIntrinsicTriangulationsRef
+/// \ingroup PkgIntrinsicTriangulationsConformal
 ///
 /// Writes `m` as OBJ text: one `v x y z` per subdivision vertex (its point
 /// on the input, in vertex order), one `vt u v` per distinct pair (vertex,

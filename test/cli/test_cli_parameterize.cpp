@@ -1,0 +1,157 @@
+// Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// `intrinsic parameterize`: its JSON line, its OBJ (read here from the format
+// doc/cli.md describes: `v` on the input, `vt` in the unit square, polygonal
+// faces `f v/vt ...`, every one counterclockwise in uv, the polygons tiling
+// the input's area), its common subdivision file, and its errors.
+
+#include "cli_test_helpers.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace cli_test;
+using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
+
+struct Obj_map {
+  std::vector<std::array<double, 3>> v;
+  std::vector<std::array<double, 2>> vt;
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> f;  // (v, vt) per corner, from 0
+};
+
+// An OBJ reader from the format's description: 'v x y z', 'vt u v', 'f a/b c/d ...' (1-based).
+Obj_map read_obj(const fs::path& p) {
+  Obj_map m;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    std::string tag;
+    s >> tag;
+    if (tag == "v") {
+      std::array<double, 3> x{};
+      s >> x[0] >> x[1] >> x[2];
+      m.v.push_back(x);
+    } else if (tag == "vt") {
+      std::array<double, 2> x{};
+      s >> x[0] >> x[1];
+      m.vt.push_back(x);
+    } else if (tag == "f") {
+      std::vector<std::pair<std::size_t, std::size_t>> face;
+      std::string corner;
+      while (s >> corner) {
+        const std::size_t slash = corner.find('/');
+        face.emplace_back(std::stoul(corner.substr(0, slash)) - 1, std::stoul(corner.substr(slash + 1)) - 1);
+      }
+      m.f.push_back(face);
+    }
+  }
+  return m;
+}
+
+double mesh_area(const fs::path& p) {
+  Mesh m;
+  EXPECT_TRUE(CGAL::IO::read_polygon_mesh(p.string(), m)) << p;
+  return CGAL::Polygon_mesh_processing::area(m);
+}
+
+const fs::path wavy = cli_data / "wavy.off";  // a 7 x 7 height field: one boundary loop, 49 vertices
+
+TEST(CliParameterize, TheDiskOfAHeightFieldConvergesWithNoFlippedTriangle) {
+  const Cli_run r = run_cli({"parameterize", wavy.string(), "--target", "disk"});
+  SCOPED_TRACE(describe(r));
+  ASSERT_EQ(r.status, 0);
+  EXPECT_EQ(json_raw_value(r.out, "command"), "\"parameterize\"");
+  EXPECT_EQ(json_raw_value(r.out, "target"), "\"disk\"");
+  EXPECT_EQ(json_raw_value(r.out, "boundary"), "\"circle\"");
+  EXPECT_EQ(json_raw_value(r.out, "converged"), "true");
+  EXPECT_EQ(json_number(r.out, "vertices"), 49);
+  EXPECT_EQ(json_number(r.out, "cone_vertices"), 0);
+  EXPECT_LE(json_number(r.out, "max_angle_error"), 1e-9);
+  EXPECT_GE(json_number(r.out, "newton_iterations"), 1);
+  EXPECT_GE(json_number(r.out, "ptolemy_flips"), 0);
+  EXPECT_EQ(json_number(r.out, "flipped_triangles"), 0);
+  EXPECT_EQ(json_raw_value(r.out, "simple_boundary"), "true");
+  EXPECT_GE(json_number(r.out, "solve"), 0);
+
+  const Cli_run fixed = run_cli({"parameterize", wavy.string(), "--target", "disk", "--boundary", "fixed"});
+  SCOPED_TRACE(describe(fixed));
+  ASSERT_EQ(fixed.status, 0);
+  EXPECT_EQ(json_raw_value(fixed.out, "boundary"), "\"fixed\"");
+  EXPECT_EQ(json_raw_value(fixed.out, "converged"), "true");
+  EXPECT_EQ(json_number(fixed.out, "flipped_triangles"), 0);
+}
+
+TEST(CliParameterize, TheObjTilesTheInputWithCounterclockwisePolygonsInTheUnitSquare) {
+  const fs::path obj = scratch_file("map", ".obj"), cs = scratch_file("map_cs", ".off");
+  const Cli_run r = run_cli({"parameterize", wavy.string(), "--target", "disk", "--out", obj.string(),
+                             "--common-subdivision", cs.string()});
+  SCOPED_TRACE(describe(r));
+  ASSERT_EQ(r.status, 0);
+  EXPECT_EQ(json_number(r.out, "flipped_polygons"), 0);
+  const Obj_map m = read_obj(obj);
+  ASSERT_FALSE(m.f.empty());
+  EXPECT_EQ(double(m.f.size()), json_number(r.out, "common_subdivision_faces"));
+  for (const auto& t : m.vt) {
+    EXPECT_GE(t[0], -1e-12);
+    EXPECT_LE(t[0], 1 + 1e-12);
+    EXPECT_GE(t[1], -1e-12);
+    EXPECT_LE(t[1], 1 + 1e-12);
+  }
+  double area_3d = 0, area_uv = 0;
+  std::map<std::pair<std::size_t, std::size_t>, int> edge_uses;
+  for (const auto& face : m.f) {
+    ASSERT_GE(face.size(), 3u);
+    std::array<double, 3> normal{0, 0, 0};
+    double twice_uv = 0;
+    for (std::size_t k = 0; k < face.size(); ++k) {
+      const auto [a, ta] = face[k];
+      const auto [b, tb] = face[(k + 1) % face.size()];
+      ASSERT_LT(a, m.v.size());
+      ASSERT_LT(ta, m.vt.size());
+      ASSERT_LT(b, m.v.size());
+      ASSERT_LT(tb, m.vt.size());
+      const auto &p = m.v[a], &q = m.v[b];
+      normal[0] += p[1] * q[2] - p[2] * q[1];
+      normal[1] += p[2] * q[0] - p[0] * q[2];
+      normal[2] += p[0] * q[1] - p[1] * q[0];
+      twice_uv += m.vt[ta][0] * m.vt[tb][1] - m.vt[tb][0] * m.vt[ta][1];
+      ++edge_uses[{(std::min)(a, b), (std::max)(a, b)}];
+    }
+    EXPECT_GT(twice_uv, 0) << "a polygon is not counterclockwise in uv";
+    area_3d += 0.5 * std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    area_uv += 0.5 * twice_uv;
+  }
+  // The polygons tile the input (areas agree) and form a surface (every edge in one or two of them).
+  const double input_area = mesh_area(wavy);
+  EXPECT_NEAR(area_3d, input_area, 1e-9 * input_area);
+  EXPECT_GT(area_uv, 0);
+  for (const auto& [e, uses] : edge_uses) EXPECT_LE(uses, 2);
+  // The common subdivision file is the same subdivision on the input.
+  EXPECT_NEAR(mesh_area(cs), input_area, 1e-9 * input_area);
+}
+
+TEST(CliParameterize, TargetsOtherThanTheDiskAndClosedMeshesAreErrors) {
+  expect_usage_error(run_cli({"parameterize", wavy.string(), "--target", "sphere"}));
+  expect_usage_error(run_cli({"parameterize", wavy.string(), "--target", "cones"}));
+  expect_usage_error(run_cli({"parameterize", wavy.string()}));
+  expect_usage_error(run_cli({"parameterize", wavy.string(), "--target", "disk", "--boundary", "square"}));
+  expect_error({"parameterize", (cli_data / "blob.off").string(), "--target", "disk"}, "boundary");
+}
+
+} // namespace

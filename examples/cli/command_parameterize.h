@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <string>
@@ -76,6 +77,14 @@ constexpr const char* parameterize_usage_text =
     "--common-subdivision: the subdivision's polygons with a clockwise corner in\n"
     "uv), out, common_subdivision, time_ms {load, build, mollify, solve, layout,\n"
     "common_subdivision, write, total}. A map that did not converge is not written.\n";
+
+constexpr double parameterize_angle_tolerance = 1e-10;
+
+inline std::string short_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
 
 struct Parameterize_options {
   Common_options base;
@@ -172,14 +181,15 @@ std::string run_parameterize(const Parameterize_options& opt, const Output_files
 
   Time_limit::set_phase("solving for the scale factors");
   t0 = Clock::now();
-  const IT::Conformal_equivalence_result<double> r =
-      IT::conformal_equivalence(t, IT::Conformal_target::disk(opt.boundary));
+  // 1e-10 rad: below it the rounding of the angle sums of large meshes decides (the test is 1e-9).
+  const IT::Conformal_equivalence_result<double> r = IT::conformal_equivalence(
+      t, IT::Conformal_target::disk(opt.boundary), IT::parameters::angle_tolerance(parameterize_angle_tolerance));
   time.add("solve", t0);
   const bool subdivide = !b.out.empty() || !opt.common_subdivision.empty();
   // A map that did not converge is not written (the JSON line alone says converged: false).
   if (!r.converged && subdivide)
     throw IT::Intrinsic_error("the conformal map did not converge (largest angle error " +
-                              std::to_string(r.max_angle_error) + " rad after " +
+                              short_number(r.max_angle_error) + " rad after " +
                               std::to_string(r.newton_iterations) + " Newton iterations), nothing written" +
                               (opt.boundary == IT::Disk_boundary::circle ? "; try '--boundary fixed'" : ""));
 

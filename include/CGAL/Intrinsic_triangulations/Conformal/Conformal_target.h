@@ -35,9 +35,10 @@ enum class Disk_boundary {
 ///
 /// With `angle_sums()`, every vertex not in `fixed_scale_factors` has the
 /// target `angle_sum[v.idx()]` (radians, positive). Without fixed vertices the
-/// targets must satisfy Gauss-Bonnet, `sum over interior v of (2 pi - angle_sum[v])
-/// + sum over boundary v of (pi - angle_sum[v]) = 2 pi chi`, and the solution is
-/// unique up to a constant (one vertex keeps `u = 0`). With `disk()`, the surface
+/// targets must satisfy Gauss-Bonnet: the sum over interior vertices of
+/// `2 pi - angle_sum[v]` plus the sum over boundary vertices of
+/// `pi - angle_sum[v]` is `2 pi chi`, and the solution is unique up to a
+/// constant (one vertex keeps `u = 0`). With `disk()`, the surface
 /// must be a topological disk (connected, one boundary loop, genus 0).
 struct Conformal_target {
   /// The disk target, if this is one; `angle_sum` and `fixed_scale_factors` are then ignored.

@@ -1,12 +1,14 @@
 // Copyright (c) 2026 Intrinsic Triangulations for CGAL contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// `intrinsic parameterize`: its JSON line, its OBJ (read here from the format
-// doc/cli.md describes: `v` on the input, `vt` in the unit square, polygonal
-// faces `f v/vt ...`, every one counterclockwise in uv, the polygons tiling
-// the input's area), its common subdivision file, and its errors.
+// `intrinsic parameterize`: its JSON line, its OBJ (read by the reader written
+// from the format doc/cli.md describes, test/support/uv_obj_reader.h: `v` on
+// the input, `vt` in the unit square, polygonal faces `f v/vt ...`, every one
+// counterclockwise in uv, the polygons tiling the input's area), its common
+// subdivision file, and its errors.
 
 #include "cli_test_helpers.h"
+#include "support/uv_obj_reader.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -28,40 +30,9 @@ namespace {
 using namespace cli_test;
 using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
 
-struct Obj_map {
-  std::vector<std::array<double, 3>> v;
-  std::vector<std::array<double, 2>> vt;
-  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> f;  // (v, vt) per corner, from 0
-};
-
-// An OBJ reader from the format's description: 'v x y z', 'vt u v', 'f a/b c/d ...' (1-based).
-Obj_map read_obj(const fs::path& p) {
-  Obj_map m;
+intrinsic_test::Uv_obj read_obj(const fs::path& p) {
   std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream s(line);
-    std::string tag;
-    s >> tag;
-    if (tag == "v") {
-      std::array<double, 3> x{};
-      s >> x[0] >> x[1] >> x[2];
-      m.v.push_back(x);
-    } else if (tag == "vt") {
-      std::array<double, 2> x{};
-      s >> x[0] >> x[1];
-      m.vt.push_back(x);
-    } else if (tag == "f") {
-      std::vector<std::pair<std::size_t, std::size_t>> face;
-      std::string corner;
-      while (s >> corner) {
-        const std::size_t slash = corner.find('/');
-        face.emplace_back(std::stoul(corner.substr(0, slash)) - 1, std::stoul(corner.substr(slash + 1)) - 1);
-      }
-      m.f.push_back(face);
-    }
-  }
-  return m;
+  return intrinsic_test::read_uv_obj(in);
 }
 
 double mesh_area(const fs::path& p) {
@@ -104,7 +75,7 @@ TEST(CliParameterize, TheObjTilesTheInputWithCounterclockwisePolygonsInTheUnitSq
   SCOPED_TRACE(describe(r));
   ASSERT_EQ(r.status, 0);
   EXPECT_EQ(json_number(r.out, "flipped_polygons"), 0);
-  const Obj_map m = read_obj(obj);
+  const intrinsic_test::Uv_obj m = read_obj(obj);
   ASSERT_FALSE(m.f.empty());
   EXPECT_EQ(double(m.f.size()), json_number(r.out, "common_subdivision_faces"));
   for (const auto& t : m.vt) {
@@ -120,8 +91,8 @@ TEST(CliParameterize, TheObjTilesTheInputWithCounterclockwisePolygonsInTheUnitSq
     std::array<double, 3> normal{0, 0, 0};
     double twice_uv = 0;
     for (std::size_t k = 0; k < face.size(); ++k) {
-      const auto [a, ta] = face[k];
-      const auto [b, tb] = face[(k + 1) % face.size()];
+      const std::size_t a = face[k][0], ta = face[k][1];
+      const std::size_t b = face[(k + 1) % face.size()][0], tb = face[(k + 1) % face.size()][1];
       ASSERT_LT(a, m.v.size());
       ASSERT_LT(ta, m.vt.size());
       ASSERT_LT(b, m.v.size());

@@ -25,6 +25,8 @@
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <gtest/gtest.h>
 
+#include "support/uv_obj_reader.h"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -403,46 +405,17 @@ double polygon_area(const std::vector<std::array<double, 2>>& p) {
   return s / 2;
 }
 
-// An OBJ reader from the contract: v x y z, vt u v, f v/vt ... (1-based).
-struct Obj {
-  std::vector<std::array<double, 3>> v;
-  std::vector<std::array<double, 2>> vt;
-  std::vector<std::vector<std::array<std::size_t, 2>>> f;
-};
-Obj read_obj(const std::string& text) {
-  Obj o;
+// The OBJ read by the reader written from its description (test/support/uv_obj_reader.h).
+intrinsic_test::Uv_obj read_obj(const std::string& text) {
   std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream ls(line);
-    std::string tag;
-    ls >> tag;
-    if (tag == "v") {
-      std::array<double, 3> p{};
-      ls >> p[0] >> p[1] >> p[2];
-      o.v.push_back(p);
-    } else if (tag == "vt") {
-      std::array<double, 2> p{};
-      ls >> p[0] >> p[1];
-      o.vt.push_back(p);
-    } else if (tag == "f") {
-      std::vector<std::array<std::size_t, 2>> face;
-      std::string c;
-      while (ls >> c) {
-        const std::size_t slash = c.find('/');
-        face.push_back({std::stoul(c.substr(0, slash)) - 1, std::stoul(c.substr(slash + 1)) - 1});
-      }
-      o.f.push_back(face);
-    }
-  }
-  return o;
+  return intrinsic_test::read_uv_obj(in);
 }
 
 // The OBJ of m read back agrees with m: points, faces, per-corner uvs.
 void check_obj(const IT::Conformal_map_polygons& m, std::size_t expected_vt) {
   std::ostringstream out;
   const std::size_t nvt = IT::write_conformal_OBJ(out, m);
-  const Obj o = read_obj(out.str());
+  const intrinsic_test::Uv_obj o = read_obj(out.str());
   ASSERT_EQ(o.v.size(), m.points.size());
   for (std::size_t i = 0; i < o.v.size(); ++i) EXPECT_EQ(o.v[i], m.points[i]);
   ASSERT_EQ(o.vt.size(), nvt);

@@ -128,6 +128,15 @@ void expect_sound(const IT::Intrinsic_triangulation<Traits>& t, const IT::Confor
 
 Mesh bumped_grid(int n, double bump) { return intrinsic_test::sine_jittered_grid<Mesh>(n, bump); }
 
+// A layout that is one embedded chart: every vertex in one place, no face
+// clockwise or flat, a simple boundary.
+void expect_embedded(const IT::Conformal_layout& lay, const std::string& what) {
+  EXPECT_TRUE(lay.vertex_uv_consistent) << what;
+  EXPECT_EQ(lay.flipped_triangles, 0u) << what;
+  EXPECT_EQ(lay.degenerate_triangles, 0u) << what;
+  EXPECT_TRUE(lay.boundary_is_simple) << what;
+}
+
 // Procrustes: the largest distance between the uv, rotated and translated onto
 // the input's xy, and the xy.
 double procrustes_distance(const Mesh& m, const IT::Conformal_layout& lay) {
@@ -282,10 +291,7 @@ TEST(ConformalEquivalence, FlatGridWithFixedBoundaryLengthsMapsToItself) {
   expect_sound(t, r);
   for (const Vertex_index v : t.vertices()) EXPECT_LT(std::abs(r.triangulation.scale_factor(v)), 1e-12);
   const IT::Conformal_layout lay = IT::conformal_layout(r);
-  EXPECT_TRUE(lay.vertex_uv_consistent);
-  EXPECT_EQ(lay.flipped_triangles, 0u);
-  EXPECT_EQ(lay.degenerate_triangles, 0u);
-  EXPECT_TRUE(lay.boundary_is_simple);
+  expect_embedded(lay, "flat Delaunay grid");
   EXPECT_LT(procrustes_distance(m, lay), 1e-9);
   // The per-halfedge uv agree with the vertex uv.
   const Delta_complex& dc = r.triangulation.complex();
@@ -325,10 +331,7 @@ TEST(ConformalEquivalence, CircleBoundaryOnFlatAndBumpedGrids) {
     const std::vector<long double> sums = law_of_cosines_angle_sums(dc, final_lengths(r.triangulation));
     EXPECT_LT(max_interior_flatness_error(dc, sums), 1e-9L);
     const IT::Conformal_layout lay = IT::conformal_layout(r);
-    EXPECT_TRUE(lay.vertex_uv_consistent);
-    EXPECT_EQ(lay.flipped_triangles, 0u);
-    EXPECT_EQ(lay.degenerate_triangles, 0u);
-    EXPECT_TRUE(lay.boundary_is_simple);
+    expect_embedded(lay, "circle boundary");
     EXPECT_LT(circle_deviation(dc, lay), 1e-9);
     std::cout << "[ circle  ] " << r.newton_iterations << " Newton iterations, " << r.ptolemy_flips
               << " flips, angle error " << r.max_angle_error << ", circle deviation " << circle_deviation(dc, lay)
@@ -513,10 +516,7 @@ TEST(ConformalCorpusSlow, GenusZeroDisksWithTheCircleBoundary) {
     }
     ++solved;
     EXPECT_LE(r.max_angle_error, 1e-9);
-    EXPECT_EQ(lay.flipped_triangles, 0u);
-    EXPECT_EQ(lay.degenerate_triangles, 0u);
-    EXPECT_TRUE(lay.boundary_is_simple);
-    EXPECT_TRUE(lay.vertex_uv_consistent);
+    expect_embedded(lay, name);
     expect_sound(*t, r);
     EXPECT_LT(circle_deviation(r.triangulation.complex(), lay), 1e-9);
   }

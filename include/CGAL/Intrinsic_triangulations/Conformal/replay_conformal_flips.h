@@ -73,12 +73,15 @@ Conformal_replay_report replay_conformal_flips(Intrinsic_triangulation<Traits, I
   internal::Penner_triangulation<double> penner(dc, std::move(log_length));
   Conformal_replay_report report;
   for (const Edge_index e : flips) {
-    const std::string which = "replay_conformal_flips: flip " + std::to_string(report.flips) + " (edge " +
-                              std::to_string(e.idx()) + ")";
+    // The message is made for a bad flip only, not once per flip.
+    const auto which = [&] {
+      return "replay_conformal_flips: flip " + std::to_string(report.flips) + " (edge " + std::to_string(e.idx()) +
+             ")";
+    };
     if (!e.is_valid() || e.idx() >= dc.edge_capacity() || dc.is_removed(e))
-      throw Invalid_argument(which + " names no edge; pass the solver's flips of this input, in order");
+      throw Invalid_argument(which() + " names no edge; pass the solver's flips of this input, in order");
     if (t.is_boundary(e) || !dc.is_flippable(e))
-      throw Invalid_argument(which + " cannot be flipped (border edge or degree-one vertex); pass the solver's "
+      throw Invalid_argument(which() + " cannot be flipped (border edge or degree-one vertex); pass the solver's "
                              "flips of this input, in order");
     penner.Ptolemy_flip(e);
     internal::Core_access::flip_with_length(t, e, FT(std::exp(penner.log_lengths()[e.idx()])));

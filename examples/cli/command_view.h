@@ -13,6 +13,7 @@
 #define INTRINSIC_CLI_COMMAND_VIEW_H
 
 #include "cli_common.h"
+#include "correspondence_option.h"
 #include "view_coarse_edges.h"
 #include "view_page.h"
 
@@ -33,6 +34,7 @@ namespace {
 
 constexpr const char* view_usage_text =
     "usage: intrinsic view IN [--refine DEG | --simplify N] [--out VIEW.html]\n"
+    "                         [--correspondence signposts|integer-coordinates]\n"
     "                         [--kernel filtered|double|exact] [options]\n"
     "\n"
     "Reads the surface mesh IN, flips its intrinsic triangulation to Delaunay (or\n"
@@ -51,6 +53,10 @@ constexpr const char* view_usage_text =
     "                          simplification changes the metric)\n"
     "  --out FILE, -o FILE     the page to write (default: the base name of IN with\n"
     "                          the extension .html, in the current directory)\n"
+    "  --correspondence C      the correspondence whose common subdivision is drawn\n"
+    "                          (delaunay and refine modes): 'integer-coordinates'\n"
+    "                          (default) or 'signposts' (the edges' traces over the\n"
+    "                          input; not with --kernel exact)\n"
     "  --kernel K              'filtered' (default), 'double' or 'exact' (slow)\n"
     "  --mollify, --no-repair, --allow-non-manifold, --check, --time-limit S\n"
     "                          as for 'intrinsic delaunay'\n"
@@ -61,7 +67,8 @@ constexpr const char* view_usage_text =
     "vertices, edges, faces, boundary_edges, degenerate_faces, input_non_delaunay_edges,\n"
     "flips, inserted_vertices, removed_vertices, input_min_angle_deg, min_angle_deg,\n"
     "max_angle_deg, min_angle_bound_deg (with --refine), target_vertices (with\n"
-    "--simplify), edges_traced, common_subdivision_vertices, common_subdivision_edges,\n"
+    "--simplify), correspondence (with --correspondence), edges_traced,\n"
+    "common_subdivision_vertices, common_subdivision_edges,\n"
     "common_subdivision_faces (unless --simplify), mollify_epsilon, mollify_delta (with\n"
     "--mollify), valid (with --check), out, page_bytes, three_js_version, repairs {...},\n"
     "time_ms {load, build, mollify, flip|refine|simplify, stats, common_subdivision,\n"
@@ -99,12 +106,17 @@ inline bool parse_view(int argc, char** argv, View_options& opt) {
       opt.target = parse_count_option(v, "--simplify");
       if (opt.target == 0) throw Usage_error("bad value '" + v + "' for '--simplify' (expected a positive integer)");
       have_simplify = true;
-    } else {
+    } else if (!parse_correspondence_option(a, i, argc, argv, opt.base)) {
       return parse_common_option(a, i, argc, argv, opt.base, Kernel_options::kernel_only);
     }
     return true;
   });
   if (have_refine && have_simplify) throw Usage_error("'--refine' and '--simplify' exclude each other");
+  // Simplification changes the metric, which neither traced correspondence follows.
+  if (have_simplify && !opt.base.correspondence.empty())
+    throw Usage_error("'--correspondence' and '--simplify' exclude each other (the simplification is drawn "
+                      "through the tracked points)");
+  check_correspondence_option(opt.base, false);
   opt.mode = have_refine ? View_options::Mode::refine
                          : have_simplify ? View_options::Mode::simplify : View_options::Mode::delaunay;
   if (parsed && opt.base.out.empty()) opt.base.out = default_view_page(opt.base.input);
@@ -137,9 +149,6 @@ inline void add_input_edges(View_scene& s, const Mesh& mesh, const Input_scale& 
   }
 }
 
-// With integer coordinates: the common subdivision's faces coloured by their
-// intrinsic face, the intrinsic edges traced through their crossings with the
-// input edges, the inserted vertices.
 // What the JSON line reports of the scene.
 struct View_scene_summary {
   bool edges_traced = false;
@@ -148,6 +157,9 @@ struct View_scene_summary {
   std::size_t coarse_edges_drawn_whole = 0;  // --simplify: coarse edges drawn end to end on the input
 };
 
+// With integer coordinates or signposts: the common subdivision's faces
+// coloured by their intrinsic face, the intrinsic edges traced through their
+// crossings with the input edges, the inserted vertices.
 template <class Tri>
 View_scene_summary common_subdivision_scene(const Tri& tr, const Loaded_input& in, View_scene& s, Step_times& time) {
   Time_limit::set_phase("building the common subdivision");
@@ -285,6 +297,7 @@ std::string run_view(const View_options& opt, const Output_files& outputs, const
   if (opt.mode == View_options::Mode::refine) j.real("min_angle_bound_deg", opt.min_angle);
   if (opt.mode == View_options::Mode::simplify)
     j.num("target_vertices", opt.target).num("coarse_edges_drawn_whole", summary.coarse_edges_drawn_whole);
+  add_correspondence_key<Correspondence>(j, b);
   j.boolean("edges_traced", summary.edges_traced);
   if (summary.have_subdivision)
     j.num("common_subdivision_vertices", summary.subdivision.vertices)
@@ -306,9 +319,14 @@ inline int command_view(int argc, char** argv) {
                               "(install npm and reconfigure with CMake; see doc/cli.md)");
   Output_files outputs(opt.base.input, {{"--out", opt.base.out}});
   return run_on_input(opt.base, [&](const Loaded_input& in) {
-    return outputs.commit(dispatch_traits(opt.base, [&]<class Traits>() {
-      if (opt.mode == View_options::Mode::simplify) return run_view<Traits, IT::Tracked_points>(opt, outputs, in);
-      return run_view<Traits, IT::Integer_coordinates<Traits>>(opt, outputs, in);
+    const auto run = [&]<class Traits, class Correspondence>() {
+      return run_view<Traits, Correspondence>(opt, outputs, in);
+    };
+    return outputs.commit(dispatch_correspondence(opt.base, run, [&](const auto&) {
+      return dispatch_traits(opt.base, [&]<class Traits>() {
+        if (opt.mode == View_options::Mode::simplify) return run_view<Traits, IT::Tracked_points>(opt, outputs, in);
+        return run_view<Traits, IT::Integer_coordinates<Traits>>(opt, outputs, in);
+      });
     }));
   });
 }

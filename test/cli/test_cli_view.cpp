@@ -5,7 +5,8 @@
 // inside, no network), a scene that agrees with the JSON line (counts, marked
 // vertices, the smallest angles of the colouring), intrinsic edges traced on
 // the input (on a flat input each is a straight segment), the simplified
-// triangulation's coarse edges drawn through the tracked points (straight on a flat input), the default page name, usage
+// triangulation's coarse edges drawn through the tracked points (straight on a flat input), the signposts' page
+// against the integer coordinates' (the same counts), the default page name, usage
 // errors; and, in headless Chromium, the page's marker and a picture that is
 // not blank (its PNG screenshot decoded with zlib).
 
@@ -162,16 +163,20 @@ std::size_t expect_straight_polylines(const View_run& v) {
 }
 
 // On a flat input the intrinsic edges are straight segments of the plane: each
-// traced polyline runs straight from its first point to its last.
+// traced polyline runs straight from its first point to its last, with either
+// correspondence.
 TEST(CliView, TracedEdgesOfAFlatInputAreStraight) {
   const fs::path page = scratch_file("grid", ".html");
   const fs::path grid = sheared_grid();
-  const View_run v = run_view({grid.string()}, page);
+  for (const char* correspondence : {"integer-coordinates", "signposts"}) {
+    SCOPED_TRACE(correspondence);
+    const View_run v = run_view({grid.string(), "--correspondence", correspondence}, page);
+    EXPECT_GT(v.json["flips"].count(), 0u);
+    const std::size_t crossings = expect_straight_polylines(v);
+    EXPECT_GT(crossings, 0u) << "no flipped edge crosses an input edge";
+    EXPECT_EQ(v.json["common_subdivision_vertices"].count(), v.json["vertices"].count() + crossings);
+  }
   fs::remove(grid);
-  EXPECT_GT(v.json["flips"].count(), 0u);
-  const std::size_t crossings = expect_straight_polylines(v);
-  EXPECT_GT(crossings, 0u) << "no flipped edge crosses an input edge";
-  EXPECT_EQ(v.json["common_subdivision_vertices"].count(), v.json["vertices"].count() + crossings);
 }
 
 TEST(CliView, RefinementMarksTheInsertedVertices) {
@@ -184,6 +189,26 @@ TEST(CliView, RefinementMarksTheInsertedVertices) {
   EXPECT_EQ(v.scene["legend"]["inserted_vertices"].count(), j["inserted_vertices"].count());
   const std::vector<double> angles = numbers(v.scene["triangleAngles"]);
   EXPECT_NEAR(*std::min_element(angles.begin(), angles.end()), j["min_angle_deg"].number(), 1e-3);
+}
+
+// The two backends are independent: with signposts the page draws the common
+// subdivision built from the edges' traces over the input, which has the same
+// counts as the integer coordinates' and marks the same inserted vertices.
+TEST(CliView, SignpostsDrawTheSameCommonSubdivisionAsIntegerCoordinates) {
+  const fs::path page = scratch_file("blob_signposts", ".html");
+  const View_run sp = run_view({blob.string(), "--refine", "30", "--correspondence", "signposts"}, page);
+  const View_run ic = run_view({blob.string(), "--refine", "30", "--correspondence", "integer-coordinates"}, page);
+  EXPECT_EQ(sp.json["correspondence"].str, "signposts");
+  EXPECT_EQ(ic.json["correspondence"].str, "integer_coordinates");
+  EXPECT_TRUE(sp.json["edges_traced"].b);
+  EXPECT_GT(sp.json["inserted_vertices"].count(), 0u);
+  for (const char* key : {"vertices", "edges", "faces", "inserted_vertices", "common_subdivision_vertices",
+                          "common_subdivision_edges", "common_subdivision_faces"})
+    EXPECT_EQ(sp.json[key].count(), ic.json[key].count()) << key;
+  EXPECT_EQ(sp.scene["markedPoints"].arr.size(), sp.json["inserted_vertices"].count());
+  EXPECT_EQ(sp.scene["triangles"].arr.size(), ic.scene["triangles"].arr.size());
+  // Without the option the key is absent (the JSON of the default run is unchanged).
+  EXPECT_FALSE(run_view({blob.string()}, page).json.has("correspondence"));
 }
 
 TEST(CliView, SimplificationDrawsItsCoarseEdgesThroughTheTrackedPoints) {
@@ -234,6 +259,9 @@ TEST(CliView, UsageErrors) {
   expect_usage_error(run_cli({"view", blob.string(), "--simplify", "0"}));
   expect_usage_error(run_cli({"view", blob.string(), "--common-subdivision", "x.off"}));
   expect_usage_error(run_cli({"view"}));
+  expect_usage_error(run_cli({"view", blob.string(), "--correspondence", "normal"}));
+  expect_usage_error(run_cli({"view", blob.string(), "--simplify", "10", "--correspondence", "signposts"}));
+  expect_usage_error(run_cli({"view", blob.string(), "--kernel", "exact", "--correspondence", "signposts"}));
 }
 
 // ---------------------------------------------------------------------------

@@ -13,7 +13,10 @@
 // every vertex by its rescaled corner angles and sum to 2 pi (pi on the
 // boundary); the trace of every intrinsic halfedge ends at its target; a
 // line traced on a flat input from a face, an edge or a vertex (also through
-// vertices and along edges) ends at the straight-line point.
+// vertices and along edges) ends at the straight-line point; a line walked
+// over the intrinsic triangulation from an input point ends at the straight-
+// line point on flat inputs (either correspondence) and where the signposts'
+// trace over the input ends on curved ones.
 // The common subdivision built from the signposts' traces passes every check
 // of common_subdivision_checks.h and has the integer coordinates' counts after
 // the same operations; on flat inputs it equals CGAL's exact Arrangement_2
@@ -26,6 +29,7 @@
 
 #include <CGAL/Intrinsic_triangulations/Common_subdivision/Common_subdivision.h>
 #include <CGAL/Intrinsic_triangulations/Common_subdivision/trace_input_edges.h>
+#include <CGAL/Intrinsic_triangulations/Common_subdivision/trace_over_intrinsic.h>
 #include <CGAL/Intrinsic_triangulations/Common_subdivision/transfer_functions.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Signposts.h>
@@ -592,6 +596,138 @@ TEST(Signposts, TracesOnAFlatInputEndAtTheStraightLinePoint) {
       EXPECT_GT(through, 0u);  // diagonals of the regular grid run through vertices
     }
   }
+}
+
+// --- lines from input points walked over the intrinsic triangulation --------------------
+
+// A random point of a random input face, away from its sides.
+IT::Input_location<double> random_face_point(const IT::Delta_complex& in, std::mt19937& rng) {
+  std::uniform_int_distribution<IT::size_type> pick(0, in.face_capacity() - 1);
+  std::uniform_real_distribution<double> u(0.05, 0.95);
+  const double b0 = u(rng), b1 = u(rng), b2 = u(rng), sum = b0 + b1 + b2;
+  return IT::Input_location<double>::in_face(Face_index(pick(rng)), {b0 / sum, b1 / sum, b2 / sum});
+}
+
+// On a flat input the line walked over the intrinsic triangulation (refined,
+// with inserted vertices, so that its faces are not the input's) ends at the
+// straight-line point, with either correspondence's common subdivision.
+template <class Tri>
+void expect_straight_walks_over_intrinsic(const Mesh& mesh, unsigned seed) {
+  Tri tri(mesh);
+  tri.flip_to_Delaunay();
+  IT::delaunay_refine(tri, IT::parameters::min_angle(30));
+  random_insertions(tri, seed, 20);
+  tri.flip_to_Delaunay();
+  ASSERT_GT(tri.number_of_vertices(), tri.number_of_input_vertices());
+  const auto sub = IT::make_common_subdivision(tri);
+  const IT::Delta_complex& in = sub.input();
+  const std::vector<Point_3> pts = points_of(mesh);
+  IT::Signpost_triangulation<> plane(mesh);  // the angle coordinates of the input's faces, for direction_3
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> angle(0, 2 * pi), len(0.01, 1.2);
+  std::size_t reached = 0, blocked = 0, crossed = 0;
+  for (int i = 0; i < 400; ++i) {
+    const IT::Input_location<double> start = random_face_point(in, rng);
+    const double phi = angle(rng), D = len(rng);
+    const auto r = IT::trace_over_intrinsic(sub, tri, start.face, start.barycentric, phi, D);
+    const Point_3 p0 = position_3(in, pts, start);
+    const Vector_3 d = direction_3(plane.correspondence(), pts, start, phi);
+    const Point_3 expected = p0 + D * d, end = position_3(in, pts, r.end);
+    ASSERT_LE(distance(position_3(in, pts, to_input(sub, r.start.face, r.start.barycentric)), p0), 1e-12);
+    const double margin = 1e-9;
+    const bool inside =
+        expected.x() > margin && expected.x() < 1 - margin && expected.y() > margin && expected.y() < 1 - margin;
+    if (inside) {
+      ASSERT_EQ(r.walk.status, IT::Trace_status::reached) << "walk " << i;
+      ASSERT_LE(distance(end, expected), 1e-12) << "walk " << i;
+      ++reached;
+    } else {
+      ASSERT_EQ(r.walk.status, IT::Trace_status::blocked) << "walk " << i;
+      ASSERT_LE(distance(end, p0 + r.walk.distance * d), 1e-12) << "walk " << i;
+      const bool on_boundary = end.x() < 1e-12 || end.x() > 1 - 1e-12 || end.y() < 1e-12 || end.y() > 1 - 1e-12;
+      ASSERT_TRUE(on_boundary) << "walk " << i << " ended at " << end;
+      ++blocked;
+    }
+    crossed += r.walk.edges_crossed;
+  }
+  EXPECT_GT(reached, 100u);
+  EXPECT_GT(blocked, 50u);
+  EXPECT_GT(crossed, 400u);
+}
+
+TEST(Signposts, LinesWalkedOverTheIntrinsicTriangulationOfAFlatInputEndAtTheStraightLinePoint) {
+  const Mesh mesh = flat_grid(6, 0.3, 5);
+  {
+    SCOPED_TRACE("signposts");
+    expect_straight_walks_over_intrinsic<IT::Signpost_triangulation<>>(mesh, 31);
+  }
+  {
+    SCOPED_TRACE("integer coordinates");
+    expect_straight_walks_over_intrinsic<IT::Integer_coordinates_triangulation<>>(mesh, 31);
+  }
+}
+
+// On a curved input the same geodesic is found independently: walked over the
+// refined intrinsic Delaunay triangulation (located through the signposts' and
+// through the integer coordinates' common subdivision) and traced over the
+// input by the signposts; the ends agree unless the input trace ran through an
+// input vertex (a cone point, past which each way continues differently).
+TEST(Signposts, LinesWalkedOverTheIntrinsicTriangulationEndWhereTheirTracesOverTheInputEnd) {
+  for (const char* name : {"curved grid", "elephant.off", "sphere.off"}) {
+    SCOPED_TRACE(name);
+    Mesh mesh;
+    if (std::string(name) == "curved grid") mesh = curved_grid(8, 3, 2.0);
+    else if (!read_corpus(name, mesh)) continue;
+    IT::Signpost_triangulation<> s(mesh);
+    Integer_triangulation<IT::Filtered_intrinsic_traits> ic(mesh);
+    for (int phase = 0; phase < 3; ++phase) {  // flips, refinement, random insertions
+      run_phase(s, phase, 25, 7);
+      run_phase(ic, phase, 25, 7);
+    }
+    ASSERT_EQ(same_triangulation(s, ic), "");
+    ASSERT_GT(s.number_of_vertices(), s.number_of_input_vertices());
+    const auto sub = IT::make_common_subdivision(s);
+    const auto ic_sub = IT::make_common_subdivision(ic);
+    const auto& sp = s.correspondence();
+    const IT::Delta_complex& in = sp.input();
+    const std::vector<Point_3> pts = points_of(mesh);
+    const double diag = diagonal_of(pts);
+    double mean_edge = 0;
+    for (const Edge_index e : in.edges()) mean_edge += sp.input_length(e);
+    mean_edge /= double(in.number_of_edges());
+    std::mt19937 rng(41);
+    std::uniform_real_distribution<double> angle(0, 2 * pi), len(0.5 * mean_edge, 8 * mean_edge);
+    std::size_t compared = 0;
+    double worst = 0;
+    for (int i = 0; i < 300; ++i) {
+      const IT::Input_location<double> start = random_face_point(in, rng);
+      const double phi = angle(rng), D = len(rng);
+      const auto on_input = sp.trace_on_input(start, phi, D);
+      if (on_input.vertices_passed > 0 || on_input.status != IT::Trace_status::reached) continue;
+      const Point_3 expected = position_3(in, pts, on_input.end);
+      for (const auto& r : {IT::trace_over_intrinsic(sub, s, start.face, start.barycentric, phi, D),
+                            IT::trace_over_intrinsic(ic_sub, ic, start.face, start.barycentric, phi, D)}) {
+        ASSERT_EQ(r.walk.status, IT::Trace_status::reached) << "walk " << i;
+        worst = (std::max)(worst, distance(position_3(in, pts, r.end), expected));
+        ASSERT_LE(worst, 1e-9 * diag) << "walk " << i;
+      }
+      ++compared;
+    }
+    EXPECT_GT(compared, 75u);  // the grid's boundary stops many lines
+    std::cout << "[          ] " << name << ": " << compared << " lines, ends within " << worst / diag
+              << " of the diagonal\n";
+  }
+}
+
+TEST(Signposts, LinesOverTheIntrinsicTriangulationRefuseBadStarts) {
+  IT::Signpost_triangulation<> s(flat_grid(3, 0.0, 1));
+  const auto sub = IT::make_common_subdivision(s);
+  EXPECT_THROW(IT::trace_over_intrinsic(sub, s, Face_index(1000), {1.0, 1.0, 1.0}, 0.0, 1.0), IT::Invalid_argument);
+  EXPECT_THROW(IT::trace_over_intrinsic(sub, s, Face_index(0), {0.0, 0.0, 0.0}, 0.0, 1.0), IT::Invalid_argument);
+  EXPECT_THROW(IT::trace_over_intrinsic(sub, s, Face_index(0), {1.0, 1.0, 1.0}, std::nan(""), 1.0),
+               IT::Invalid_argument);
+  EXPECT_THROW(IT::to_input(sub, Face_index(1000), {1.0, 1.0, 1.0}), IT::Invalid_argument);
+  EXPECT_THROW(IT::to_input(sub, Face_index(), {1.0, 1.0, 1.0}), IT::Invalid_argument);
 }
 
 TEST(Signposts, InputVerticesCannotBeRemovedAndBadStartsAreRefused) {

@@ -169,6 +169,11 @@ public:
     return {faces_by_input_.data() + input_face_offset_[F.idx()],
             input_face_offset_[F.idx() + 1] - input_face_offset_[F.idx()]};
   }
+  /// Whether `F` is a face of the intrinsic triangulation the subdivision was made of.
+  bool has_intrinsic_face(Face_index F) const {
+    return F.is_valid() && std::size_t(F.idx()) + 1 < intrinsic_face_first_.size() &&
+           intrinsic_face_first_[F.idx()] != intrinsic_face_first_[F.idx() + 1];
+  }
   /// The faces of the subdivision inside intrinsic face `F` (consecutive ids).
   std::pair<std::size_t, std::size_t> faces_in_intrinsic_face(Face_index F) const {
     return {intrinsic_face_first_[F.idx()], intrinsic_face_first_[F.idx() + 1]};

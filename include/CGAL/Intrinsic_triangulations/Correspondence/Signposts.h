@@ -97,9 +97,11 @@ public:
   /// halfedges); every vertex at its input vertex.
   template <class Tri> void on_build(const Tri& t) {
     input_.build(t.complex(), t.lengths(), [](const FT& x) { return Traits::to_double(x); });
-    angle_ = input_.angle;
-    loc_.resize(t.complex().vertex_capacity());
-    for (size_type v = 0; v < loc_.size(); ++v) loc_[v] = Location::at_vertex(Vertex_index(v));
+    input_vertices_ = t.complex().vertex_capacity();
+    input_halfedges_ = t.complex().halfedge_capacity();
+    angle_ = internal::Growing_array<double>(input_halfedges_);
+    changed_edge_ = internal::Zeroed_vector<unsigned char>(input_halfedges_ / 2);
+    inserted_loc_.clear();
     changed_ = false;
   }
 
@@ -110,12 +112,13 @@ public:
                                             len(t, t.prev(o)));
     // h: A -> B with apex C above, o: B -> A with apex D below; the new h runs D -> C, o runs C -> D.
     const Halfedge_index db = t.prev(o), ca = t.prev(h);
-    flip_angles_ = {direction_at(t, t.source(db), angle_[db.idx()] + rescale(t.source(db)) * ccw(q[1] - q[3], q[2] - q[3])),
-                    direction_at(t, t.source(ca), angle_[ca.idx()] + rescale(t.source(ca)) * ccw(q[0] - q[2], q[3] - q[2]))};
+    flip_angles_ = {direction_at(t, t.source(db), direction(db) + rescale(t.source(db)) * ccw(q[1] - q[3], q[2] - q[3])),
+                    direction_at(t, t.source(ca), direction(ca) + rescale(t.source(ca)) * ccw(q[0] - q[2], q[3] - q[2]))};
   }
   /// Installs the directions computed by `before_flip`.
   template <class Tri> void after_flip(const Tri& t, Edge_index e) {
     const Halfedge_index h = t.halfedge(e);
+    if (e.idx() < changed_edge_.size()) changed_edge_[e.idx()] = 1;  // both directions are new
     angle_[h.idx()] = flip_angles_[0];
     angle_[t.opposite(h).idx()] = flip_angles_[1];
     snap_to_input_edge(t, h);
@@ -146,7 +149,7 @@ public:
       const Halfedge_index side = P.side[k];  // corner k -> corner k+1
       const Vertex_index x = t.source(side);
       angle_[from_corner[k].idx()] = direction_at(
-          t, x, angle_[side.idx()] + rescale(x) * ccw(P.corner[(k + 1) % 3] - P.corner[k], P.p - P.corner[k]));
+          t, x, direction(side) + rescale(x) * ccw(P.corner[(k + 1) % 3] - P.corner[k], P.p - P.corner[k]));
     }
     int u = 0;
     for (int k = 1; k < 3; ++k)
@@ -178,7 +181,7 @@ public:
       pending_.side[3] = t.prev(o);
     }
     pending_.p = Point{tk * l, 0};
-    pending_.old_twin_angle = angle_[o.idx()];
+    pending_.old_twin_angle = direction(o);
     pending_.shared = shared_input_halfedge(t, kept);
   }
   /// Locates the new vertex (on the input edge the split edge runs along, or
@@ -189,9 +192,10 @@ public:
     const Halfedge_index kept = P.kept, back_to_a = t.opposite(kept);
     const Halfedge_index to_b(2 * cont.idx()), from_b(2 * cont.idx() + 1);
     const Halfedge_index to_c(2 * (cont.idx() + 1)), from_c(2 * (cont.idx() + 1) + 1);
+    own_directions(Delta_complex::edge(kept));  // back_to_a, its other half, gets a new one
     angle_[from_b.idx()] = P.old_twin_angle;
     const Halfedge_index ca = P.side[1];
-    angle_[from_c.idx()] = direction_at(t, t.source(ca), angle_[ca.idx()] + rescale(t.source(ca)) *
+    angle_[from_c.idx()] = direction_at(t, t.source(ca), direction(ca) + rescale(t.source(ca)) *
                                                                           ccw(P.corner[0] - P.corner[2],
                                                                               P.p - P.corner[2]));
     // v's outgoing halfedges, by the corner they go to: A (0), B (1), C (2), D (3).
@@ -200,7 +204,7 @@ public:
     if (P.other_interior) {
       const Halfedge_index to_d(2 * (cont.idx() + 2)), from_d(2 * (cont.idx() + 2) + 1);
       const Halfedge_index db = P.side[3];
-      angle_[from_d.idx()] = direction_at(t, t.source(db), angle_[db.idx()] + rescale(t.source(db)) *
+      angle_[from_d.idx()] = direction_at(t, t.source(db), direction(db) + rescale(t.source(db)) *
                                                                             ccw(P.corner[1] - P.corner[3],
                                                                                 P.p - P.corner[3]));
       out[3] = to_d;
@@ -220,7 +224,7 @@ public:
   /// Refuses the removal of an input vertex.
   /// \throws Invalid_argument if `v` is an input vertex.
   template <class Tri> void before_remove_vertex_flips(const Tri&, Vertex_index v) {
-    if (v.idx() >= loc_.size() || loc_[v.idx()].is_vertex())
+    if (v.idx() >= input_vertices_ + inserted_loc_.size() || vertex_location(v).is_vertex())
       throw Invalid_argument("remove_vertex: vertex " + std::to_string(v.idx()) +
                              " is an input vertex; only inserted vertices can be removed");
   }
@@ -229,7 +233,9 @@ public:
   template <class Tri> void before_remove_vertex(const Tri& t, Vertex_index v) {
     if (t.is_boundary(v) && t.degree(v) == 3) {
       const Halfedge_index b_in = t.halfedge(v), b_out = t.next(b_in);
-      angle_[t.opposite(b_in).idx()] = angle_[t.opposite(b_out).idx()];
+      const double a = direction(t.opposite(b_out));
+      own_directions(Delta_complex::edge(b_in));
+      angle_[t.opposite(b_in).idx()] = a;
     }
     changed_ = true;
   }
@@ -250,9 +256,9 @@ public:
   /// The length of input edge `e`.
   const FT& input_length(Edge_index e) const { return input_.length[e.idx()]; }
   /// The direction of input halfedge `g` at its source, in that input vertex's rescaled angle coordinates.
-  double input_angle(Halfedge_index g) const { return input_.angle[g.idx()]; }
+  double input_angle(Halfedge_index g) const { return input_.angle(g); }
   /// The sum of the input's corner angles at input vertex `w`.
-  double input_angle_sum(Vertex_index w) const { return input_.angle_sum[w.idx()]; }
+  double input_angle_sum(Vertex_index w) const { return input_.angle_sum(w); }
 
   /// @}
 
@@ -261,9 +267,11 @@ public:
 
   /// The direction of intrinsic halfedge `h` at its source, in the angle
   /// coordinates of its source's location.
-  double angle(Halfedge_index h) const { return angle_[h.idx()]; }
+  double angle(Halfedge_index h) const { return direction(h); }
   /// Where intrinsic vertex `v` lies on the input.
-  const Location& vertex_location(Vertex_index v) const { return loc_[v.idx()]; }
+  Location vertex_location(Vertex_index v) const {
+    return v.idx() < input_vertices_ ? Location::at_vertex(v) : inserted_loc_[v.idx() - input_vertices_];
+  }
   /// The factor from true angles at intrinsic vertex `v` to its angle
   /// coordinates: `2 pi / angle sum` (`pi / angle sum` on the boundary) at an
   /// input vertex, 1 elsewhere.
@@ -272,8 +280,8 @@ public:
   /// direction, or null: the one whose direction at `h`'s source is `h`'s,
   /// exactly (as for the edges never flipped and their split parts).
   template <class Tri> Halfedge_index shared_input_halfedge(const Tri& t, Halfedge_index h) const {
-    const Location& l = loc_[t.source(h).idx()];
-    const double a = angle_[h.idx()];
+    const Location l = vertex_location(t.source(h));
+    const double a = direction(h);
     if (l.is_vertex()) return input_.along(l.vertex, a);
     if (l.is_edge()) {
       if (a == 0) return l.halfedge;
@@ -300,12 +308,7 @@ public:
   ///         (index out of range, parameter or coordinates not finite), or a
   ///         direction or distance that is not finite.
   Trace trace_on_input(const Location& start, double direction, double distance, std::size_t max_steps = 0) const {
-    require_input_location(start);
-    if (!std::isfinite(direction) || !std::isfinite(distance))
-      throw Invalid_argument("trace_on_input needs a finite direction and distance");
-    if (max_steps == 0) max_steps = 4 * std::size_t(input_.mesh.number_of_faces()) + 64;
-    internal::Input_line_walk<FT> walk(input_, max_steps);
-    return walk.run(start, direction, distance);
+    return walk_on_input(start, direction, distance, max_steps, true);
   }
 
   /// The trace of intrinsic halfedge `h` over the input: from the location of
@@ -317,8 +320,8 @@ public:
   /// after the start or right before the end are rounding (a line passing
   /// beside its end), and are not in the result.
   template <class Tri> Trace trace(const Tri& t, Halfedge_index h) const {
-    Trace tr = trace_on_input(loc_[t.source(h).idx()], angle_[h.idx()], len(t, h));
-    const Location &source = loc_[t.source(h).idx()], &target = loc_[t.target(h).idx()];
+    const Location source = vertex_location(t.source(h)), target = vertex_location(t.target(h));
+    Trace tr = trace_on_input(source, direction(h), len(t, h));
     const auto at = [&](const Location& l, Halfedge_index g) {
       if (l.is_vertex()) return input_.mesh.source(g) == l.vertex || input_.mesh.target(g) == l.vertex;
       return l.is_edge() && Delta_complex::edge(g) == Delta_complex::edge(l.halfedge);
@@ -365,10 +368,37 @@ private:
     if (!ok) throw Invalid_argument("trace_on_input: the start is not a location of the input");
   }
 
+  Trace walk_on_input(const Location& start, double direction, double distance, std::size_t max_steps,
+                      bool record_crossings) const {
+    require_input_location(start);
+    if (!std::isfinite(direction) || !std::isfinite(distance))
+      throw Invalid_argument("trace_on_input needs a finite direction and distance");
+    if (max_steps == 0) max_steps = 4 * std::size_t(input_.mesh.number_of_faces()) + 64;
+    internal::Input_line_walk<FT> walk(input_, max_steps, record_crossings);
+    return walk.run(start, direction, distance);
+  }
+
   double rescale(Vertex_index v) const {
-    const Location& l = loc_[v.idx()];
+    if (v.idx() < input_vertices_) return input_.rescale(v);
+    const Location& l = inserted_loc_[v.idx() - input_vertices_];
     return l.is_vertex() ? input_.rescale(l.vertex) : 1.0;
   }
+
+  // The direction of intrinsic halfedge h: an input edge no operation has
+  // changed keeps its ends and directions, the input's; the others' are in angle_.
+  double direction(Halfedge_index h) const {
+    if (h.idx() < input_halfedges_ && !changed_edge_[h.idx() / 2]) return input_.angle(h);
+    return angle_[h.idx()];
+  }
+  // Before one direction of input edge e changes: both into angle_.
+  void own_directions(Edge_index e) {
+    if (e.idx() >= changed_edge_.size() || changed_edge_[e.idx()]) return;
+    const Halfedge_index h = Delta_complex::halfedge(e), o = Delta_complex::opposite(h);
+    angle_[h.idx()] = input_.angle(h);
+    angle_[o.idx()] = input_.angle(o);
+    changed_edge_[e.idx()] = 1;
+  }
+  Location& inserted_location(Vertex_index v) { return inserted_loc_[v.idx() - input_vertices_]; }
   // x as a direction at v: in [0, 2 pi), or within [0, pi] on the boundary.
   template <class Tri> static double direction_at(const Tri& t, Vertex_index v, double x) {
     if (!t.is_boundary(v)) return internal::wrap_angle(x);
@@ -376,8 +406,8 @@ private:
   }
 
   template <class Tri> void grow(const Tri& t) {
-    angle_.resize(t.complex().halfedge_capacity(), 0.0);
-    loc_.resize(t.complex().vertex_capacity());
+    angle_.resize(t.complex().halfedge_capacity());
+    inserted_loc_.resize(t.complex().vertex_capacity() - input_vertices_);
   }
 
   // Locates v by tracing `along` (from the vertex at layout corner `u` to v)
@@ -386,8 +416,9 @@ private:
   template <class Tri>
   void place_new_vertex(const Tri& t, Vertex_index v, Halfedge_index along, const std::array<Halfedge_index, 4>& out,
                         std::size_t n, int u) {
-    const Trace tr = trace(t, along);
-    loc_[v.idx()] = tr.end;
+    // trace(t, along) without its crossings: they do not change where it ends.
+    const Trace tr = walk_on_input(vertex_location(t.source(along)), direction(along), len(t, along), 0, false);
+    inserted_location(v) = tr.end;
     set_directions_at(t, v, tr.direction_back, out, n, u);
   }
   // v's directions: out[u] (to corner u) at `base`, the others turned by the layout's angles at v.
@@ -406,8 +437,8 @@ private:
   // halfedge's target or on its edge, runs along it: it takes its direction
   // exactly, so that `shared_input_halfedge()` sees it.
   template <class Tri> void snap_to_input_edge(const Tri& t, Halfedge_index h) {
-    const Location &from = loc_[t.source(h).idx()], &to = loc_[t.target(h).idx()];
-    const double a = angle_[h.idx()];
+    const Location from = vertex_location(t.source(h)), to = vertex_location(t.target(h));
+    const double a = direction(h);
     const auto ends_on = [&](Halfedge_index g) {
       return (to.is_vertex() && to.vertex == input_.mesh.target(g)) ||
              (to.is_edge() && Delta_complex::edge(to.halfedge) == Delta_complex::edge(g));
@@ -416,20 +447,22 @@ private:
       const double d = std::abs(x - y);
       return (std::min)(d, internal::two_pi - d) <= snap_tolerance;
     };
+    if (to.is_face()) return;  // on no input edge
     if (from.is_vertex()) {
-      const Vertex_index w = from.vertex;
-      const size_type b = input_.first_out[w.idx()], e = input_.first_out[w.idx() + 1];
-      for (size_type k = b; k < e; ++k) {
-        const Halfedge_index g = input_.out[k];
-        if (close(a, input_.angle[g.idx()]) && ends_on(g)) {
-          angle_[h.idx()] = input_.angle[g.idx()];
-          return;
+      // The first of the input star's halfedges, counterclockwise from the reference.
+      bool done = false;
+      input_.for_each_out(from.vertex, [&](Halfedge_index g) {
+        if (done || !ends_on(g)) return;
+        const double x = input_.angle(g);
+        if (close(a, x)) {
+          angle_[h.idx()] = x;
+          done = true;
         }
-      }
+      });
     } else if (from.is_edge()) {
       for (const double x : {0.0, std::numbers::pi}) {
         const Halfedge_index g = x == 0 ? from.halfedge : Delta_complex::opposite(from.halfedge);
-        if (close(a, x) && ends_on(g)) {
+        if (ends_on(g) && close(a, x)) {
           angle_[h.idx()] = x;
           return;
         }
@@ -458,20 +491,22 @@ private:
   bool place_on_shared_edge(const Tri& t, Vertex_index v, const std::array<Halfedge_index, 4>& out, std::size_t n) {
     const Pending& P = pending_;
     const Halfedge_index g = P.shared;
-    const double pa = param_on(loc_[t.source(P.kept).idx()], g, false);
-    const double pb = param_on(loc_[t.target(out[1]).idx()], g, true);
+    const double pa = param_on(vertex_location(t.source(P.kept)), g, false);
+    const double pb = param_on(vertex_location(t.target(out[1])), g, true);
     if (!(pa >= 0 && pb >= 0 && pb > pa)) return false;
     double tv = pa + P.tk * (pb - pa);
     if (!(tv > pa && tv < pb)) tv = (pa + pb) / 2;
-    loc_[v.idx()] = Location::on_edge(g, FT(tv));
+    inserted_location(v) = Location::on_edge(g, FT(tv));
     // In g's frame v -> B is at 0 and the layout's x axis is along g.
     set_directions_at(t, v, 0.0, out, n, 1);
     return true;
   }
 
   internal::Signpost_input<FT> input_;
-  std::vector<double> angle_;   // per intrinsic halfedge
-  std::vector<Location> loc_;   // per intrinsic vertex
+  size_type input_vertices_ = 0, input_halfedges_ = 0;  // the input's capacities (inserted ones come after)
+  internal::Growing_array<double> angle_;  // per intrinsic halfedge (see direction())
+  internal::Zeroed_vector<unsigned char> changed_edge_;  // per input edge: its directions are in angle_
+  std::vector<Location> inserted_loc_;     // per inserted vertex, from input_vertices_ on
   std::array<double, 2> flip_angles_{};
   Pending pending_;
   bool changed_ = false;

@@ -112,8 +112,8 @@ Angle_coordinates angle_coordinates_from_lengths(const Intrinsic_triangulation<T
   frames.build(t.complex(), t.lengths(), [](const typename T::FT& x) { return T::to_double(x); });
   std::vector<double> scale(t.complex().vertex_capacity(), 1.0);
   for (const Vertex_index v : t.vertices())
-    if (frames.angle_sum[v.idx()] > 0) scale[v.idx()] = frames.rescale(v);
-  return Angle_coordinates(std::move(frames.angle), std::move(scale));
+    if (frames.angle_sum(v) > 0) scale[v.idx()] = frames.rescale(v);
+  return Angle_coordinates(frames.all_angles(), std::move(scale));
 }
 
 /// \ingroup PkgIntrinsicTriangulationsAlgorithms

@@ -69,7 +69,9 @@ class Input_line_walk {
   using Location = Surface_point<FT>;
 
 public:
-  Input_line_walk(const Signpost_input<FT>& in, std::size_t max_steps) : in_(in), budget_(max_steps) {}
+  // Without `record_crossings` the result has no crossings (locating a point needs only the end).
+  Input_line_walk(const Signpost_input<FT>& in, std::size_t max_steps, bool record_crossings = true)
+      : in_(in), budget_(max_steps), record_(record_crossings) {}
 
   Input_trace<FT> run(Location start, double phi, double distance) {
     total_ = distance;
@@ -87,7 +89,7 @@ public:
       } else if (start.is_edge()) {
         more = leave_edge_point(start, phi, rem);
       } else {
-        const Face F = lay_out_face<double>(in_.mesh, in_.len, start.face);
+        const Face F = lay_out_face<double>(in_.mesh, in_.len(), start.face);
         const std::array<double, 3> b{to_double(start.barycentric[0]), to_double(start.barycentric[1]),
                                       to_double(start.barycentric[2])};
         more = leave_face_point(F, point_at(F.corner, b), P{std::cos(phi), std::sin(phi)}, rem);
@@ -148,9 +150,9 @@ private:
   bool leave_vertex(Vertex_index w, double phi, double rem) {
     if (const Halfedge_index g = in_.along(w, phi); g.is_valid()) return along_edge(g, 0, rem);
     const Halfedge_index g = in_.wedge_at(w, phi);
-    const Face F = lay_out_face<double>(in_.mesh, in_.len, in_.mesh.face(g));
+    const Face F = lay_out_face<double>(in_.mesh, in_.len(), in_.mesh.face(g));
     const int k = F.index_of(g);
-    const double psi = (phi - in_.angle[g.idx()] + (phi < in_.angle[g.idx()] ? two_pi : 0.0)) / in_.rescale(w);
+    const double psi = (phi - in_.angle(g) + (phi < in_.angle(g) ? two_pi : 0.0)) / in_.rescale(w);
     const P o = F.corner[k], d = rotate(side_direction(F, k), psi);
     set_line(o, d, scale_of(F));
     const int a = (k + 1) % 3, b = (k + 2) % 3;
@@ -162,13 +164,13 @@ private:
 
   bool leave_edge_point(const Location& s, double phi, double rem) {
     const Halfedge_index g = s.halfedge;
-    const double t = to_double(s.t), L = in_.len[g.idx() / 2];
+    const double t = to_double(s.t), L = in_.len()[g.idx() / 2];
     if (phi == 0) return along_edge(g, t * L, rem);
     if (phi == std::numbers::pi) return along_edge(Delta_complex::opposite(g), (1 - t) * L, rem);
     const bool first_side = phi < std::numbers::pi;
     const Halfedge_index side = first_side ? g : Delta_complex::opposite(g);
     if (in_.mesh.is_border(side)) return stop(Trace_status::blocked, s, phi, 0);
-    const Face F = lay_out_face<double>(in_.mesh, in_.len, in_.mesh.face(side));
+    const Face F = lay_out_face<double>(in_.mesh, in_.len(), in_.mesh.face(side));
     const int k = F.index_of(side);
     const double tk = first_side ? t : 1 - t;
     const P o = F.corner[k] + tk * (F.corner[(k + 1) % 3] - F.corner[k]);
@@ -210,7 +212,7 @@ private:
     double psi = wrap_angle(angle_of(P{-d_.x, -d_.y}) - angle_of(side_direction(F, k)));
     const double corner = in_.corner_at_source(side);
     if (psi > corner) psi = psi > corner + (two_pi - corner) / 2 ? 0.0 : corner;  // rounding out of the corner
-    const double back = in_.angle[side.idx()] + in_.rescale(w) * psi;
+    const double back = in_.angle(side) + in_.rescale(w) * psi;
     if (arrives) return stop(Trace_status::reached, Location::at_vertex(w), back, total_);
     return through_vertex(w, back, rem - along);
   }
@@ -234,7 +236,7 @@ private:
 
   // Along input halfedge g from distance `offset` past its source.
   bool along_edge(Halfedge_index g, double offset, double rem) {
-    const double L = in_.len[g.idx() / 2], reach = offset + rem;
+    const double L = in_.len()[g.idx() / 2], reach = offset + rem;
     const auto edge_point = [&](double x) {
       return in_.mesh.is_border(g) ? Location::on_edge(Delta_complex::opposite(g), FT(1 - x / L))
                                    : Location::on_edge(g, FT(x / L));
@@ -243,7 +245,7 @@ private:
     const double slack = arrival_tolerance * total_;
     if (reach < L - slack) return stop(Trace_status::reached, edge_point(reach), back_on_edge, total_);
     const Vertex_index w = in_.mesh.target(g);
-    const double back = in_.angle[Delta_complex::opposite(g).idx()];
+    const double back = in_.angle(Delta_complex::opposite(g));
     if (reach <= L + slack) return stop(Trace_status::reached, Location::at_vertex(w), back, total_);
     return through_vertex(w, back, reach - L);
   }
@@ -262,15 +264,16 @@ private:
       // A crossing at the end (up to rounding) is not one: the end is on the side.
       if (along >= rem - arrival_tolerance * total_) return end_in_face(cur, rem);
       const Halfedge_index g = cur.side[k], og = Delta_complex::opposite(g);
-      const double back = wrap_angle(angle_of(P{-d_.x, -d_.y}) - angle_of(side_direction(cur, k)));
+      // The direction back, made only where the walk stops on this side.
+      const auto back = [&] { return wrap_angle(angle_of(P{-d_.x, -d_.y}) - angle_of(side_direction(cur, k))); };
       if (in_.mesh.is_border(og))
-        return stop(Trace_status::blocked, Location::on_edge(g, FT(s)), back, total_ - rem + (std::max)(along, 0.0));
+        return stop(Trace_status::blocked, Location::on_edge(g, FT(s)), back(), total_ - rem + (std::max)(along, 0.0));
       if (budget_ == 0)
-        return stop(Trace_status::step_limit, Location::on_edge(g, FT(s)), back,
+        return stop(Trace_status::step_limit, Location::on_edge(g, FT(s)), back(),
                     total_ - rem + (std::max)(along, 0.0));
       --budget_;
-      r_.crossings.push_back({g, FT(s), FT((total_ - rem + along) / total_)});
-      const Face next = unfold_across(in_.mesh, in_.len, cur, g, k);
+      if (record_) r_.crossings.push_back({g, FT(s), FT((total_ - rem + along) / total_)});
+      const Face next = unfold_across(in_.mesh, in_.len(), cur, g, k);
       const int j = next.index_of(og);
       // In `next`, og runs B -> A: corner j is B (left), j+1 is A (right), j+2 the apex.
       const int c = (j + 2) % 3, sc = side_of(next.corner[c]);
@@ -310,6 +313,7 @@ private:
 
   const Signpost_input<FT>& in_;
   std::size_t budget_;
+  bool record_;
   Input_trace<FT> r_;
   double total_ = 0;
   P o_{}, d_{}, q_{};

@@ -73,6 +73,11 @@ namespace Intrinsic_triangulations {
 /// number type; the side of a traced line each input vertex lies on is CGAL's
 /// exact orientation predicate on the unfolded layout.
 ///
+/// **Lazy directions.** The directions of an input vertex's halfedges are
+/// computed when an operation, a walk or a query first needs them, and kept:
+/// the const queries fill that cache, so one `Signposts` must not be queried
+/// from two threads at once.
+///
 /// **Not supported.** Input vertices cannot be removed (`Invalid_argument`).
 /// `scale_vertex()` changes the metric, after which the signposts describe
 /// the input no longer (no hook is defined for it). `mollify()` right after
@@ -93,8 +98,8 @@ public:
   /// \name Hooks (see `CorrespondencePolicy`)
   /// @{
 
-  /// Records the input (connectivity, lengths, the directions of its
-  /// halfedges); every vertex at its input vertex.
+  /// Records the input (connectivity and lengths; the directions of its
+  /// halfedges are made when first needed); every vertex at its input vertex.
   template <class Tri> void on_build(const Tri& t) {
     input_.build(t.complex(), t.lengths(), [](const FT& x) { return Traits::to_double(x); });
     input_vertices_ = t.complex().vertex_capacity();

@@ -25,8 +25,8 @@
 //   edges and faces of a sphere is the identity within 1e-12; each input edge
 //   leaving a vertex has its input angle;
 // - the smoothest field's eigenvalue is Eigen's dense smallest eigenvalue;
-// - the vector heat method's transport is the parallel field on a flat
-//   cylinder, and near the edge transport next to the source on a sphere;
+// - the vector heat method's transport is the parallel field on a flat cylinder (from several sources of one
+//   field: its directions, their lengths interpolated), and near the edge transport next to the source on a sphere;
 // - the comparison of the input's cotan connection Laplacian with the
 //   intrinsic Delaunay one on a torus with slivers (see the test).
 
@@ -350,6 +350,38 @@ TEST(TangentSpacesCylinder, VectorHeatTransportIsTheParallelField) {
     }
   ASSERT_EQ(queue.size(), t.number_of_vertices());
   for (const Vertex_index v : t.vertices()) EXPECT_LT(std::abs(x[v.idx()] - expected[v.idx()]), 1e-9);
+}
+
+// Several sources on the flat cylinder, their vectors of one parallel field with lengths 1.5 and 4.5: the
+// directions are that field's, the lengths lie between the sources' and are nearer each source's own at it.
+TEST(TangentSpacesCylinder, VectorHeatFromSeveralSourcesInterpolatesTheirLengths) {
+  const Mesh mesh = intrinsic_test::open_cylinder<Mesh>(1.0, 2.0, 16, 7);
+  Signpost_tri t(mesh);
+  t.flip_to_Delaunay();
+  const IT::Angle_coordinates ac = IT::angle_coordinates(t);
+  const Vertex_index a(5), b(100);
+  const Eigen::VectorXcd parallel = IT::vector_heat_transport(t, ac, a, std::polar(1.0, 2.0));
+  const Z za = 1.5 * parallel[a.idx()], zb = 4.5 * parallel[b.idx()];
+  const Eigen::VectorXcd x = IT::vector_heat_transport(t, ac, {{a, za}, {b, zb}});
+  double shortest = 10, longest = 0;
+  for (const Vertex_index v : t.vertices()) {
+    const double r = std::abs(x[v.idx()]);
+    EXPECT_LT(std::abs(x[v.idx()] / r - parallel[v.idx()]), 1e-9) << "vertex " << v.idx();
+    shortest = (std::min)(shortest, r);
+    longest = (std::max)(longest, r);
+  }
+  EXPECT_GT(shortest, 1.5);
+  EXPECT_LT(longest, 4.5);
+  EXPECT_LT(longest - shortest, 3.0);
+  EXPECT_LT(std::abs(std::abs(x[a.idx()]) - 1.5), std::abs(std::abs(x[a.idx()]) - 4.5));
+  EXPECT_LT(std::abs(std::abs(x[b.idx()]) - 4.5), std::abs(std::abs(x[b.idx()]) - 1.5));
+  // Vectors given twice at one vertex add up: one source of their sum.
+  const Eigen::VectorXcd twice = IT::vector_heat_transport(t, ac, {{a, za}, {a, za}});
+  const Eigen::VectorXcd once = IT::vector_heat_transport(t, ac, a, 2.0 * za);
+  EXPECT_LT((twice - once).norm(), 1e-12 * once.norm());
+  EXPECT_THROW(IT::vector_heat_transport(t, ac, std::vector<std::pair<Vertex_index, Z>>{}), IT::Invalid_argument);
+  EXPECT_THROW(IT::vector_heat_transport(t, ac, {{a, za}, {Vertex_index(100000), zb}}), IT::Invalid_argument);
+  EXPECT_THROW(IT::vector_heat_transport(t, ac, {{a, za}, {b, Z(0)}}), IT::Invalid_argument);
 }
 
 // On a sphere the vector heat method's transport to a neighbour of the source is near the transport along the edge.

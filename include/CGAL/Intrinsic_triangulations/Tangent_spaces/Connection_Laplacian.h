@@ -17,12 +17,14 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <concepts>
 #include <cstdint>
 #include <numbers>
 #include <random>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -320,15 +322,101 @@ Eigen::VectorXcd smoothest_vector_field(const Intrinsic_triangulation<T, C>& t,
 
 /// \ingroup PkgIntrinsicTriangulationsAlgorithms
 ///
+/// The vector heat method (Sharp, Soliman and Crane 2019) from several
+/// sources: tangent vectors `sources[k].second` at vertices
+/// `sources[k].first` (vectors at the same vertex add up), transported to
+/// every vertex. One backward Euler step of the vector heat flow,
+/// `(M + tau A) Y = M X0` (`A` the connection Laplacian in `ac`, `M` the lumped
+/// mass matrix, `X0` the source vectors), gives the directions `Y_i / |Y_i|`;
+/// two steps of the scalar heat flow with the same `tau` (`L` the cotan
+/// Laplacian), `(M + tau L) u = M |X0|` and `(M + tau L) phi = M 1_S` (`1_S`
+/// one at the sources), give the lengths `u_i / phi_i`, which interpolate the
+/// sources' lengths by the heat kernel. 0 where `Y_i` or `phi_i` is 0 and at
+/// removed vertices. With a single source vertex the lengths are that
+/// vector's, and the scalar solves are not made. The result approximates, at
+/// each vertex, the transport from the nearest sources along the shortest
+/// geodesics; on a flat surface without holonomy, with sources of one
+/// direction, it is the parallel field of that direction.
+///
+/// Named parameters `np` (optional): `time_step_factor` (`tau` is it times
+/// the squared mean edge length; default 1).
+/// \throws Invalid_argument if `sources` is empty, a source is not a vertex of
+///         `t`, or a vector is 0 or not finite.
+/// \throws Invalid_geometry if a factorization fails.
+template <class T, class C, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Eigen::VectorXcd vector_heat_transport(const Intrinsic_triangulation<T, C>& t, const Angle_coordinates& ac,
+                                       const std::vector<std::pair<Vertex_index, std::complex<double>>>& sources,
+                                       const NamedParameters& np = CGAL::parameters::default_values()) {
+  using Z = std::complex<double>;
+  const double factor = double(parameters::get_parameter_or(np, internal_np::time_step_factor, 1.0));
+  if (sources.empty()) throw Invalid_argument("vector_heat_transport: no source");
+  for (const auto& [v, z] : sources) {
+    if (v.idx() >= t.complex().vertex_capacity() || t.complex().is_removed(v))
+      throw Invalid_argument("vector_heat_transport: the source " + std::to_string(v.idx()) +
+                             " is not a vertex of the triangulation");
+    if (!(std::abs(z) > 0) || !std::isfinite(std::abs(z)))
+      throw Invalid_argument("vector_heat_transport: the vector must be finite and not 0");
+  }
+  if (!(factor > 0)) throw Invalid_argument("vector_heat_transport: time_step_factor must be positive");
+  double mean = 0;
+  for (const Edge_index e : t.edges()) mean += T::to_double(t.length(t.halfedge(e)));
+  mean /= double(t.number_of_edges());
+  const double tau = factor * mean * mean;
+  const Eigen::SparseMatrix<double> M = lumped_mass_matrix(t);
+  const Eigen::Index n = M.rows();
+  const Eigen::VectorXd m = M.diagonal();
+  // Rows of removed vertices (no mass, no neighbours) get 1 on the diagonal, so that both matrices factor.
+  const auto mass_plus = [&]<class Scalar>(const Eigen::SparseMatrix<Scalar>& K) {
+    std::vector<Eigen::Triplet<Scalar>> trip;
+    trip.reserve(std::size_t(n));
+    for (Eigen::Index i = 0; i < n; ++i) trip.emplace_back(i, i, Scalar(m[i] > 0 ? m[i] : 1.0));
+    Eigen::SparseMatrix<Scalar> S(n, n);
+    S.setFromTriplets(trip.begin(), trip.end());
+    S += tau * K;
+    return S;
+  };
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<Z>> solver(mass_plus(connection_Laplacian(t, ac)));
+  if (solver.info() != Eigen::Success)
+    throw Invalid_geometry("vector_heat_transport: the factorization of M + tau A failed");
+  Eigen::VectorXcd b = Eigen::VectorXcd::Zero(n);
+  Eigen::VectorXd lengths = Eigen::VectorXd::Zero(n), indicator = Eigen::VectorXd::Zero(n);
+  for (const auto& [v, z] : sources) {
+    b[v.idx()] += m[v.idx()] * z;
+    lengths[v.idx()] += m[v.idx()] * std::abs(z);
+    indicator[v.idx()] = m[v.idx()];
+  }
+  Eigen::VectorXcd y = solver.solve(b);
+  const bool one_vertex = std::all_of(sources.begin(), sources.end(),
+                                      [&](const auto& s) { return s.first == sources.front().first; });
+  Eigen::VectorXd r;
+  if (one_vertex) {
+    Z total(0);
+    for (const auto& s : sources) total += s.second;
+    r = Eigen::VectorXd::Constant(n, std::abs(total));
+  } else {
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> scalar(mass_plus(cotan_Laplacian(t)));
+    if (scalar.info() != Eigen::Success)
+      throw Invalid_geometry("vector_heat_transport: the factorization of M + tau L failed");
+    const Eigen::VectorXd u = scalar.solve(lengths), phi = scalar.solve(indicator);
+    r = Eigen::VectorXd::Zero(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (phi[i] > 0) r[i] = u[i] / phi[i];
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double a = std::abs(y[i]);
+    y[i] = m[i] > 0 && a > 0 ? y[i] * (r[i] / a) : Z(0);
+  }
+  return y;
+}
+
+/// \ingroup PkgIntrinsicTriangulationsAlgorithms
+///
 /// Parallel transport of the tangent vector `z0` at vertex `source` to every
-/// vertex by the vector heat method (Sharp, Soliman and Crane 2019): one
-/// backward Euler step of the vector heat flow, `(M + tau A) Y = M z0 e_source`
-/// (`A` the connection Laplacian in `ac`, `M` the lumped mass matrix), then
-/// `X_i = |z0| Y_i / |Y_i|` (0 where `Y_i` is 0 and at removed vertices). With a
-/// single source of one vector the scalar heat solves of the method, which set
-/// the lengths, give `|z0|` everywhere and are not made. The result
-/// approximates the transport along the shortest geodesics from the source; on
-/// a flat surface without holonomy it is the parallel field.
+/// vertex by the vector heat method: `vector_heat_transport()` above with
+/// the one source, that is `(M + tau A) Y = M z0 e_source`, then
+/// `X_i = |z0| Y_i / |Y_i|`. The result approximates the transport along the
+/// shortest geodesics from the source; on a flat surface without holonomy it
+/// is the parallel field.
 ///
 /// Named parameters `np` (optional): `time_step_factor` (`tau` is it times
 /// the squared mean edge length; default 1).
@@ -338,38 +426,7 @@ template <class T, class C, class NamedParameters = CGAL::parameters::Default_na
 Eigen::VectorXcd vector_heat_transport(const Intrinsic_triangulation<T, C>& t, const Angle_coordinates& ac,
                                        Vertex_index source, const std::complex<double>& z0,
                                        const NamedParameters& np = CGAL::parameters::default_values()) {
-  using Z = std::complex<double>;
-  const double factor = double(parameters::get_parameter_or(np, internal_np::time_step_factor, 1.0));
-  if (source.idx() >= t.complex().vertex_capacity() || t.complex().is_removed(source))
-    throw Invalid_argument("vector_heat_transport: the source is not a vertex of the triangulation");
-  if (!(std::abs(z0) > 0) || !std::isfinite(std::abs(z0)))
-    throw Invalid_argument("vector_heat_transport: the vector must be finite and not 0");
-  if (!(factor > 0)) throw Invalid_argument("vector_heat_transport: time_step_factor must be positive");
-  double mean = 0;
-  for (const Edge_index e : t.edges()) mean += T::to_double(t.length(t.halfedge(e)));
-  mean /= double(t.number_of_edges());
-  const double tau = factor * mean * mean;
-  const Eigen::SparseMatrix<double> M = lumped_mass_matrix(t);
-  const Eigen::Index n = M.rows();
-  const Eigen::VectorXd m = M.diagonal();
-  std::vector<Eigen::Triplet<Z>> trip;
-  trip.reserve(std::size_t(n));
-  for (Eigen::Index i = 0; i < n; ++i) trip.emplace_back(i, i, Z(m[i] > 0 ? m[i] : 1.0));
-  Eigen::SparseMatrix<Z> S(n, n);
-  S.setFromTriplets(trip.begin(), trip.end());
-  S += tau * connection_Laplacian(t, ac);
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<Z>> solver(S);
-  if (solver.info() != Eigen::Success)
-    throw Invalid_geometry("vector_heat_transport: the factorization of M + tau A failed");
-  Eigen::VectorXcd b = Eigen::VectorXcd::Zero(n);
-  b[source.idx()] = m[source.idx()] * z0;
-  Eigen::VectorXcd y = solver.solve(b);
-  const double r = std::abs(z0);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const double a = std::abs(y[i]);
-    y[i] = m[i] > 0 && a > 0 ? y[i] * (r / a) : Z(0);
-  }
-  return y;
+  return vector_heat_transport(t, ac, std::vector<std::pair<Vertex_index, std::complex<double>>>{{source, z0}}, np);
 }
 
 } // namespace Intrinsic_triangulations

@@ -64,33 +64,20 @@ inline Surface_topology surface_topology(const Delta_complex& dc) {
   return s;
 }
 
-// The target angle sums of the boundary vertices of a disk whose boundary
-// polygon, with the current lengths of the border halfedges of `loop`, is
-// inscribed in a circle: pi minus the polygon's turning angle, that is
-// pi - (theta_1 + theta_2) / 2 at a vertex between chords of central angles
-// theta_1, theta_2 (theta = 2 asin(l / 2R), the radius R making them sum to
-// 2 pi; when the centre lies beyond the longest chord, its angle is
-// 2 pi - 2 asin(l / 2R)). They sum to (n - 2) pi, as Gauss-Bonnet asks of a
-// flat disk. Written into target[v] at each target of the loop.
-// With `tau`, also the derivatives tau_i = d theta_i / d log l_i at a fixed
-// radius, so that d theta = diag(tau) dL - tau (tau . dL) / sum(tau) (the
-// radius follows from sum theta = 2 pi): the targets' Jacobian.
+// The central angles theta_i of the polygon with the side lengths
+// exp(log_l[i]) inscribed in a circle (and, with `tau`, their derivatives).
 template <class Real>
-void inscribed_polygon_targets(const Penner_triangulation<Real>& P, const std::vector<Halfedge_index>& loop,
-                               std::vector<Real>& target, std::vector<Real>* tau = nullptr) {
+std::vector<Real> inscribed_polygon_angles(const std::vector<Real>& log_l, std::vector<Real>* tau = nullptr) {
   using std::asin;
   using std::exp;
   const Real pi = boost::math::constants::pi<Real>();
-  const std::size_t n = loop.size();
+  const std::size_t n = log_l.size();
   if (n < 3)
     throw Invalid_argument("conformal_equivalence: the circle boundary needs at least 3 boundary edges; use the "
                            "fixed boundary lengths");
-  std::vector<Real> log_l(n);
   std::size_t longest = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    log_l[i] = P.current_log_length(loop[i]);
+  for (std::size_t i = 0; i < n; ++i)
     if (log_l[i] > log_l[longest]) longest = i;
-  }
   std::vector<Real> r(n);  // lengths relative to the longest
   Real others(0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -137,6 +124,28 @@ void inscribed_polygon_targets(const Penner_triangulation<Real>& P, const std::v
     if (!centre_inside) (*tau)[longest] = -(*tau)[longest];
   }
   if (!centre_inside) theta[longest] = Real(2) * pi - theta[longest];
+  return theta;
+}
+
+// The target angle sums of the boundary vertices of a disk whose boundary
+// polygon, with the current lengths of the border halfedges of `loop`, is
+// inscribed in a circle: pi minus the polygon's turning angle, that is
+// pi - (theta_1 + theta_2) / 2 at a vertex between chords of central angles
+// theta_1, theta_2 (theta = 2 asin(l / 2R), the radius R making them sum to
+// 2 pi; when the centre lies beyond the longest chord, its angle is
+// 2 pi - 2 asin(l / 2R)). They sum to (n - 2) pi, as Gauss-Bonnet asks of a
+// flat disk. Written into target[v] at each target of the loop.
+// With `tau`, also the derivatives tau_i = d theta_i / d log l_i at a fixed
+// radius, so that d theta = diag(tau) dL - tau (tau . dL) / sum(tau) (the
+// radius follows from sum theta = 2 pi): the targets' Jacobian.
+template <class Real>
+void inscribed_polygon_targets(const Penner_triangulation<Real>& P, const std::vector<Halfedge_index>& loop,
+                               std::vector<Real>& target, std::vector<Real>* tau = nullptr) {
+  const Real pi = boost::math::constants::pi<Real>();
+  const std::size_t n = loop.size();
+  std::vector<Real> log_l(n);
+  for (std::size_t i = 0; i < n; ++i) log_l[i] = P.current_log_length(loop[i]);
+  const std::vector<Real> theta = inscribed_polygon_angles(log_l, tau);
   const Delta_complex& dc = P.complex();
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;  // loop[j] = next(loop[i]) leaves target(loop[i])

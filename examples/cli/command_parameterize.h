@@ -7,25 +7,25 @@
 //                          [--cones N | --cone-vertices V:ANGLE,...]
 //                          [--out OUT.obj] [--common-subdivision CS.ply] [--kernel K] [--mollify]
 //
-// The discrete conformal map (Conformal/Conformal_equivalence.h: Newton on the
-// scale factors, Ptolemy flips), its flat layout, and its common subdivision
-// with the input with the map's points on both (Conformal/
-// Conformal_common_subdivision.h: projective interpolation).
+// The discrete conformal map of a disk solved on its double (Conformal/
+// Conformal_disk_double.h: Newton on the scale factors, Ptolemy flips), the
+// layout of its original half and its common subdivision with the input with
+// the map's points on both (Conformal/Conformal_disk_double_map.h: projective
+// interpolation).
 
 #ifndef INTRINSIC_CLI_COMMAND_PARAMETERIZE_H
 #define INTRINSIC_CLI_COMMAND_PARAMETERIZE_H
 
 #include "cli_common.h"
 
-#include <CGAL/Intrinsic_triangulations/Common_subdivision/copy_common_subdivision.h>
-#include <CGAL/Intrinsic_triangulations/Conformal/Conformal_common_subdivision.h>
-#include <CGAL/Intrinsic_triangulations/Conformal/Conformal_equivalence.h>
-#include <CGAL/Intrinsic_triangulations/Conformal/Conformal_layout.h>
+#include <CGAL/Intrinsic_triangulations/Conformal/Conformal_disk_double.h>
+#include <CGAL/Intrinsic_triangulations/Conformal/Conformal_disk_double_map.h>
 #include <CGAL/Intrinsic_triangulations/Conformal/write_conformal_OBJ.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <algorithm>
 #include <array>
@@ -69,10 +69,15 @@ constexpr const char* parameterize_usage_text =
     "                          as for 'intrinsic delaunay'\n"
     "  --help, -h              print this help\n"
     "\n"
+    "The disk is solved on its double (two copies glued along the boundary), where\n"
+    "the flips may cross the boundary; its original half is laid out.\n"
+    "\n"
     "JSON keys: command, input, format, kernel, target, boundary, vertices,\n"
-    "cone_vertices (0: a disk has none), converged, ptolemy_flips,\n"
-    "newton_iterations, max_angle_error (radians), flipped_triangles and\n"
-    "degenerate_triangles (final faces clockwise or flat in the layout),\n"
+    "cone_vertices (0: a disk has none), method ('double'), converged,\n"
+    "ptolemy_flips, newton_iterations, boundary_updates (circle: the times the\n"
+    "boundary's turning angles were recomputed), max_angle_error (radians),\n"
+    "flipped_triangles and degenerate_triangles (final faces of the double meeting\n"
+    "the original half, clockwise or flat in the layout),\n"
     "simple_boundary, common_subdivision_faces and flipped_polygons (with --out or\n"
     "--common-subdivision: the subdivision's polygons with a clockwise corner in\n"
     "uv), out, common_subdivision, time_ms {load, build, mollify, solve, layout,\n"
@@ -181,54 +186,60 @@ std::string run_parameterize(const Parameterize_options& opt, const Output_files
 
   Time_limit::set_phase("solving for the scale factors");
   t0 = Clock::now();
+  // The disk is solved on its double (a closed sphere, where the Ptolemy flips
+  // may cross the boundary), then its original half is laid out.
   // 1e-10 rad: below it the rounding of the angle sums of large meshes decides (the test is 1e-9).
-  const IT::Conformal_equivalence_result<double> r = IT::conformal_equivalence(
-      t, IT::Conformal_target::disk(opt.boundary), IT::parameters::angle_tolerance(parameterize_angle_tolerance));
+  const IT::Conformal_disk_double_result<double> r =
+      IT::conformal_disk_double(t, opt.boundary, IT::parameters::angle_tolerance(parameterize_angle_tolerance));
   time.add("solve", t0);
   const bool subdivide = !b.out.empty() || !opt.common_subdivision.empty();
+  const double angle_error = (std::max)(r.solution.max_angle_error, r.max_boundary_error);
   // A map that did not converge is not written (the JSON line alone says converged: false).
   if (!r.converged && subdivide)
-    throw IT::Intrinsic_error("the conformal map did not converge (largest angle error " +
-                              short_number(r.max_angle_error) + " rad after " +
-                              std::to_string(r.newton_iterations) + " Newton iterations), nothing written" +
+    throw IT::Intrinsic_error("the conformal map did not converge (largest angle error " + short_number(angle_error) +
+                              " rad after " + std::to_string(r.solution.newton_iterations) +
+                              " Newton iterations), nothing written" +
                               (opt.boundary == IT::Disk_boundary::circle ? "; try '--boundary fixed'" : ""));
 
+  // The layout of the half needs the common subdivision of the double: which
+  // final faces meet the original half, and the polygons there.
   Time_limit::set_phase("laying out the map");
   t0 = Clock::now();
-  const IT::Conformal_layout layout = IT::conformal_layout(r);
+  std::vector<std::array<double, 3>> points;
+  points.reserve(in.mesh.number_of_vertices());
+  for (const Mesh::Vertex_index v : in.mesh.vertices()) {
+    const auto& p = in.mesh.point(v);
+    points.push_back({in.scale.to_file(p.x()), in.scale.to_file(p.y()), in.scale.to_file(p.z())});
+  }
+  IT::Conformal_disk_map map = IT::conformal_disk_double_map(t, points, r);
   time.add("layout", t0);
 
   std::size_t subdivision_faces = 0, flipped_polygons = 0;
   if (subdivide) {
     Time_limit::set_phase("building the common subdivision");
     t0 = Clock::now();
-    Tri replayed = t;
-    IT::replay_conformal_flips(replayed, std::span<const IT::Edge_index>(r.flips), r.triangulation);
-    const auto sub = IT::make_conformal_common_subdivision(replayed, r.triangulation);
-    std::vector<std::array<double, 3>> points;
-    points.reserve(in.mesh.number_of_vertices());
-    for (const Mesh::Vertex_index v : in.mesh.vertices()) {
-      const auto& p = in.mesh.point(v);
-      points.push_back({in.scale.to_file(p.x()), in.scale.to_file(p.y()), in.scale.to_file(p.z())});
-    }
-    const std::vector<std::array<double, 2>> uv = unit_square_uv(layout.halfedge_uv);
-    const IT::Conformal_map_polygons map = IT::conformal_map_polygons(sub, replayed, points, uv);
-    subdivision_faces = map.number_of_faces();
-    flipped_polygons = count_flipped_polygons(map);
+    map.polygons.corner_uv = unit_square_uv(map.polygons.corner_uv);
+    subdivision_faces = map.polygons.number_of_faces();
+    flipped_polygons = count_flipped_polygons(map.polygons);
     time.add("common_subdivision", t0);
 
     t0 = Clock::now();
     if (!b.out.empty())
       outputs.write(b.out, [&](const std::string& path) {
         std::ofstream f(path, std::ios::binary);
-        IT::write_conformal_OBJ(f, map);
+        IT::write_conformal_OBJ(f, map.polygons);
         if (!f.flush()) throw IT::Intrinsic_error("cannot write '" + b.out + "'");
       });
     if (!opt.common_subdivision.empty()) {
-      const auto sub_points = IT::common_subdivision_points(sub, in.mesh);
+      // The polygons of the original half, on the input (already in file units).
+      std::vector<Mesh::Point> soup_points;
+      for (const auto& p : map.polygons.points) soup_points.emplace_back(p[0], p[1], p[2]);
+      std::vector<std::vector<std::size_t>> soup_faces;
+      for (std::size_t f = 0; f < map.polygons.number_of_faces(); ++f)
+        soup_faces.emplace_back(map.polygons.corner_vertex.begin() + std::ptrdiff_t(map.polygons.face_offsets[f]),
+                                map.polygons.corner_vertex.begin() + std::ptrdiff_t(map.polygons.face_offsets[f + 1]));
       Mesh out;
-      IT::copy_common_subdivision(sub, sub_points, out);
-      scale_to_file(out, in.scale);
+      CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(soup_points, soup_faces, out);
       outputs.write(opt.common_subdivision, [&](const std::string& path) {
         if (!CGAL::IO::write_polygon_mesh(path, out, CGAL::parameters::stream_precision(17)))
           throw IT::Intrinsic_error("cannot write the common subdivision");
@@ -246,13 +257,15 @@ std::string run_parameterize(const Parameterize_options& opt, const Output_files
       .str("boundary", opt.boundary == IT::Disk_boundary::circle ? "circle" : "fixed")
       .num("vertices", t.number_of_vertices())
       .num("cone_vertices", std::size_t(0))
+      .str("method", "double")
       .boolean("converged", r.converged)
-      .num("ptolemy_flips", r.ptolemy_flips)
-      .num("newton_iterations", r.newton_iterations)
-      .real("max_angle_error", r.max_angle_error)
-      .num("flipped_triangles", layout.flipped_triangles)
-      .num("degenerate_triangles", layout.degenerate_triangles)
-      .boolean("simple_boundary", layout.boundary_is_simple);
+      .num("ptolemy_flips", r.solution.ptolemy_flips)
+      .num("newton_iterations", r.solution.newton_iterations)
+      .num("boundary_updates", r.boundary_updates)
+      .real("max_angle_error", angle_error)
+      .num("flipped_triangles", map.flipped_triangles)
+      .num("degenerate_triangles", map.degenerate_triangles)
+      .boolean("simple_boundary", map.boundary_is_simple);
   if (subdivide) j.num("common_subdivision_faces", subdivision_faces).num("flipped_polygons", flipped_polygons);
   if (!b.out.empty()) j.str("out", b.out);
   if (!opt.common_subdivision.empty()) j.str("common_subdivision", opt.common_subdivision);

@@ -53,6 +53,8 @@ TEST(CliParameterize, TheDiskOfAHeightFieldConvergesWithNoFlippedTriangle) {
   EXPECT_EQ(json_raw_value(r.out, "converged"), "true");
   EXPECT_EQ(json_number(r.out, "vertices"), 49);
   EXPECT_EQ(json_number(r.out, "cone_vertices"), 0);
+  EXPECT_EQ(json_raw_value(r.out, "method"), "\"double\"");
+  EXPECT_GE(json_number(r.out, "boundary_updates"), 0);
   EXPECT_LE(json_number(r.out, "max_angle_error"), 1e-9);
   EXPECT_GE(json_number(r.out, "newton_iterations"), 1);
   EXPECT_GE(json_number(r.out, "ptolemy_flips"), 0);
@@ -115,6 +117,46 @@ TEST(CliParameterize, TheObjTilesTheInputWithCounterclockwisePolygonsInTheUnitSq
   for (const auto& [e, uses] : edge_uses) EXPECT_LE(uses, 2);
   // The common subdivision file is the same subdivision on the input.
   EXPECT_NEAR(mesh_area(cs), input_area, 1e-9 * input_area);
+}
+
+// Meshes of the corpus the solver on the open disk did not solve (a corner
+// opposite a boundary edge reaching pi): through the double they converge, and
+// the OBJ tiles the input with counterclockwise polygons.
+TEST(CliParameterize, DisksTheOpenSolverStalledOnConvergeThroughTheDouble) {
+  const fs::path dir = INTRINSIC_CGAL_MESHES_DIR;
+  for (const char* name : {"hedra_open.off", "negative.off", "patch-23.off"}) {
+    const fs::path mesh = dir / name;
+    if (!fs::exists(mesh)) GTEST_SKIP() << "no corpus at " << dir;
+    for (const char* boundary : {"circle", "fixed"}) {
+      const fs::path obj = scratch_file("stalled", ".obj");
+      const Cli_run r = run_cli({"parameterize", mesh.string(), "--target", "disk", "--boundary", boundary, "--out",
+                                 obj.string()});
+      SCOPED_TRACE(describe(r));
+      ASSERT_EQ(r.status, 0);
+      EXPECT_EQ(json_raw_value(r.out, "converged"), "true");
+      EXPECT_EQ(json_number(r.out, "flipped_triangles"), 0);
+      EXPECT_EQ(json_number(r.out, "flipped_polygons"), 0);
+      EXPECT_EQ(json_raw_value(r.out, "simple_boundary"), "true");
+      const intrinsic_test::Uv_obj m = read_obj(obj);
+      double area_3d = 0;
+      for (const auto& face : m.f) {
+        std::array<double, 3> normal{0, 0, 0};
+        double twice_uv = 0;
+        for (std::size_t k = 0; k < face.size(); ++k) {
+          const auto &p = m.v[face[k][0]], &q = m.v[face[(k + 1) % face.size()][0]];
+          const auto &a = m.vt[face[k][1]], &b = m.vt[face[(k + 1) % face.size()][1]];
+          normal[0] += p[1] * q[2] - p[2] * q[1];
+          normal[1] += p[2] * q[0] - p[0] * q[2];
+          normal[2] += p[0] * q[1] - p[1] * q[0];
+          twice_uv += a[0] * b[1] - b[0] * a[1];
+        }
+        EXPECT_GT(twice_uv, 0);
+        area_3d += 0.5 * std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+      }
+      const double input_area = mesh_area(mesh);
+      EXPECT_NEAR(area_3d, input_area, 1e-9 * input_area);
+    }
+  }
 }
 
 TEST(CliParameterize, TargetsOtherThanTheDiskAndClosedMeshesAreErrors) {

@@ -3,6 +3,7 @@
 #ifndef CGAL_INTRINSIC_TRIANGULATIONS_CONFORMAL_CONFORMAL_DISK_DOUBLE_H
 #define CGAL_INTRINSIC_TRIANGULATIONS_CONFORMAL_CONFORMAL_DISK_DOUBLE_H
 
+#include <CGAL/Intrinsic_triangulations/Conformal/Conformal_disk_double_map.h>
 #include <CGAL/Intrinsic_triangulations/Conformal/Conformal_equivalence.h>
 #include <CGAL/Intrinsic_triangulations/Conformal/Conformal_target.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
@@ -159,8 +160,19 @@ Conformal_disk_double_result<Real> conformal_disk_double(const Intrinsic_triangu
     const std::size_t depth = 5;
     for (;;) {
       if (!internal::seam_log_lengths(P, D, log_L)) {
-        boundary_ok = false;
-        break;
+        // Ties of the Delaunay condition left no face at a seam vertex mapped
+        // to itself: the seam lengths from the layout of the original half.
+        const std::vector<std::array<double, 3>> no_points(t.complex().vertex_capacity(), {0.0, 0.0, 0.0});
+        const Conformal_disk_map map =
+            conformal_disk_double_map(t, no_points, D, P, std::span<const Edge_index>(sol.flips));
+        for (std::size_t i = 0; i < n && boundary_ok; ++i) {
+          const auto& p = map.vertex_uv[D.disk_vertex[D.seam_vertices[i].idx()].idx()];
+          const auto& q = map.vertex_uv[D.disk_vertex[D.seam_vertices[(i + 1) % n].idx()].idx()];
+          const double d = std::hypot(p[0] - q[0], p[1] - q[1]);
+          boundary_ok = map.unmapped_polygons == 0 && d > 0 && std::isfinite(d);
+          log_L[i] = Real(std::log(d)) + Real(map.log_scale);
+        }
+        if (!boundary_ok) break;
       }
       const std::vector<Real> g = kappa_of(log_L);
       Real err(0);

@@ -4,7 +4,6 @@
 #define CGAL_INTRINSIC_TRIANGULATIONS_CONFORMAL_CONFORMAL_DISK_DOUBLE_MAP_H
 
 #include <CGAL/Intrinsic_triangulations/Conformal/Conformal_common_subdivision.h>
-#include <CGAL/Intrinsic_triangulations/Conformal/Conformal_disk_double.h>
 #include <CGAL/Intrinsic_triangulations/Conformal/replay_conformal_flips.h>
 #include <CGAL/Intrinsic_triangulations/Correspondence/Integer_coordinates.h>
 #include <CGAL/Intrinsic_triangulations/Intrinsic_triangulation.h>
@@ -34,6 +33,7 @@ namespace Intrinsic_triangulations {
 
 /// \ingroup PkgIntrinsicTriangulationsConformal
 /// The map of a disk solved on its double (`conformal_disk_double_map()`).
+/// The uv are those of the final metric of the double (not scaled).
 struct Conformal_disk_map {
   /// The polygons of the common subdivision of the double and its final
   /// triangulation that lie in the original copy: points on the disk, uv in
@@ -47,6 +47,9 @@ struct Conformal_disk_map {
   std::vector<std::array<double, 2>> vertex_uv;
   /// The largest distance between two places of one disk vertex, relative to the chart's diameter.
   double max_vertex_uv_mismatch = 0;
+  /// Every length was multiplied by `exp(-log_scale)` before the layout, so
+  /// that the lengths are representable in `double` (0 unless they were not).
+  double log_scale = 0;
   std::size_t laid_out_faces = 0;        ///< final faces of the chart
   std::size_t flipped_triangles = 0;     ///< final faces of the chart clockwise in uv (exact orientation)
   std::size_t degenerate_triangles = 0;  ///< final faces of the chart with collinear uv
@@ -57,7 +60,8 @@ struct Conformal_disk_map {
 };
 
 /// \ingroup PkgIntrinsicTriangulationsConformal
-/// The conformal map of the disk `t` from `r = conformal_disk_double(t, ...)`:
+/// The conformal map of the disk `t` solved on its double
+/// (`conformal_disk_double()`):
 /// the double of `t` with integer coordinates, the solution's flips replayed on
 /// it, the conformal common subdivision (`make_conformal_common_subdivision()`),
 /// then the chart of the original half: the final faces unfolded breadth first
@@ -67,19 +71,22 @@ struct Conformal_disk_map {
 /// the cones lie on it, so the chart is one flat layout. `points` is per
 /// vertex index of `t`.
 /// \throws Invalid_argument if `points` is too short.
+/// The same from the parts of a solution on the double: its correspondence
+/// `D`, its final triangulation `T` and its flips (`flips`, replayable on the
+/// complex of `internal::make_disk_double()` of `t`).
 template <class Traits, class Correspondence, class Real>
 Conformal_disk_map conformal_disk_double_map(const Intrinsic_triangulation<Traits, Correspondence>& t,
                                              std::span<const std::array<double, 3>> points,
-                                             const Conformal_disk_double_result<Real>& r) {
+                                             const internal::Disk_double& D,
+                                             const internal::Penner_triangulation<Real>& T,
+                                             std::span<const Edge_index> flips) {
   using Tri = Intrinsic_triangulation<Traits, Integer_coordinates<Traits>>;
   using std::exp;
   if (points.size() < std::size_t(t.complex().vertex_capacity()))
     throw Invalid_argument("conformal_disk_double_map: give one point per vertex of the disk");
   auto built = internal::make_disk_double<Tri>(t);
   Tri& replayed = built.first;
-  const internal::Disk_double& D = r.double_map;
-  const auto& T = r.solution.triangulation;
-  replay_conformal_flips(replayed, std::span<const Edge_index>(r.solution.flips), T);
+  replay_conformal_flips(replayed, flips, T);
   Conformal_disk_map out;
   const auto sub = make_conformal_common_subdivision(replayed, T, &out.crossings);
 
@@ -109,6 +116,7 @@ Conformal_disk_map conformal_disk_double_map(const Intrinsic_triangulation<Trait
     first = false;
   }
   const Real shift = (hi > Real(600) || lo < Real(-600)) ? (lo + hi) / Real(2) : Real(0);
+  out.log_scale = static_cast<double>(shift);
   std::vector<double> length(dc.edge_capacity(), nan);
   for (const Edge_index e : dc.edges())
     length[e.idx()] = static_cast<double>(exp(T.current_log_length(Delta_complex::halfedge(e)) - shift));
@@ -219,6 +227,16 @@ Conformal_disk_map conformal_disk_double_map(const Intrinsic_triangulation<Trait
 #pragma GCC diagnostic pop
 #endif
   return out;
+}
+
+/// \ingroup PkgIntrinsicTriangulationsConformal
+/// `conformal_disk_double_map(t, points, r.double_map, r.solution.triangulation, r.solution.flips)`
+/// for a result `r` of `conformal_disk_double()`.
+template <class Traits, class Correspondence, class Result>
+Conformal_disk_map conformal_disk_double_map(const Intrinsic_triangulation<Traits, Correspondence>& t,
+                                             std::span<const std::array<double, 3>> points, const Result& r) {
+  return conformal_disk_double_map(t, points, r.double_map, r.solution.triangulation,
+                                   std::span<const Edge_index>(r.solution.flips));
 }
 
 } // namespace Intrinsic_triangulations

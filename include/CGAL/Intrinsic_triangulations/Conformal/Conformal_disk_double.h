@@ -135,7 +135,8 @@ Conformal_disk_double_result<Real> conformal_disk_double(const Intrinsic_triangu
 
   std::size_t iterations = 0;
   internal::Conformal_Newton_report r;
-  double inner_tolerance = tolerance;
+  // Circle: the first solve only gives the first seam lengths, to 1e-4.
+  double inner_tolerance = circle ? (std::max)(tolerance, 1e-4) : tolerance;
   const auto solve = [&] {
     r = internal::conformal_Newton(
         sol.triangulation, pb, inner_tolerance, max_iterations - iterations,

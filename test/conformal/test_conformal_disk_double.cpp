@@ -299,6 +299,29 @@ TEST(ConformalDiskDouble, BumpedGridsAndAFlatGridBothBoundaries) {
   }
 }
 
+// Disks whose every vertex is on the boundary: each interior edge joins two
+// boundary vertices, and its copy joins the same two (the doubles a gluing by
+// vertex pairs cannot build).
+TEST(ConformalDiskDouble, InteriorEdgesBetweenBoundaryVertices) {
+  Mesh strip;
+  std::vector<Mesh::Vertex_index> v;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 5; ++i) v.push_back(strip.add_vertex(CGAL::Epick::Point_3(i, j + 0.1 * i * i, 0.3 * (i % 2))));
+  for (int i = 0; i < 4; ++i) {
+    strip.add_face(v[std::size_t(i)], v[std::size_t(i + 1)], v[std::size_t(i + 6)]);
+    strip.add_face(v[std::size_t(i)], v[std::size_t(i + 6)], v[std::size_t(i + 5)]);
+  }
+  for (const Mesh& m : {strip, intrinsic_test::jittered_flat_grid<Mesh>(1, 1.0, 3, 0.0)}) {
+    const Tri t(m);
+    for (const IT::Disk_boundary b : {IT::Disk_boundary::circle, IT::Disk_boundary::fixed_lengths}) {
+      const std::string what = std::to_string(t.number_of_vertices()) + " boundary vertices";
+      const auto r = IT::conformal_disk_double(t, b, IT::parameters::angle_tolerance(1e-11));
+      expect_solution(r, b, what);
+      expect_map(m, t, r, b, what);
+    }
+  }
+}
+
 TEST(ConformalDiskDouble, NotADiskIsRefused) {
   Mesh closed;
   CGAL::make_tetrahedron(CGAL::Epick::Point_3(0, 0, 0), CGAL::Epick::Point_3(1, 0, 0), CGAL::Epick::Point_3(0, 1, 0),

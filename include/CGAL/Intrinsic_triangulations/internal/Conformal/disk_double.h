@@ -76,7 +76,6 @@ std::pair<Tri, Disk_double> make_disk_double(const Disk& disk) {
     (void)f;
     ++nf;
   }
-  const size_type disk_vertices = nv, disk_edges = ne;
   D.double_vertex.assign(dc.vertex_capacity(), Vertex_index());
   for (const Vertex_index v : dc.vertices()) {
     D.double_vertex[v.idx()] = Vertex_index(vid[v.idx()]);
@@ -142,8 +141,6 @@ std::pair<Tri, Disk_double> make_disk_double(const Disk& disk) {
     D.seam_edges.push_back(Edge_index(eid[dc.edge(h).idx()]));
     D.seam_input_lengths.push_back(DTraits::to_double(disk.length(dc.edge(h))));
   }
-  (void)disk_vertices;
-  (void)disk_edges;
   return {Tri(nv, faces, edges, std::move(length), Geometry_check::allow_degenerate_faces), std::move(D)};
 }
 

@@ -170,7 +170,8 @@ Conformal_problem<Real> conformal_problem(const Penner_triangulation<Real>& P, c
 /// \throws Invalid_argument when the target does not fit the surface (topology, Gauss-Bonnet, sizes, signs).
 /// With `Disk_boundary::circle` the solve starts from the solution with the boundary lengths kept.
 /// `flips` also holds the flips of rejected trial steps of the line search (they are part of the
-/// connectivity's history). A boundary edge is never flipped (the solver does not work on the disk's double).
+/// connectivity's history). A boundary edge is never flipped (the solver does not work on the disk's double;
+/// `conformal_disk_double()` does).
 /// \throws Invalid_geometry when a face of the final triangulation fails the triangle inequality: a corner
 ///   opposite a boundary edge that reached pi, or rounding of extreme scale factors (use a wider `Real`).
 /// \throws Non_termination when no Newton matrix can be factorized.

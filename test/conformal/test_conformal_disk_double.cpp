@@ -24,6 +24,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/circle_fit.h"
 #include "support/corpus_files.h"
 #include "support/generated_meshes.h"
 
@@ -95,33 +96,6 @@ void expect_solution(const IT::Conformal_disk_double_result<double>& r, IT::Disk
   EXPECT_LE(worst, 1e-9L) << what;
 }
 
-// Least-squares circle (Kasa) through points; the largest relative deviation.
-double circle_deviation(const std::vector<std::array<double, 2>>& p) {
-  double A[3][4] = {};
-  for (const auto& q : p) {
-    const double row[3] = {q[0], q[1], 1}, rhs = -(q[0] * q[0] + q[1] * q[1]);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) A[i][j] += row[i] * row[j];
-      A[i][3] += row[i] * rhs;
-    }
-  }
-  for (int i = 0; i < 3; ++i)
-    for (int k = i + 1; k < 3; ++k) {
-      const double f = A[k][i] / A[i][i];
-      for (int j = i; j < 4; ++j) A[k][j] -= f * A[i][j];
-    }
-  double x[3];
-  for (int i = 2; i >= 0; --i) {
-    x[i] = A[i][3];
-    for (int j = i + 1; j < 3; ++j) x[i] -= A[i][j] * x[j];
-    x[i] /= A[i][i];
-  }
-  const double cx = -x[0] / 2, cy = -x[1] / 2, R = std::sqrt(cx * cx + cy * cy - x[2]);
-  double worst = 0;
-  for (const auto& q : p) worst = std::max(worst, std::abs(std::hypot(q[0] - cx, q[1] - cy) - R) / R);
-  return worst;
-}
-
 struct Map_measures {
   std::size_t not_counterclockwise = 0;
   double area_error = 0;     // |sum of polygon uv areas - area of the uv boundary polygon|, relative
@@ -169,7 +143,7 @@ Map_measures measure(const Mesh& m, const Tri& t, const IT::Conformal_disk_doubl
   out.area_error = std::abs(uv_area - boundary_area) / boundary_area;
   const double input_area = CGAL::Polygon_mesh_processing::area(m);
   out.area_3d_error = std::abs(area_3d - input_area) / input_area;
-  out.circle = circle_deviation(boundary);
+  out.circle = intrinsic_test::circle_deviation(boundary);
   (void)r;
   return out;
 }

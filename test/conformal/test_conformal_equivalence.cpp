@@ -26,6 +26,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/circle_fit.h"
 #include "support/corpus_files.h"
 #include "support/generated_meshes.h"
 
@@ -170,30 +171,7 @@ double circle_deviation(const Delta_complex& dc, const IT::Conformal_layout& lay
   std::vector<std::array<double, 2>> p;
   for (const Vertex_index v : dc.vertices())
     if (dc.is_border(v)) p.push_back(lay.vertex_uv[v.idx()]);
-  // Minimize sum (x^2 + y^2 + D x + E y + F)^2: a 3x3 system.
-  double A[3][4] = {};
-  for (const auto& q : p) {
-    const double row[3] = {q[0], q[1], 1}, rhs = -(q[0] * q[0] + q[1] * q[1]);
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) A[i][j] += row[i] * row[j];
-      A[i][3] += row[i] * rhs;
-    }
-  }
-  for (int i = 0; i < 3; ++i)
-    for (int k = i + 1; k < 3; ++k) {
-      const double f = A[k][i] / A[i][i];
-      for (int j = i; j < 4; ++j) A[k][j] -= f * A[i][j];
-    }
-  double x[3];
-  for (int i = 2; i >= 0; --i) {
-    x[i] = A[i][3];
-    for (int j = i + 1; j < 3; ++j) x[i] -= A[i][j] * x[j];
-    x[i] /= A[i][i];
-  }
-  const double cx = -x[0] / 2, cy = -x[1] / 2, R = std::sqrt(cx * cx + cy * cy - x[2]);
-  double worst = 0;
-  for (const auto& q : p) worst = std::max(worst, std::abs(std::hypot(q[0] - cx, q[1] - cy) - R) / R);
-  return worst;
+  return intrinsic_test::circle_deviation(p);
 }
 
 TEST(ConformalEnergy, LobachevskyAgainstItsIntegral) {

@@ -19,7 +19,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <limits>
 #include <span>
 #include <type_traits>
@@ -82,7 +81,6 @@ Conformal_disk_map conformal_disk_double_map(const Intrinsic_triangulation<Trait
                                              const internal::Penner_triangulation<Real>& T,
                                              std::span<const Edge_index> flips) {
   using Tri = Intrinsic_triangulation<Traits, Integer_coordinates<Traits>>;
-  using std::exp;
   if (points.size() < std::size_t(t.complex().vertex_capacity()))
     throw Invalid_argument("conformal_disk_double_map: give one point per vertex of the disk");
   auto built = internal::make_disk_double<Tri>(t);
@@ -108,50 +106,28 @@ Conformal_disk_map conformal_disk_double_map(const Intrinsic_triangulation<Trait
   const double nan = std::numeric_limits<double>::quiet_NaN();
   out.halfedge_uv.assign(dc.halfedge_capacity(), {nan, nan});
   out.vertex_uv.assign(t.complex().vertex_capacity(), {nan, nan});
-  Real lo(0), hi(0);
-  bool first = true;
-  for (const Edge_index e : dc.edges()) {
-    const Real L = T.current_log_length(Delta_complex::halfedge(e));
-    if (first || L < lo) lo = L;
-    if (first || L > hi) hi = L;
-    first = false;
-  }
-  const Real shift = (hi > Real(600) || lo < Real(-600)) ? (lo + hi) / Real(2) : Real(0);
-  out.log_scale = static_cast<double>(shift);
-  std::vector<double> length(dc.edge_capacity(), nan);
-  for (const Edge_index e : dc.edges())
-    length[e.idx()] = static_cast<double>(exp(T.current_log_length(Delta_complex::halfedge(e)) - shift));
+  const std::vector<double> length = internal::lengths_in_double(T, out.log_scale);
 
   Face_index start;
   for (std::size_t f = 0; f < sub.number_of_faces() && start == Face_index(); ++f)
     if (!D.face_is_copy[sub.input_face(f).idx()]) start = sub.intrinsic_face(f);
-  std::vector<unsigned char> done(dc.face_capacity(), 0), placed(t.complex().vertex_capacity(), 0);
+  std::vector<unsigned char> placed(t.complex().vertex_capacity(), 0), laid_out(dc.face_capacity(), 0);
   std::vector<signed char> crosses(dc.edge_capacity(), -1);
   double mismatch = 0;
-  std::deque<internal::Laid_out_face<double>> queue;
-  const auto record = [&](const internal::Laid_out_face<double>& L) {
-    ++out.laid_out_faces;
-    for (int k = 0; k < 3; ++k) out.halfedge_uv[L.side[k].idx()] = {L.corner[k].x, L.corner[k].y};
-  };
-  if (start != Face_index()) {
-    queue.push_back(internal::lay_out_face<double>(dc, length, start));
-    done[start.idx()] = 1;
-    record(queue.back());
-  }
-  while (!queue.empty()) {
-    const internal::Laid_out_face<double> cur = queue.front();
-    queue.pop_front();
-    for (int k = 0; k < 3; ++k) {
-      const Halfedge_index o = Delta_complex::opposite(cur.side[k]);
-      const std::size_t e = Delta_complex::edge(o).idx();
-      if (e >= crosses.size() || done[dc.face(o).idx()]) continue;  // (never out of range: tells GCC)
-      if (crosses[e] < 0) crosses[e] = meets_half(Edge_index(static_cast<size_type>(e))) ? 1 : 0;
-      if (!crosses[e]) continue;
-      done[dc.face(o).idx()] = 1;
-      queue.push_back(internal::unfold_across<double>(dc, length, cur, cur.side[k], k));
-      record(queue.back());
-    }
-  }
+  if (start != Face_index())
+    internal::unfold_breadth_first<double>(
+        dc, length, start,
+        [&](Halfedge_index o) {
+          const std::size_t e = Delta_complex::edge(o).idx();
+          if (e >= crosses.size()) return false;  // (never: tells GCC)
+          if (crosses[e] < 0) crosses[e] = meets_half(Edge_index(static_cast<size_type>(e))) ? 1 : 0;
+          return crosses[e] != 0;
+        },
+        [&](const internal::Laid_out_face<double>& L) {
+          ++out.laid_out_faces;
+          laid_out[L.face.idx()] = 1;
+          for (int k = 0; k < 3; ++k) out.halfedge_uv[L.side[k].idx()] = {L.corner[k].x, L.corner[k].y};
+        });
 
   // The polygons of the original copy, their vertices renumbered.
   std::vector<std::array<double, 3>> double_points(dc.vertex_capacity(), {nan, nan, nan});
@@ -203,7 +179,7 @@ Conformal_disk_map conformal_disk_double_map(const Intrinsic_triangulation<Trait
   using Point = CGAL::Epick::Point_2;
   const auto point = [&](Halfedge_index h) { return Point(out.halfedge_uv[h.idx()][0], out.halfedge_uv[h.idx()][1]); };
   for (const Face_index f : dc.faces()) {
-    if (!done[f.idx()]) continue;
+    if (!laid_out[f.idx()]) continue;
     const Halfedge_index h = dc.halfedge(f);
     const CGAL::Orientation o = CGAL::orientation(point(h), point(dc.next(h)), point(dc.prev(h)));
     out.flipped_triangles += o == CGAL::NEGATIVE;

@@ -16,7 +16,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <deque>
 #include <vector>
 
 /// \file Conformal_layout.h
@@ -63,7 +62,6 @@ struct Conformal_layout {
 /// vertices get several places (`vertex_uv_consistent` false).
 template <class Real>
 Conformal_layout conformal_layout(const internal::Penner_triangulation<Real>& T) {
-  using std::exp;
   const Delta_complex& dc = T.complex();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Conformal_layout out;
@@ -72,58 +70,26 @@ Conformal_layout conformal_layout(const internal::Penner_triangulation<Real>& T)
   if (dc.number_of_faces() == 0) return out;
 
   // Lengths in double, rescaled only when beyond its range.
-  Real lo(0), hi(0);
-  bool first = true;
-  for (const Edge_index e : dc.edges()) {
-    const Real L = T.current_log_length(Delta_complex::halfedge(e));
-    if (first || L < lo) lo = L;
-    if (first || L > hi) hi = L;
-    first = false;
-  }
-  Real shift(0);
-  if (hi > Real(600) || lo < Real(-600)) shift = (lo + hi) / Real(2);
-  out.log_scale = static_cast<double>(shift);
-  std::vector<double> length;
-  length.reserve(dc.edge_capacity());
-  for (std::size_t e = 0; e < dc.edge_capacity(); ++e) {
-    const Edge_index ei(static_cast<size_type>(e));
-    length.push_back(dc.is_removed(ei) ? nan
-                                       : static_cast<double>(exp(T.current_log_length(Delta_complex::halfedge(ei)) -
-                                                                 shift)));
-  }
-
-  std::vector<unsigned char> done(dc.face_capacity(), 0), placed(dc.vertex_capacity(), 0);
-  std::deque<internal::Laid_out_face<double>> queue;
+  const std::vector<double> length = internal::lengths_in_double(T, out.log_scale);
+  std::vector<unsigned char> placed(dc.vertex_capacity(), 0), laid_out(dc.face_capacity(), 0);
   double mismatch = 0;
-  const auto record = [&](const internal::Laid_out_face<double>& L) {
-    ++out.laid_out_faces;
-    for (int k = 0; k < 3; ++k) {
-      const std::array<double, 2> p{L.corner[k].x, L.corner[k].y};
-      out.halfedge_uv[L.side[k].idx()] = p;
-      const std::size_t v = dc.source(L.side[k]).idx();
-      if (!placed[v]) {
-        placed[v] = 1;
-        out.vertex_uv[v] = p;
-      } else {
-        mismatch = (std::max)(mismatch, std::hypot(p[0] - out.vertex_uv[v][0], p[1] - out.vertex_uv[v][1]));
-      }
-    }
-  };
-  const Face_index f0 = *dc.faces().begin();
-  queue.push_back(internal::lay_out_face<double>(dc, length, f0));
-  done[f0.idx()] = 1;
-  record(queue.back());
-  while (!queue.empty()) {
-    const internal::Laid_out_face<double> cur = queue.front();
-    queue.pop_front();
-    for (int k = 0; k < 3; ++k) {
-      const Halfedge_index o = Delta_complex::opposite(cur.side[k]);
-      if (dc.is_border(o) || done[dc.face(o).idx()]) continue;
-      done[dc.face(o).idx()] = 1;
-      queue.push_back(internal::unfold_across<double>(dc, length, cur, cur.side[k], k));
-      record(queue.back());
-    }
-  }
+  internal::unfold_breadth_first<double>(
+      dc, length, *dc.faces().begin(), [](Halfedge_index) { return true; },
+      [&](const internal::Laid_out_face<double>& L) {
+        ++out.laid_out_faces;
+        laid_out[L.face.idx()] = 1;
+        for (int k = 0; k < 3; ++k) {
+          const std::array<double, 2> p{L.corner[k].x, L.corner[k].y};
+          out.halfedge_uv[L.side[k].idx()] = p;
+          const std::size_t v = dc.source(L.side[k]).idx();
+          if (!placed[v]) {
+            placed[v] = 1;
+            out.vertex_uv[v] = p;
+          } else {
+            mismatch = (std::max)(mismatch, std::hypot(p[0] - out.vertex_uv[v][0], p[1] - out.vertex_uv[v][1]));
+          }
+        }
+      });
   for (const Halfedge_index h : dc.halfedges())
     if (dc.is_border(h)) out.halfedge_uv[h.idx()] = out.halfedge_uv[dc.next(Delta_complex::opposite(h)).idx()];
 
@@ -143,7 +109,7 @@ Conformal_layout conformal_layout(const internal::Penner_triangulation<Real>& T)
   using Point = CGAL::Epick::Point_2;
   const auto point = [&](Halfedge_index h) { return Point(out.halfedge_uv[h.idx()][0], out.halfedge_uv[h.idx()][1]); };
   for (const Face_index f : dc.faces()) {
-    if (!done[f.idx()]) continue;
+    if (!laid_out[f.idx()]) continue;
     const Halfedge_index h = dc.halfedge(f);
     const CGAL::Orientation o = CGAL::orientation(point(h), point(dc.next(h)), point(dc.prev(h)));
     if (o == CGAL::NEGATIVE) ++out.flipped_triangles;

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace CGAL::Intrinsic_triangulations::internal {
@@ -130,6 +131,28 @@ private:
   std::vector<Real> log_length_;
   std::vector<Real> u_;
 };
+
+// The current edge lengths in double (NaN at removed edges), each divided by exp(log_scale): log_scale is the
+// mid-range of the log lengths when one of them lies beyond +-600, where exp would leave double's range, else 0.
+template <class Real>
+std::vector<double> lengths_in_double(const Penner_triangulation<Real>& T, double& log_scale) {
+  using std::exp;
+  const Delta_complex& dc = T.complex();
+  Real lo(0), hi(0);
+  bool first = true;
+  for (const Edge_index e : dc.edges()) {
+    const Real L = T.current_log_length(Delta_complex::halfedge(e));
+    if (first || L < lo) lo = L;
+    if (first || L > hi) hi = L;
+    first = false;
+  }
+  const Real shift = (hi > Real(600) || lo < Real(-600)) ? (lo + hi) / Real(2) : Real(0);
+  log_scale = static_cast<double>(shift);
+  std::vector<double> length(dc.edge_capacity(), std::numeric_limits<double>::quiet_NaN());
+  for (const Edge_index e : dc.edges())
+    length[e.idx()] = static_cast<double>(exp(T.current_log_length(Delta_complex::halfedge(e)) - shift));
+  return length;
+}
 
 } // namespace CGAL::Intrinsic_triangulations::internal
 

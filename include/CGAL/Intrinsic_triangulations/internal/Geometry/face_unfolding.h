@@ -13,6 +13,8 @@
 #include <CGAL/Intrinsic_triangulations/internal/Geometry/triangle_layout.h>
 
 #include <array>
+#include <deque>
+#include <vector>
 
 namespace CGAL {
 namespace Intrinsic_triangulations {
@@ -73,6 +75,30 @@ Laid_out_face<FT> unfold_across(const Delta_complex& dc, const Lengths& len, con
                                                                   len[L.side[(j + 2) % 3].idx() / 2],
                                                                   len[L.side[(j + 1) % 3].idx() / 2]);
   return L;
+}
+
+// The faces reached from `start` laid out breadth first: `start` by lay_out_face(), then across side k of each
+// laid-out face into the face of its opposite o, if that face is not laid out yet and `may_cross(o)`; `record(L)`
+// sees every face laid out, in that order.
+template <class FT, class Lengths, class MayCross, class Record>
+void unfold_breadth_first(const Delta_complex& dc, const Lengths& len, Face_index start, MayCross&& may_cross,
+                          Record&& record) {
+  std::vector<unsigned char> done(dc.face_capacity(), 0);
+  std::deque<Laid_out_face<FT>> queue;
+  queue.push_back(lay_out_face<FT>(dc, len, start));
+  done[start.idx()] = 1;
+  record(queue.back());
+  while (!queue.empty()) {
+    const Laid_out_face<FT> cur = queue.front();
+    queue.pop_front();
+    for (int k = 0; k < 3; ++k) {
+      const Halfedge_index o = Delta_complex::opposite(cur.side[k]);
+      if (dc.is_border(o) || done[dc.face(o).idx()] || !may_cross(o)) continue;
+      done[dc.face(o).idx()] = 1;
+      queue.push_back(unfold_across<FT>(dc, len, cur, cur.side[k], k));
+      record(queue.back());
+    }
+  }
 }
 
 } // namespace internal

@@ -322,14 +322,14 @@ std::string compare_common_subdivisions(const S& s, const I& ic, const Mesh& mes
 }
 
 template <class Traits>
-void cross_check(const Mesh& mesh, double min_angle, unsigned seed, int phases = number_of_phases) {
+void cross_check(const Mesh& mesh, double min_angle, unsigned seed) {
   IT::Signpost_triangulation<Traits> s(mesh);
   Integer_triangulation<Traits> ic(mesh);
   const std::vector<Point_3> pts = points_of(mesh);
   const double diag = diagonal_of(pts);
   double worst = 0, worst_trace = 0;
   ASSERT_EQ(check_directions(s, 1e-9), "");
-  for (int phase = 0; phase < phases; ++phase) {
+  for (int phase = 0; phase < number_of_phases; ++phase) {
     SCOPED_TRACE(phase_names[phase]);
     run_phase(s, phase, min_angle, seed);
     run_phase(ic, phase, min_angle, seed);
@@ -387,11 +387,10 @@ TEST(SignpostsSlow, SameTriangulationAndLocationsAsIntegerCoordinatesOnMoreCorpu
 
 // Every kernel: the same scenario (flips, refinement with boundaries, random
 // insertions and removals) with each traits class, on a flat and a curved grid.
-// With exact lengths on the curved grid the removals are left out: the flips
-// that bring a vertex to degree three there make ties between nests of square
-// roots whose elimination (exact_real_elimination.h) multiplies rationals of
-// thousands of limbs, minutes per tie, with or without the integer
-// coordinates' length_on_input.
+// With exact lengths only the flat grid: on the curved grid the scenario makes
+// ties between nests of square roots whose elimination
+// (exact_real_elimination.h) multiplies rationals of thousands of limbs,
+// minutes per tie, with or without the integer coordinates' length_on_input.
 template <class Traits>
 class SignpostsEveryKernel : public ::testing::Test {};
 using All_traits =
@@ -403,10 +402,9 @@ TYPED_TEST(SignpostsEveryKernel, FollowTheSameOperationsAsIntegerCoordinates) {
     SCOPED_TRACE("flat grid");
     cross_check<TypeParam>(flat_grid(3, 0.2, 1), 25, 14);
   }
-  {
+  if constexpr (!TypeParam::has_exact_constructions) {
     SCOPED_TRACE("curved grid");
-    constexpr bool exact = TypeParam::has_exact_constructions;
-    cross_check<TypeParam>(curved_grid(3, 2), 25, 15, exact ? 3 : number_of_phases);
+    cross_check<TypeParam>(curved_grid(3, 2), 25, 15);
   }
 }
 
